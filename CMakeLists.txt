@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(vibro VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VIBRO_OPENMP "Parallelise the DEM step loop with OpenMP" ON)
+option(VIBRO_NATIVE "Compile with -march=native (not for CI or binaries shared between machines)" OFF)
+option(VIBRO_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(VIBRO_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Boost 1.74 REQUIRED)
+if(VIBRO_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# Warnings for our own targets only.
+add_library(vibro_warnings INTERFACE)
+target_compile_options(vibro_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+if(VIBRO_WERROR)
+  target_compile_options(vibro_warnings INTERFACE -Werror)
+endif()
+add_library(vibro_flags INTERFACE)
+if(VIBRO_NATIVE)
+  target_compile_options(vibro_flags INTERFACE -march=native)
+endif()
+
+# version.hpp from git describe, regenerated at every build (as LAMMPS does).
+set(VIBRO_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(vibro_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${VIBRO_GENERATED_DIR}/vibro/version.hpp
+          -DCXX_ID=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}
+          -DBUILD_FLAGS=${CMAKE_BUILD_TYPE}:openmp=${VIBRO_OPENMP}:native=${VIBRO_NATIVE}
+          -P ${CMAKE_SOURCE_DIR}/tools/make_version.cmake
+  BYPRODUCTS ${VIBRO_GENERATED_DIR}/vibro/version.hpp)
+
+add_subdirectory(src)
+if(VIBRO_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+#include "contact/hertz_history.hpp"

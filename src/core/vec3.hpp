@@ -1,0 +1,7 @@
+#pragma once
+// The 3-vector used everywhere (SI units unless a name says otherwise).
+#include <Eigen/Core>
+
+namespace vibro {
+using Vec3 = Eigen::Vector3d;
+}  // namespace vibro

@@ -1,0 +1,2 @@
+// Placeholder translation unit; the two-block issue replaces it.
+namespace vibro::twoblock {}

@@ -1,0 +1,34 @@
+# One GoogleTest executable per test file; the folder gives the ctest label.
+include(GoogleTest)
+function(vibro_add_test_dir dir label libs)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main vibro_warnings)
+    target_compile_definitions(${name} PRIVATE VIBRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                               VIBRO_BINARY="$<TARGET_FILE:vibro>")
+    add_dependencies(${name} vibro)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endfunction()
+
+vibro_add_test_dir(unit unit vibro_dem)
+vibro_add_test_dir(verification verification vibro_dem)
+vibro_add_test_dir(twoblock unit vibro_twoblock)
+
+# Live LAMMPS reruns: only when lmp is installed.
+find_program(LMP_EXECUTABLE lmp)
+if(LMP_EXECUTABLE)
+  vibro_add_test_dir(lammps lammps vibro_dem)
+endif()
+
+# Scripted tests (CLI behaviour, workflow) live in tests/cli and tests/workflow as shell/pytest.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${cli_tests})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:vibro>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+endforeach()

@@ -1,0 +1,15 @@
+# Writes version.hpp with the git description, only when it changed (keeps rebuilds cheap).
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${SOURCE_DIR}
+                OUTPUT_VARIABLE GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GIT_DESCRIBE)
+  set(GIT_DESCRIBE "unknown")
+endif()
+set(CONTENT "#pragma once\n// Generated at build time by tools/make_version.cmake.\nnamespace vibro {\ninline constexpr const char* kVersion = \"0.1.0\";\ninline constexpr const char* kGitDescribe = \"${GIT_DESCRIBE}\";\ninline constexpr const char* kCompiler = \"${CXX_ID}\";\ninline constexpr const char* kBuildFlags = \"${BUILD_FLAGS}\";\n}  // namespace vibro\n")
+if(EXISTS ${OUT})
+  file(READ ${OUT} OLD)
+else()
+  set(OLD "")
+endif()
+if(NOT OLD STREQUAL CONTENT)
+  file(WRITE ${OUT} "${CONTENT}")
+endif()
