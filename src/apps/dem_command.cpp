@@ -1,8 +1,40 @@
-// Placeholder registration; the engine fills this in.
+// `vibro dem CONFIG.yaml --out RUN.h5 [--threads N]`: one DEM run.
+#include <unistd.h>
+
+#include <iomanip>
+#include <iostream>
+
 #include "apps/commands.hpp"
+#include "core/errors.hpp"
+#include "io/dem_config.hpp"
+#include "observe/dem_run.hpp"
 
 namespace vibro::apps {
+
 void register_dem_command(CLI::App& root) {
-  root.add_subcommand("dem", "Run a DEM simulation (not yet built)");
+  auto* sub = root.add_subcommand("dem", "Run a DEM simulation and write an H5MD file");
+  auto config_path = std::make_shared<std::string>();
+  auto options = std::make_shared<DemRunOptions>();
+  sub->add_option("config", *config_path, "YAML configuration (SI units)")->required();
+  sub->add_option("--out", options->out_path, "Output HDF5 (H5MD) file")->required();
+  sub->add_option("--threads", options->threads, "Threads (this build runs one)")
+      ->check(CLI::PositiveNumber);
+  sub->callback([config_path, options]() {
+    const io::DemConfig config = io::load_dem_config(*config_path);
+    options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
+    if (options->threads > 1) {
+      std::cerr << "vibro: note: the DEM step loop runs on one thread; --threads "
+                << options->threads << " is recorded but not used\n";
+    }
+    const DemRunSummary s = run_dem(config, *options);
+    const auto& v = s.values;
+    std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "
+              << v.at("particles") << " grains, " << v.at("steps") << " steps to t = "
+              << v.at("time_s") << " s in " << v.at("loop_wall_time_s") << " s ("
+              << v.at("particle_steps_per_s") << " particle-steps/s); K = " << v.at("K")
+              << " J; mean contacts " << v.at("contacts_mean") << "; wrote "
+              << options->out_path << "\n";
+  });
 }
+
 }  // namespace vibro::apps

@@ -1,0 +1,298 @@
+#include "engine/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "contact/hertz_history.hpp"
+#include "core/errors.hpp"
+
+namespace vibro {
+
+namespace {
+
+void zero(std::vector<Vec3>& a) {
+  for (auto& e : a) e.setZero();
+}
+
+std::string where(std::int64_t step, double t) {
+  std::ostringstream s;
+  s << "at step " << step << " (t = " << t << " s)";
+  return s.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(SimulationSetup s)
+    : p_(std::move(s.particles)),
+      walls_(std::move(s.walls)),
+      mat_(s.material),
+      drive_(s.drive),
+      gravity_(s.gravity),
+      dt_(s.dt_s),
+      skin_(s.skin_m),
+      track_energy_(s.track_energy),
+      max_overlap_ratio_(s.max_overlap_ratio) {
+  const std::size_t n = p_.size();
+  for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &v_prev_, &w_prev_, &f_pair_prev_,
+                  &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
+    a->assign(n, Vec3::Zero());
+  }
+}
+
+void Simulation::build_lists() {
+  pairs_.build(p_.x, p_.radius, skin_);
+  shift_at_build_ = wall_shift();
+  wall_list_.build(p_.x, p_.radius, walls_, shift_at_build_, skin_);
+  x_at_build_ = p_.x;
+}
+
+bool Simulation::needs_rebuild() const {
+  // LAMMPS `check yes`: rebuild when any grain moved more than half the skin. A grain-wall gap
+  // also changes by the walls' own displacement, so that counts against the same margin.
+  double max_sq = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+  }
+  const double half = 0.5 * skin_;
+  const double wall_disp = std::fabs(wall_shift() - shift_at_build_);
+  return max_sq > half * half || std::sqrt(max_sq) + wall_disp > half;
+}
+
+void Simulation::setup() {
+  build_lists();
+  compute_forces(/*update_history=*/false);
+  check_finite();
+  ledger_ = EnergyLedger{};
+  ledger_.kinetic_initial = kinetic_energy_translational() + kinetic_energy_rotational();
+  ledger_.elastic_initial = elastic_energy();
+  wall_power_prev_ = wall_power_;
+  setup_done_ = true;
+}
+
+void Simulation::half_kick() {
+  const double dtf = 0.5 * dt_;
+  const double dtfrotate = dtf / kSphereInertiaFactor;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double dtfm = dtf / p_.mass[i];
+    p_.v[i] += dtfm * p_.f[i];
+    const double dtirotate = dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
+    p_.omega[i] += dtirotate * p_.torque[i];
+  }
+}
+
+void Simulation::step() {
+  if (!setup_done_) setup();
+  if (track_energy_) {
+    v_prev_ = p_.v;
+    w_prev_ = p_.omega;
+    f_pair_prev_ = f_pair_;
+    t_pair_prev_ = t_pair_;
+    f_wall_prev_ = f_wall_;
+    t_wall_prev_ = t_wall_;
+    wall_power_prev_ = wall_power_;
+  }
+  // nve/sphere initial_integrate: kick v and omega, drift x.
+  half_kick();
+  for (std::size_t i = 0; i < p_.size(); ++i) p_.x[i] += dt_ * p_.v[i];
+  ++step_;
+  if (needs_rebuild()) build_lists();
+  compute_forces(/*update_history=*/true);
+  half_kick();
+  check_finite();
+  if (track_energy_) accumulate_ledger();
+}
+
+void Simulation::run(std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) step();
+}
+
+void Simulation::compute_forces(bool update_history) {
+  zero(f_pair_);
+  zero(t_pair_);
+  zero(f_wall_);
+  zero(t_wall_);
+  pair_forces(update_history);
+  wall_forces(update_history);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_.f[i] = f_pair_[i] + f_wall_[i] + p_.mass[i] * gravity_;
+    p_.torque[i] = t_pair_[i] + t_wall_[i];
+  }
+}
+
+void Simulation::pair_forces(bool update_history) {
+  int touching = 0;
+  double worst_ratio = 0.0;
+  int worst_i = -1, worst_j = -1;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const Vec3 xi = p_.x[i];
+    const double ri = p_.radius[i];
+    for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
+      const int j = pairs_.partner(k);
+      ContactKinematics c;
+      c.delta = xi - p_.x[j];
+      c.rsq = c.delta.squaredNorm();
+      const double rj = p_.radius[j];
+      const double radsum = ri + rj;
+      if (c.rsq >= radsum * radsum) {
+        pairs_.shear(k).setZero();  // contact open: history dropped
+        continue;
+      }
+      ++touching;
+      c.contact_distance = radsum;
+      c.reduced_radius = ri * rj / radsum;
+      c.reduced_mass = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
+      c.relative_velocity = p_.v[i] - p_.v[j];
+      c.spin_sum = ri * p_.omega[i] + rj * p_.omega[j];
+      const ContactForce out = hertz_history(mat_, c, dt_, update_history, pairs_.shear(k));
+      f_pair_[i] += out.force;
+      f_pair_[j] -= out.force;
+      t_pair_[i] -= ri * out.n_cross_ft;
+      t_pair_[j] -= rj * out.n_cross_ft;
+      const double ratio = out.overlap / std::min(ri, rj);
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst_i = static_cast<int>(i);
+        worst_j = j;
+      }
+    }
+  }
+  pair_contacts_ = touching;
+  if (worst_ratio > max_overlap_ratio_) {
+    std::ostringstream s;
+    s << "grains " << p_.id[worst_i] << " and " << p_.id[worst_j] << " overlap by "
+      << worst_ratio << " of the smaller radius " << where(step_, time())
+      << " (limit " << max_overlap_ratio_
+      << "): the time step is too coarse for the impact speeds, or the initial state is bad";
+    throw RuntimeFailure(s.str());
+  }
+}
+
+void Simulation::wall_forces(bool update_history) {
+  const double shift = wall_shift();
+  const double vz_wall = wall_velocity();
+  int touching = 0;
+  double power = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double ri = p_.radius[i];
+    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
+      const Wall& w = walls_[wall_list_.wall(k)];
+      WallContact wc;
+      if (!w.contact(p_.x[i], w.moving ? shift : 0.0, wc) || wc.rsq > ri * ri) {
+        wall_list_.shear(k).setZero();
+        continue;
+      }
+      ++touching;
+      const Vec3 vwall(0.0, 0.0, w.moving ? vz_wall : 0.0);
+      ContactKinematics c;
+      c.delta = wc.delta;
+      c.rsq = wc.rsq;
+      c.contact_distance = ri;
+      c.reduced_radius = wall_reduced_radius(ri, wc.curvature_radius);
+      c.reduced_mass = p_.mass[i];
+      c.relative_velocity = p_.v[i] - vwall;
+      c.spin_sum = ri * p_.omega[i];
+      const ContactForce out = hertz_history(mat_, c, dt_, update_history, wall_list_.shear(k));
+      f_wall_[i] += out.force;
+      t_wall_[i] -= ri * out.n_cross_ft;
+      power += out.force.dot(vwall);
+      if (out.overlap / ri > max_overlap_ratio_) {
+        std::ostringstream s;
+        s << "grain " << p_.id[i] << " overlaps wall " << w.name << " by " << out.overlap / ri
+          << " of its radius " << where(step_, time()) << " (limit " << max_overlap_ratio_
+          << ")";
+        throw RuntimeFailure(s.str());
+      }
+    }
+  }
+  wall_contacts_ = touching;
+  wall_power_ = power;
+}
+
+void Simulation::accumulate_ledger() {
+  const double q = 0.25 * dt_;
+  double w_pair = 0.0, w_wall = 0.0, w_grav = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const Vec3 vsum = v_prev_[i] + p_.v[i];
+    const Vec3 wsum = w_prev_[i] + p_.omega[i];
+    w_pair += (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
+    w_wall += (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
+    w_grav += 2.0 * p_.mass[i] * gravity_.dot(vsum);
+  }
+  ledger_.work_pair += q * w_pair;
+  ledger_.work_wall_contact += q * w_wall;
+  ledger_.work_gravity += q * w_grav;
+  ledger_.work_walls_injected += 0.5 * dt_ * (wall_power_prev_ + wall_power_);
+}
+
+void Simulation::check_finite() const {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const char* bad = nullptr;
+    if (!p_.x[i].allFinite()) bad = "position";
+    else if (!p_.v[i].allFinite()) bad = "velocity";
+    else if (!p_.omega[i].allFinite()) bad = "angular velocity";
+    if (bad) {
+      std::ostringstream s;
+      s << "grain " << p_.id[i] << ": " << bad << " is not finite " << where(step_, time());
+      throw RuntimeFailure(s.str());
+    }
+  }
+}
+
+void Simulation::reset_clock() {
+  step_ = 0;
+  shift_at_build_ = wall_shift();
+  setup_done_ = false;
+}
+
+double Simulation::kinetic_energy_translational() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) e += 0.5 * p_.mass[i] * p_.v[i].squaredNorm();
+  return e;
+}
+
+double Simulation::kinetic_energy_rotational() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    e += 0.5 * kSphereInertiaFactor * p_.mass[i] * p_.radius[i] * p_.radius[i] *
+         p_.omega[i].squaredNorm();
+  }
+  return e;
+}
+
+double Simulation::gravitational_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) e -= p_.mass[i] * gravity_.dot(p_.x[i]);
+  return e;
+}
+
+double Simulation::elastic_energy() const {
+  // Normal: U = 2/5 kn sqrt(R*) d^(5/2) = 0.4 kn a d^2; tangential spring: 1/2 kt a |s|^2.
+  double e = 0.0;
+  auto add = [&](double d, double reff, const Vec3& s) {
+    const double a = std::sqrt(d * reff);
+    e += 0.4 * mat_.kn * a * d * d + 0.5 * mat_.kt * a * s.squaredNorm();
+  };
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
+      const int j = pairs_.partner(k);
+      const double radsum = p_.radius[i] + p_.radius[j];
+      const double r = (p_.x[i] - p_.x[j]).norm();
+      if (r < radsum) add(radsum - r, p_.radius[i] * p_.radius[j] / radsum, pairs_.shear(k));
+    }
+  }
+  const double shift = wall_shift();
+  auto& wl = const_cast<WallList&>(wall_list_);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (int k = wl.begin(i); k < wl.end(i); ++k) {
+      const Wall& w = walls_[wl.wall(k)];
+      WallContact wc;
+      if (!w.contact(p_.x[i], w.moving ? shift : 0.0, wc)) continue;
+      const double ri = p_.radius[i];
+      if (wc.rsq > ri * ri) continue;
+      add(ri - std::sqrt(wc.rsq), wall_reduced_radius(ri, wc.curvature_radius), wl.shear(k));
+    }
+  }
+  return e;
+}
+
+}  // namespace vibro

@@ -1,0 +1,109 @@
+#pragma once
+// The DEM step loop with LAMMPS `fix nve/sphere` semantics:
+//   setup:  forces at t = 0 without updating contact history (as LAMMPS' run setup);
+//   step:   half kick (v, omega), drift (x), t += dt, rebuild lists if any grain moved more
+//           than half the skin (moving walls count), forces, half kick.
+// Forces: grain-grain contacts, then wall contacts, then gravity, in that order (LAMMPS'
+// pair-then-fixes order).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contact/material.hpp"
+#include "engine/energy_ledger.hpp"
+#include "engine/particle_state.hpp"
+#include "geometry/wall.hpp"
+#include "motion/drive.hpp"
+#include "neighbor/verlet_list.hpp"
+#include "neighbor/wall_list.hpp"
+
+namespace vibro {
+
+struct SimulationSetup {
+  ParticleState particles;
+  std::vector<Wall> walls;
+  Material material;
+  Drive drive;
+  Vec3 gravity{0.0, 0.0, -9.81};  // [m/s^2]
+  double dt_s = 1e-5;
+  double skin_m = 1e-3;
+  bool track_energy = true;
+  // A contact whose overlap exceeds this fraction of the smaller radius stops the run.
+  double max_overlap_ratio = 0.5;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationSetup setup);
+
+  void setup();             // forces at the current state, no history update
+  void step();              // one time step
+  void run(std::int64_t n);
+
+  const ParticleState& particles() const { return p_; }
+  ParticleState& mutable_particles() { return p_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const Material& material() const { return mat_; }
+  const Drive& drive() const { return drive_; }
+  double dt() const { return dt_; }
+  std::int64_t step_count() const { return step_; }
+  double time() const { return static_cast<double>(step_) * dt_; }
+  double wall_shift() const { return drive_.displacement(time()); }
+  double wall_velocity() const { return drive_.velocity_at(time(), dt_); }
+
+  // Observables of the current state.
+  double kinetic_energy_translational() const;
+  double kinetic_energy_rotational() const;
+  double gravitational_energy() const;  // -sum m g . x
+  double elastic_energy() const;        // normal Hertz + tangential spring energy
+  int contact_count() const { return pair_contacts_; }
+  int wall_contact_count() const { return wall_contacts_; }
+  double wall_power() const { return wall_power_; }  // sum F_wall . v_wall now [W]
+  const EnergyLedger& ledger() const { return ledger_; }
+  double dissipated_energy() const { return ledger_.dissipated(elastic_energy()); }
+  std::int64_t neighbor_builds() const { return pairs_.build_count(); }
+  const VerletList& pair_list() const { return pairs_; }
+
+  // Moves the time origin (after a settling phase): the step counter restarts at 0.
+  void reset_clock();
+  void set_drive(const Drive& d) { drive_ = d; }
+
+ private:
+  void build_lists();
+  bool needs_rebuild() const;
+  void compute_forces(bool update_history);
+  void pair_forces(bool update_history);
+  void wall_forces(bool update_history);
+  void half_kick();
+  void accumulate_ledger();
+  void check_finite() const;
+
+  ParticleState p_;
+  std::vector<Wall> walls_;
+  Material mat_;
+  Drive drive_;
+  Vec3 gravity_;
+  double dt_;
+  double skin_;
+  bool track_energy_;
+  double max_overlap_ratio_;
+
+  std::int64_t step_ = 0;
+  VerletList pairs_;
+  WallList wall_list_;
+  std::vector<Vec3> x_at_build_;
+  double shift_at_build_ = 0.0;
+  bool setup_done_ = false;
+
+  // Per-grain force parts (the ledger needs them separately).
+  std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
+  // Previous step's values for the ledger.
+  std::vector<Vec3> v_prev_, w_prev_, f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
+  double wall_power_prev_ = 0.0;
+  double wall_power_ = 0.0;
+  int pair_contacts_ = 0;
+  int wall_contacts_ = 0;
+  EnergyLedger ledger_;
+};
+
+}  // namespace vibro

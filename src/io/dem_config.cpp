@@ -1,0 +1,220 @@
+#include "io/dem_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "io/particles_csv.hpp"
+#include "io/yaml_access.hpp"
+
+namespace vibro::io {
+
+namespace {
+
+Vec3 unit(YamlMap& m, const std::string& key, const Vec3& fallback) {
+  const Vec3 n = m.vec3(key, fallback);
+  const double len = n.norm();
+  if (!(len > 0.0)) m.fail(key, "is the zero vector, expected a direction");
+  return n / len;
+}
+
+Wall parse_wall(YamlMap m) {
+  const std::string type = m.choice("type", {"plane", "cylinder", "cone", "disk"});
+  Wall w;
+  w.moving = m.boolean("moving", false);
+  w.name = m.path() + " (" + type + ")";
+  if (type == "plane") {
+    w.shape = Plane{m.vec3("point"), unit(m, "normal", Vec3(0, 0, 1))};
+  } else if (type == "cylinder") {
+    m.choice("axis", {"z"}, "z");
+    Cylinder c;
+    c.radius = m.positive("radius");
+    const auto center = m.has("center") ? m.numbers("center", 2) : std::vector<double>{0, 0};
+    c.cx = center[0];
+    c.cy = center[1];
+    c.zmin = m.number("zmin", -1e30);
+    c.zmax = m.number("zmax", 1e30);
+    if (!(c.zmax > c.zmin)) m.fail("zmax", "must be above zmin");
+    w.shape = c;
+  } else if (type == "cone") {
+    m.choice("axis", {"z"}, "z");
+    Cone c;
+    c.r_bottom = m.non_negative("r_bottom");
+    c.r_top = m.non_negative("r_top");
+    c.z_bottom = m.number("z_bottom");
+    c.z_top = m.number("z_top");
+    if (!(c.z_top > c.z_bottom)) m.fail("z_top", "must be above z_bottom");
+    if (c.r_bottom == c.r_top) m.fail("r_top", "equals r_bottom: use a cylinder");
+    const auto center = m.has("center") ? m.numbers("center", 2) : std::vector<double>{0, 0};
+    c.cx = center[0];
+    c.cy = center[1];
+    w.shape = c;
+  } else {
+    w.shape = Disk{m.vec3("center"), unit(m, "normal", Vec3(0, 0, 1)), m.positive("radius")};
+  }
+  m.finish();
+  return w;
+}
+
+void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
+  c.kind = scene.choice("kind", {"particles", "shaken_box"});
+  if (scene.has("walls")) {
+    const YAML::Node walls = scene.raw("walls");
+    if (!walls.IsSequence()) scene.fail("walls", "is " + describe(walls) + ", expected a list");
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      c.walls.push_back(parse_wall(YamlMap(walls[i], scene.key_path("walls") + "[" +
+                                                          std::to_string(i) + "]")));
+    }
+  }
+  if (c.kind == "particles") {
+    c.overlap_tolerance = scene.non_negative("overlap_tolerance", 1e-3);
+    const bool inline_list = scene.has("particles");
+    const bool file = scene.has("particles_file");
+    if (inline_list == file) {
+      scene.fail("particles", "give exactly one of 'particles' (a list) or 'particles_file'");
+    }
+    if (file) {
+      std::filesystem::path p(scene.text("particles_file"));
+      if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+      c.particles = read_particles_csv(p.string());
+    } else {
+      const YAML::Node list = scene.raw("particles");
+      if (!list.IsSequence()) {
+        scene.fail("particles", "is " + describe(list) + ", expected a list");
+      }
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        YamlMap pm(list[i], scene.key_path("particles") + "[" + std::to_string(i) + "]");
+        ParticleSpec p;
+        p.id = pm.integer("id", static_cast<std::int64_t>(i + 1));
+        p.x = pm.vec3("x");
+        p.v = pm.vec3("v", Vec3::Zero());
+        p.omega = pm.vec3("omega", Vec3::Zero());
+        p.radius_m = pm.positive("radius", 0.002);
+        p.density_kg_m3 = pm.positive("density", 8057.0);
+        pm.finish();
+        c.particles.push_back(p);
+      }
+    }
+    if (c.particles.empty()) scene.fail("particles", "is empty, expected at least one grain");
+    for (std::size_t i = 0; i < c.particles.size(); ++i) {
+      const auto& p = c.particles[i];
+      const std::string name = "scene.particles[" + std::to_string(i) + "]";
+      if (!(p.radius_m > 0.0)) {
+        throw InputError("config key '" + name + ".radius' is " + std::to_string(p.radius_m) +
+                         ", expected a positive number");
+      }
+      if (!(p.density_kg_m3 > 0.0)) {
+        throw InputError("config key '" + name + ".density' is " +
+                         std::to_string(p.density_kg_m3) + ", expected a positive number");
+      }
+    }
+  } else {
+    ShakenBoxSpec& b = c.box;
+    b.count = scene.integer("count");
+    if (b.count <= 0) scene.fail("count", "is " + std::to_string(b.count) + ", expected > 0");
+    b.radius_m = scene.positive("radius", 0.002);
+    b.density_kg_m3 = scene.positive("density", 8057.0);
+    YamlMap ins = scene.map("insert");
+    const auto center = ins.has("center") ? ins.numbers("center", 2) : std::vector<double>{0, 0};
+    b.insert_cx = center[0];
+    b.insert_cy = center[1];
+    b.insert_radius_m = ins.positive("radius");
+    b.insert_zmin_m = ins.number("zmin");
+    b.insert_zmax_m = ins.number("zmax");
+    if (!(b.insert_zmax_m > b.insert_zmin_m)) ins.fail("zmax", "must be above zmin");
+    ins.finish();
+    b.settle_time_s = scene.non_negative("settle_time", 0.2);
+    if (c.walls.empty()) scene.fail("walls", "is empty: a shaken box needs a container");
+  }
+  scene.finish();
+}
+
+}  // namespace
+
+DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(std::string("config is not valid YAML: ") + e.what());
+  }
+  DemConfig c;
+  c.yaml_text = yaml_text;
+  YamlMap top(root, "");
+  parse_scene(top.map("scene"), base_dir, c);
+
+  YamlMap mat = top.map("material");
+  c.material.kn = mat.positive("kn", c.material.kn);
+  c.material.kt = mat.positive("kt", c.material.kt);
+  c.material.gamma_n = mat.non_negative("gamma_n", c.material.gamma_n);
+  c.material.gamma_t = mat.non_negative("gamma_t", c.material.gamma_t);
+  c.material.mu = mat.non_negative("mu", c.material.mu);
+  c.material.tangential_damping = mat.boolean("tangential_damping", true);
+  mat.finish();
+
+  YamlMap time = top.map("time");
+  c.dt_s = time.positive("dt", 1e-5);
+  const bool has_steps = time.has("steps"), has_duration = time.has("duration");
+  if (has_steps == has_duration) time.fail("steps", "give exactly one of 'steps' or 'duration'");
+  if (has_steps) {
+    c.steps = time.integer("steps");
+    if (c.steps < 0) time.fail("steps", "is negative, expected >= 0");
+  } else {
+    c.steps = static_cast<std::int64_t>(std::llround(time.positive("duration") / c.dt_s));
+  }
+  c.max_impact_velocity_m_s = time.positive("max_impact_velocity", 1.0);
+  time.finish();
+
+  c.gravity = top.vec3("gravity", Vec3(0.0, 0.0, -9.81));
+
+  YamlMap drive = top.map("drive");
+  c.drive.amplitude_m = drive.non_negative("amplitude", 0.0);
+  c.drive.frequency_hz = drive.non_negative("frequency", 0.0);
+  if (c.drive.amplitude_m > 0.0 && !(c.drive.frequency_hz > 0.0)) {
+    drive.fail("frequency", "must be positive when the amplitude is");
+  }
+  c.drive.phase_rad = drive.number("phase", 0.0);
+  c.drive.offset_m = drive.number("offset", 0.0);
+  c.drive.velocity =
+      drive.choice("velocity", {"analytic", "backward_difference"}, "analytic") == "analytic"
+          ? WallVelocity::kAnalytic
+          : WallVelocity::kBackwardDifference;
+  drive.finish();
+
+  YamlMap nb = top.map("neighbor");
+  c.skin_m = nb.positive("skin", 1e-3);
+  nb.finish();
+
+  YamlMap out = top.map("output");
+  c.output_every = out.integer("every", 1000);
+  if (c.output_every <= 0) out.fail("every", "expected a positive integer");
+  c.observe_every = out.integer("observe_every", std::min<std::int64_t>(100, c.output_every));
+  if (c.observe_every <= 0) out.fail("observe_every", "expected a positive integer");
+  c.track_energy = out.boolean("energy", true);
+  c.write_trajectory = out.boolean("trajectory", true);
+  out.finish();
+
+  YamlMap stab = top.map("stability");
+  c.max_overlap_ratio = stab.positive("max_overlap_ratio", 0.5);
+  stab.finish();
+
+  const std::int64_t seed = top.integer("seed", 1);
+  if (seed < 0) top.fail("seed", "is negative, expected an integer >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  top.finish();
+  return c;
+}
+
+DemConfig load_dem_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("config file '" + path + "' cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto dir = std::filesystem::path(path).parent_path().string();
+  return parse_dem_config(ss.str(), dir.empty() ? "." : dir);
+}
+
+}  // namespace vibro::io

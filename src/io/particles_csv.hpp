@@ -1,0 +1,10 @@
+#pragma once
+// Reads a particle list from CSV with the header id,x,y,z,vx,vy,vz,wx,wy,wz,radius,density.
+#include <string>
+#include <vector>
+
+#include "io/dem_config.hpp"
+
+namespace vibro::io {
+std::vector<ParticleSpec> read_particles_csv(const std::string& path);
+}  // namespace vibro::io

@@ -1,0 +1,170 @@
+#include "io/yaml_access.hpp"
+
+#include <sstream>
+
+namespace vibro::io {
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+  return "a map";
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    throw InputError("'" + (path_.empty() ? std::string("<top level>") : path_) +
+                     "' is " + describe(node_) + ", expected a map of keys");
+  }
+}
+
+std::string YamlMap::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void YamlMap::fail(const std::string& key, const std::string& what) const {
+  throw InputError("config key '" + key_path(key) + "': " + what);
+}
+
+bool YamlMap::has(const std::string& key) {
+  if (!node_.IsMap()) return false;
+  const bool present = static_cast<bool>(node_[key]) && !node_[key].IsNull();
+  if (present) used_.insert(key);
+  return present;
+}
+
+YAML::Node YamlMap::require(const std::string& key) {
+  if (!has(key)) fail(key, "missing (required)");
+  return node_[key];
+}
+
+YAML::Node YamlMap::raw(const std::string& key) {
+  if (!has(key)) return YAML::Node();
+  return node_[key];
+}
+
+double YamlMap::number(const std::string& key, std::optional<double> fallback) {
+  if (!has(key)) {
+    if (fallback) return *fallback;
+    fail(key, "missing (required), expected a number");
+  }
+  const YAML::Node n = node_[key];
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is " + describe(n) + ", expected a number");
+  }
+}
+
+double YamlMap::positive(const std::string& key, std::optional<double> fallback) {
+  const double v = number(key, fallback);
+  if (!(v > 0.0)) {
+    std::ostringstream s;
+    s << "is " << v << ", expected a positive number";
+    fail(key, s.str());
+  }
+  return v;
+}
+
+double YamlMap::non_negative(const std::string& key, std::optional<double> fallback) {
+  const double v = number(key, fallback);
+  if (!(v >= 0.0)) {
+    std::ostringstream s;
+    s << "is " << v << ", expected a number >= 0";
+    fail(key, s.str());
+  }
+  return v;
+}
+
+std::int64_t YamlMap::integer(const std::string& key, std::optional<std::int64_t> fallback) {
+  if (!has(key)) {
+    if (fallback) return *fallback;
+    fail(key, "missing (required), expected an integer");
+  }
+  const YAML::Node n = node_[key];
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    return n.as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is " + describe(n) + ", expected an integer");
+  }
+}
+
+bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
+  if (!has(key)) {
+    if (fallback) return *fallback;
+    fail(key, "missing (required), expected true or false");
+  }
+  const YAML::Node n = node_[key];
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "is " + describe(n) + ", expected true or false");
+  }
+}
+
+std::string YamlMap::text(const std::string& key, std::optional<std::string> fallback) {
+  if (!has(key)) {
+    if (fallback) return *fallback;
+    fail(key, "missing (required), expected a string");
+  }
+  const YAML::Node n = node_[key];
+  if (!n.IsScalar()) fail(key, "is " + describe(n) + ", expected a string");
+  return n.Scalar();
+}
+
+std::string YamlMap::choice(const std::string& key, const std::vector<std::string>& allowed,
+                            std::optional<std::string> fallback) {
+  const std::string v = text(key, fallback);
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "is '" + v + "', expected one of: " + list);
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, std::size_t expected_size) {
+  const YAML::Node n = require(key);
+  if (!n.IsSequence() || n.size() != expected_size) {
+    fail(key, "is " + describe(n) + ", expected a list of " + std::to_string(expected_size) +
+                  " numbers");
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    try {
+      out.push_back(n[i].as<double>());
+    } catch (const YAML::Exception&) {
+      fail(key, "element " + std::to_string(i) + " is " + describe(n[i]) + ", expected a number");
+    }
+  }
+  return out;
+}
+
+Vec3 YamlMap::vec3(const std::string& key, std::optional<Vec3> fallback) {
+  if (!has(key)) {
+    if (fallback) return *fallback;
+    fail(key, "missing (required), expected [x, y, z]");
+  }
+  const auto v = numbers(key, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  if (!has(key)) return YamlMap(YAML::Node(), key_path(key));
+  return YamlMap(node_[key], key_path(key));
+}
+
+void YamlMap::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    if (!used_.count(k)) {
+      throw InputError("config key '" + key_path(k) + "' is not a known key here");
+    }
+  }
+}
+
+}  // namespace vibro::io

@@ -1,0 +1,43 @@
+#pragma once
+// Half Verlet list of grain pairs built from a linked-cell grid, with the tangential contact
+// history stored in an array parallel to the list. A pair (i, j), i < j, is listed when
+// |x_i - x_j| < r_i + r_j + skin. On a rebuild the history of pairs still listed is carried
+// over by matching partner indices (partners are sorted per particle), so it survives rebuilds;
+// the force loop zeroes it when a contact opens.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace vibro {
+
+class VerletList {
+ public:
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin);
+
+  std::size_t pair_count() const { return partner_.size(); }
+  int begin(std::size_t i) const { return offsets_[i]; }
+  int end(std::size_t i) const { return offsets_[i + 1]; }
+  int partner(int k) const { return partner_[k]; }
+  Vec3& shear(int k) { return shear_[k]; }
+  const Vec3& shear(int k) const { return shear_[k]; }
+  std::int64_t build_count() const { return builds_; }
+
+  // Raw access for checkpointing.
+  const std::vector<int>& offsets() const { return offsets_; }
+  const std::vector<int>& partners() const { return partner_; }
+  const std::vector<Vec3>& shears() const { return shear_; }
+  void restore(std::vector<int> offsets, std::vector<int> partners, std::vector<Vec3> shears);
+
+ private:
+  std::vector<int> offsets_{0};
+  std::vector<int> partner_;
+  std::vector<Vec3> shear_;
+  // Scratch reused between builds.
+  std::vector<int> cell_head_, cell_next_;
+  std::vector<int> new_offsets_, new_partner_;
+  std::vector<Vec3> new_shear_;
+  std::int64_t builds_ = 0;
+};
+
+}  // namespace vibro

@@ -1,0 +1,38 @@
+#pragma once
+// For each grain, the walls within radius + skin at the last rebuild, with the grain-wall
+// tangential history. Most grains touch no wall, so the force loop visits only these candidates
+// instead of testing every grain against every wall every step.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "geometry/wall.hpp"
+
+namespace vibro {
+
+class WallList {
+ public:
+  // `z_shift` is the moving walls' current displacement.
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius,
+             const std::vector<Wall>& walls, double z_shift, double skin);
+
+  int begin(std::size_t i) const { return offsets_[i]; }
+  int end(std::size_t i) const { return offsets_[i + 1]; }
+  int wall(int k) const { return wall_[k]; }
+  Vec3& shear(int k) { return shear_[k]; }
+  std::size_t candidate_count() const { return wall_.size(); }
+
+  const std::vector<int>& offsets() const { return offsets_; }
+  const std::vector<int>& walls() const { return wall_; }
+  const std::vector<Vec3>& shears() const { return shear_; }
+  void restore(std::vector<int> offsets, std::vector<int> walls, std::vector<Vec3> shears);
+
+ private:
+  std::vector<int> offsets_{0};
+  std::vector<int> wall_;
+  std::vector<Vec3> shear_;
+  std::vector<int> new_offsets_, new_wall_;
+  std::vector<Vec3> new_shear_;
+};
+
+}  // namespace vibro

@@ -1,0 +1,220 @@
+#include "observe/dem_run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/h5md_writer.hpp"
+#include "observe/time_average.hpp"
+#include "scenes/scene_builder.hpp"
+#include "vibro/version.hpp"
+
+namespace vibro {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+void record_parameters(io::H5mdWriter& w, const io::DemConfig& c) {
+  std::map<std::string, std::string> s{{"scene.kind", c.kind},
+                                       {"drive.velocity", c.drive.velocity ==
+                                                                  WallVelocity::kAnalytic
+                                                              ? "analytic"
+                                                              : "backward_difference"},
+                                       {"units", "SI"}};
+  std::map<std::string, double> d{{"material.kn", c.material.kn},
+                                  {"material.kt", c.material.kt},
+                                  {"material.gamma_n", c.material.gamma_n},
+                                  {"material.gamma_t", c.material.gamma_t},
+                                  {"material.mu", c.material.mu},
+                                  {"time.dt", c.dt_s},
+                                  {"drive.amplitude", c.drive.amplitude_m},
+                                  {"drive.frequency", c.drive.frequency_hz},
+                                  {"drive.phase", c.drive.phase_rad},
+                                  {"drive.offset", c.drive.offset_m},
+                                  {"gravity.x", c.gravity.x()},
+                                  {"gravity.y", c.gravity.y()},
+                                  {"gravity.z", c.gravity.z()},
+                                  {"neighbor.skin", c.skin_m},
+                                  {"stability.max_overlap_ratio", c.max_overlap_ratio}};
+  std::map<std::string, std::int64_t> i{{"time.steps", c.steps},
+                                        {"output.every", c.output_every},
+                                        {"output.observe_every", c.observe_every},
+                                        {"seed", static_cast<std::int64_t>(c.seed)},
+                                        {"material.tangential_damping",
+                                         c.material.tangential_damping ? 1 : 0},
+                                        {"walls", static_cast<std::int64_t>(c.walls.size())}};
+  if (c.kind == "shaken_box") {
+    d["scene.radius"] = c.box.radius_m;
+    d["scene.density"] = c.box.density_kg_m3;
+    d["scene.settle_time"] = c.box.settle_time_s;
+    i["scene.count"] = c.box.count;
+  }
+  w.write_parameters(c.yaml_text, s, d, i);
+}
+
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, std::int64_t total) : enabled_(enabled), total_(total) {}
+  void update(std::int64_t step, double t_s, Clock::time_point start) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(500) && step != total_) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double rate = elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - step) / rate : 0.0;
+    std::cerr << "\rstep " << step << "/" << total_ << "  t = " << std::setprecision(4) << t_s
+              << " s  " << std::setprecision(3) << rate << " steps/s  ETA "
+              << std::setprecision(3) << eta << " s   " << std::flush;
+    if (step == total_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+  std::int64_t total_;
+  Clock::time_point last_{};
+};
+
+}  // namespace
+
+DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options) {
+  io::check_output_path_writable(options.out_path);
+  const auto start = Clock::now();
+  const std::string start_utc = utc_now();
+
+  auto sim = build_scene(config, [&](const std::string& phase, double frac) {
+    if (options.progress_to_terminal) {
+      std::cerr << "\r" << phase << " " << std::setprecision(3) << 100.0 * frac << " %   "
+                << std::flush;
+    }
+  });
+  if (options.progress_to_terminal) std::cerr << "\r";
+
+  io::H5mdWriter writer(options.out_path, "vibro", kGitDescribe);
+  record_parameters(writer, config);
+  const ParticleState& p = sim->particles();
+  writer.write_static_particle_data(p.radius, p.mass);
+
+  const double n = static_cast<double>(p.size());
+  TimeAverage k_lab, k_container, power, contacts;
+  double max_ledger_residual = 0.0;
+
+  auto observe = [&]() {
+    const std::int64_t s = sim->step_count();
+    const double t = sim->time();
+    const double ke_t = sim->kinetic_energy_translational();
+    const double ke_r = sim->kinetic_energy_rotational();
+    // Container frame: subtract the moving walls' velocity (vertical) from each grain.
+    const double vw = sim->wall_velocity();
+    double ke_c = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      Vec3 rel = p.v[i];
+      rel.z() -= vw;
+      ke_c += 0.5 * p.mass[i] * rel.squaredNorm();
+    }
+    const double k_inst = ke_t / n;
+    k_lab.add(k_inst);
+    k_container.add(ke_c / n);
+    power.add(sim->wall_power());
+    contacts.add(sim->contact_count());
+    writer.append_observable("kinetic_energy", s, t, ke_t + ke_r);
+    writer.append_observable("kinetic_energy_translational", s, t, ke_t);
+    writer.append_observable("kinetic_energy_rotational", s, t, ke_r);
+    writer.append_observable("granular_temperature", s, t, k_inst);
+    writer.append_observable("granular_temperature_container", s, t, ke_c / n);
+    writer.append_observable("wall_power", s, t, sim->wall_power());
+    writer.append_observable("wall_displacement", s, t, sim->wall_shift());
+    writer.append_observable("contact_count", s, t, sim->contact_count());
+    writer.append_observable("wall_contact_count", s, t, sim->wall_contact_count());
+    if (config.track_energy) {
+      const EnergyLedger& L = sim->ledger();
+      const double el = sim->elastic_energy();
+      writer.append_observable("gravitational_energy", s, t, sim->gravitational_energy());
+      writer.append_observable("elastic_energy", s, t, el);
+      writer.append_observable("work_gravity", s, t, L.work_gravity);
+      writer.append_observable("work_pair_contacts", s, t, L.work_pair);
+      writer.append_observable("work_wall_contacts", s, t, L.work_wall_contact);
+      writer.append_observable("work_walls_injected", s, t, L.work_walls_injected);
+      writer.append_observable("dissipated_energy", s, t, L.dissipated(el));
+      // Exact discrete identity: change of kinetic energy = works of all forces.
+      const double residual = (ke_t + ke_r - L.kinetic_initial) -
+                              (L.work_gravity + L.work_pair + L.work_wall_contact);
+      writer.append_observable("ledger_residual", s, t, residual);
+      const double scale = std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) +
+                                        std::abs(L.work_wall_contact),
+                                    1e-300);
+      max_ledger_residual = std::max(max_ledger_residual, std::abs(residual) / scale);
+    }
+  };
+  auto frame = [&]() {
+    if (config.write_trajectory) writer.append_frame(sim->step_count(), sim->time(), p.x, p.v, p.omega);
+  };
+
+  observe();
+  frame();
+  ProgressLine progress(options.progress_to_terminal, config.steps);
+  const auto loop_start = Clock::now();
+  for (std::int64_t k = 1; k <= config.steps; ++k) {
+    sim->step();
+    if (k % config.observe_every == 0) observe();
+    if (k % config.output_every == 0) frame();
+    if ((k & 255) == 0 || k == config.steps) progress.update(k, sim->time(), loop_start);
+  }
+  const double loop_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+
+  DemRunSummary summary;
+  auto& v = summary.values;
+  v["steps"] = static_cast<double>(config.steps);
+  v["time_s"] = sim->time();
+  v["particles"] = n;
+  v["K"] = k_lab.mean();
+  v["K_stderr"] = k_lab.standard_error();
+  v["K_container"] = k_container.mean();
+  v["K_container_stderr"] = k_container.standard_error();
+  v["wall_power_mean"] = power.mean();
+  v["contacts_mean"] = contacts.mean();
+  v["neighbor_builds"] = static_cast<double>(sim->neighbor_builds());
+  v["loop_wall_time_s"] = loop_s;
+  v["particle_steps_per_s"] = loop_s > 0 ? n * static_cast<double>(config.steps) / loop_s : 0.0;
+  if (config.track_energy) {
+    v["work_walls_injected"] = sim->ledger().work_walls_injected;
+    v["dissipated_energy"] = sim->dissipated_energy();
+    v["ledger_max_relative_residual"] = max_ledger_residual;
+  }
+  writer.write_summary(v, {{"scene", config.kind}});
+  io::Provenance prov;
+  prov.git_describe = kGitDescribe;
+  prov.dirty = std::string(kGitDescribe).find("dirty") != std::string::npos;
+  prov.compiler = kCompiler;
+  prov.build_flags = kBuildFlags;
+  prov.threads = options.threads;
+  prov.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  prov.hostname = host_name();
+  prov.start_time_utc = start_utc;
+  writer.write_provenance(prov);
+  writer.finalize();
+  return summary;
+}
+
+}  // namespace vibro

@@ -1,0 +1,43 @@
+#pragma once
+// Running mean of a sampled series and the standard error of the mean from block averages
+// (blocks of equal sample count; 16 blocks or fewer), which stays honest for correlated samples
+// as long as blocks are longer than the correlation time.
+#include <cmath>
+#include <vector>
+
+namespace vibro {
+
+class TimeAverage {
+ public:
+  void add(double v) { samples_.push_back(v); }
+  std::size_t count() const { return samples_.size(); }
+  double mean() const {
+    if (samples_.empty()) return std::nan("");
+    double s = 0.0;
+    for (double v : samples_) s += v;
+    return s / static_cast<double>(samples_.size());
+  }
+  double standard_error(std::size_t blocks = 16) const {
+    const std::size_t n = samples_.size();
+    if (n < 2 * blocks) blocks = n / 2;
+    if (blocks < 2) return std::nan("");
+    const std::size_t len = n / blocks;
+    std::vector<double> means(blocks, 0.0);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      for (std::size_t k = 0; k < len; ++k) means[b] += samples_[b * len + k];
+      means[b] /= static_cast<double>(len);
+    }
+    double m = 0.0;
+    for (double v : means) m += v;
+    m /= static_cast<double>(blocks);
+    double var = 0.0;
+    for (double v : means) var += (v - m) * (v - m);
+    var /= static_cast<double>(blocks - 1);
+    return std::sqrt(var / static_cast<double>(blocks));
+  }
+
+ private:
+  std::vector<double> samples_;
+};
+
+}  // namespace vibro

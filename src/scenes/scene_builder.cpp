@@ -1,0 +1,190 @@
+#include "scenes/scene_builder.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "engine/timestep_check.hpp"
+#include "neighbor/verlet_list.hpp"
+
+namespace vibro {
+
+namespace {
+
+double sphere_mass(double radius, double density) {
+  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
+
+// True when x is on the wrong side of the wall (outside the container it bounds).
+bool outside(const Wall& w, const Vec3& x, double z_shift) {
+  const double z = x.z() - (w.moving ? z_shift : 0.0);
+  switch (w.shape.index()) {
+    case 0: {
+      const Plane& p = std::get<Plane>(w.shape);
+      Vec3 q = x;
+      q.z() = z;
+      return p.signed_distance(q) < 0.0;
+    }
+    case 1: {
+      const Cylinder& c = std::get<Cylinder>(w.shape);
+      return z >= c.zmin && z <= c.zmax && c.axial_distance(x) > c.radius;
+    }
+    case 2: {
+      const Cone& c = std::get<Cone>(w.shape);
+      return z >= c.z_bottom && z <= c.z_top && std::hypot(x.x() - c.cx, x.y() - c.cy) >
+                                                     c.radius_at(z);
+    }
+    default: {
+      const Disk& d = std::get<Disk>(w.shape);
+      const Vec3 rel = Vec3(x.x(), x.y(), z) - d.center;
+      const double h = rel.dot(d.normal);
+      return h < 0.0 && (rel - h * d.normal).norm() <= d.radius && h > -1e-3;
+    }
+  }
+}
+
+SimulationSetup common_setup(const io::DemConfig& c) {
+  SimulationSetup s;
+  s.walls = c.walls;
+  s.material = c.material;
+  s.drive = c.drive;
+  s.gravity = c.gravity;
+  s.dt_s = c.dt_s;
+  s.skin_m = c.skin_m;
+  s.track_energy = c.track_energy;
+  s.max_overlap_ratio = c.max_overlap_ratio;
+  return s;
+}
+
+void check_dt(const io::DemConfig& c, double radius, double density) {
+  const double m = sphere_mass(radius, density);
+  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, m / 2.0,
+                                           c.max_impact_velocity_m_s, c.drive.frequency_hz);
+  if (!v.error.empty()) throw InputError(v.error);
+  for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
+}
+
+void insert_random(const io::DemConfig& c, ParticleState& p) {
+  const io::ShakenBoxSpec& b = c.box;
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double r = b.radius_m;
+  const double rmax = b.insert_radius_m - r;
+  if (rmax <= 0.0) throw InputError("scene.insert.radius must exceed the grain radius");
+  // Cell hash of accepted grains for the overlap test (cell = one diameter).
+  const double cell = 2.0 * r;
+  const int nx = static_cast<int>(2.0 * b.insert_radius_m / cell) + 3;
+  const int nz = static_cast<int>((b.insert_zmax_m - b.insert_zmin_m) / cell) + 3;
+  std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * nx * nz);
+  auto cell_of = [&](const Vec3& q, int d) {
+    const double lo = d == 2 ? b.insert_zmin_m : (d == 0 ? b.insert_cx : b.insert_cy) -
+                                                     b.insert_radius_m;
+    return static_cast<int>((q[d] - lo) / cell) + 1;
+  };
+  const std::int64_t max_attempts = 2000 * b.count + 100000;
+  std::int64_t attempts = 0;
+  while (static_cast<std::int64_t>(p.size()) < b.count) {
+    if (++attempts > max_attempts) {
+      std::ostringstream s;
+      s << "scene.count = " << b.count << ": only " << p.size()
+        << " grains fit without overlap in the insertion region (radius " << b.insert_radius_m
+        << " m, z from " << b.insert_zmin_m << " to " << b.insert_zmax_m
+        << " m); enlarge scene.insert";
+      throw InputError(s.str());
+    }
+    const double rho = rmax * std::sqrt(u(rng));
+    const double phi = 2.0 * std::numbers::pi * u(rng);
+    const Vec3 q(b.insert_cx + rho * std::cos(phi), b.insert_cy + rho * std::sin(phi),
+                 b.insert_zmin_m + r + (b.insert_zmax_m - b.insert_zmin_m - 2 * r) * u(rng));
+    const int ix = cell_of(q, 0), iy = cell_of(q, 1), iz = cell_of(q, 2);
+    bool free = true;
+    for (int dz = -1; dz <= 1 && free; ++dz)
+      for (int dy = -1; dy <= 1 && free; ++dy)
+        for (int dx = -1; dx <= 1 && free; ++dx) {
+          const auto& bucket = grid[(static_cast<std::size_t>(iz + dz) * nx + iy + dy) * nx + ix + dx];
+          for (int j : bucket) {
+            if ((p.x[j] - q).squaredNorm() < 4.0 * r * r) {
+              free = false;
+              break;
+            }
+          }
+        }
+    if (!free) continue;
+    grid[(static_cast<std::size_t>(iz) * nx + iy) * nx + ix].push_back(static_cast<int>(p.size()));
+    p.add(static_cast<std::int64_t>(p.size()) + 1, q, Vec3::Zero(), Vec3::Zero(), r,
+          sphere_mass(r, b.density_kg_m3));
+  }
+}
+
+}  // namespace
+
+void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
+                         double overlap_tolerance) {
+  VerletList list;
+  list.build(p.x, p.radius, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int k = list.begin(i); k < list.end(i); ++k) {
+      const int j = list.partner(k);
+      const double d = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
+      const double ratio = d / std::min(p.radius[i], p.radius[j]);
+      if (ratio > overlap_tolerance) {
+        std::ostringstream s;
+        s << "grains " << p.id[i] << " and " << p.id[j] << " overlap by " << ratio
+          << " of the smaller radius, expected at most scene.overlap_tolerance = "
+          << overlap_tolerance;
+        throw InputError(s.str());
+      }
+    }
+    for (const Wall& w : walls) {
+      if (outside(w, p.x[i], 0.0)) {
+        std::ostringstream s;
+        s << "grain " << p.id[i] << " at (" << p.x[i].transpose() << ") m lies outside "
+          << w.name << ": every grain must start inside the container";
+        throw InputError(s.str());
+      }
+    }
+  }
+}
+
+std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress) {
+  SimulationSetup s = common_setup(c);
+  if (c.kind == "particles") {
+    double rmin = 1e30, density_max = 0.0;
+    for (const auto& ps : c.particles) {
+      s.particles.add(ps.id, ps.x, ps.v, ps.omega, ps.radius_m,
+                      sphere_mass(ps.radius_m, ps.density_kg_m3));
+      rmin = std::min(rmin, ps.radius_m);
+      density_max = std::max(density_max, ps.density_kg_m3);
+    }
+    check_dt(c, rmin, density_max);
+    check_initial_state(s.particles, s.walls, c.overlap_tolerance);
+    auto sim = std::make_unique<Simulation>(std::move(s));
+    sim->setup();
+    return sim;
+  }
+  // shaken_box
+  check_dt(c, c.box.radius_m, c.box.density_kg_m3);
+  insert_random(c, s.particles);
+  check_initial_state(s.particles, s.walls, 0.0);
+  const Drive shaking = s.drive;
+  s.drive = Drive{};  // walls at rest while settling
+  auto sim = std::make_unique<Simulation>(std::move(s));
+  const auto settle_steps = static_cast<std::int64_t>(std::llround(c.box.settle_time_s / c.dt_s));
+  sim->setup();
+  const std::int64_t chunk = std::max<std::int64_t>(1, settle_steps / 100);
+  for (std::int64_t k = 0; k < settle_steps; k += chunk) {
+    sim->run(std::min(chunk, settle_steps - k));
+    if (progress) progress("settling", static_cast<double>(k + chunk) / static_cast<double>(settle_steps));
+  }
+  for (auto& w : sim->mutable_particles().omega) w.setZero();
+  for (auto& v : sim->mutable_particles().v) v.setZero();
+  sim->set_drive(shaking);
+  sim->reset_clock();
+  sim->setup();
+  return sim;
+}
+
+}  // namespace vibro

@@ -1,0 +1,25 @@
+#pragma once
+// Turns a validated config into a ready Simulation: `particles` places the listed grains;
+// `shaken_box` inserts grains at random non-overlapping positions (from the seed), lets them
+// settle under gravity with the walls at rest, and restarts the clock for the shaking run.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "engine/simulation.hpp"
+#include "io/dem_config.hpp"
+
+namespace vibro {
+
+// Progress callback for long preparation phases (settling): (phase, fraction done).
+using PrepareProgress = std::function<void(const std::string&, double)>;
+
+std::unique_ptr<Simulation> build_scene(const io::DemConfig& config,
+                                        const PrepareProgress& progress = {});
+
+// Input checks shared by scenes: overlaps beyond a tolerance and grains on the wrong side of a
+// wall raise InputError naming the grains.
+void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
+                         double overlap_tolerance);
+
+}  // namespace vibro
