@@ -1,0 +1,87 @@
+#include "io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include "core/errors.hpp"
+
+namespace vibro::io {
+
+namespace fs = std::filesystem;
+
+void check_output_path_writable(const std::string& path) {
+  if (path.empty()) throw InputError("output path is empty");
+  const fs::path file(path);
+  const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  const std::string prefix = "output path '" + path + "': ";
+  std::error_code ec;
+  const fs::file_status dir_status = fs::status(dir, ec);
+  if (!fs::exists(dir_status)) {
+    throw InputError(prefix + "directory '" + dir.string() + "' does not exist");
+  }
+  if (!fs::is_directory(dir_status)) {
+    throw InputError(prefix + "'" + dir.string() + "' is not a directory");
+  }
+  // Write permission to create the file, search permission to reach it.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(prefix + "directory '" + dir.string() + "' is not writable");
+  }
+  if (!file.has_filename() || fs::is_directory(file, ec)) {
+    throw InputError(prefix + "is a directory, expected a file name");
+  }
+}
+
+std::string partial_path_for(const std::string& final_path) { return final_path + ".partial"; }
+
+void commit_partial(const std::string& partial_path, const std::string& final_path) {
+  // No fsync: the contract is about failed runs, not power loss, and syncing a multi-GB
+  // trajectory would cost seconds per run.
+  if (std::rename(partial_path.c_str(), final_path.c_str()) != 0) {
+    throw RuntimeFailure("cannot rename '" + partial_path + "' to '" + final_path +
+                         "': " + std::strerror(errno));
+  }
+}
+
+PartialFileGuard::PartialFileGuard(PartialFileGuard&& other) noexcept
+    : path_(std::move(other.path_)), armed_(other.armed_) {
+  other.armed_ = false;
+}
+
+PartialFileGuard::~PartialFileGuard() {
+  if (armed_) {
+    std::error_code ignored;  // a destructor cannot report; a missing file is fine anyway
+    fs::remove(path_, ignored);
+  }
+}
+
+AtomicOutputFile::AtomicOutputFile(const std::string& path)
+    : path_((check_output_path_writable(path), path)), guard_(partial_path_for(path)) {
+  stream_.open(guard_.path(), std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!stream_) {
+    throw RuntimeFailure("cannot create '" + guard_.path() + "': " + std::strerror(errno));
+  }
+}
+
+AtomicOutputFile::~AtomicOutputFile() {
+  // The stream must be closed before the guard removes the file it writes to.
+  if (stream_.is_open()) stream_.close();
+}
+
+void AtomicOutputFile::commit() {
+  if (committed_) throw RuntimeFailure("output '" + path_ + "' committed twice");
+  stream_.flush();
+  const bool written = static_cast<bool>(stream_);
+  stream_.close();
+  if (!written || stream_.fail()) {
+    throw RuntimeFailure("writing '" + guard_.path() + "' failed");
+  }
+  commit_partial(guard_.path(), path_);
+  guard_.release();
+  committed_ = true;
+}
+
+}  // namespace vibro::io

@@ -1,0 +1,66 @@
+#pragma once
+// Atomic output files (DESIGN.md CLI contract: a failed run never leaves its output behind).
+// Everything is written to `<path>.partial`, which is renamed onto `<path>` only once complete;
+// rename(2) within one directory is atomic, so readers see either no file or the whole file.
+#include <fstream>
+#include <string>
+#include <utility>
+
+namespace vibro::io {
+
+// Throws InputError before any work starts if `path` cannot be created: its directory is
+// missing, is not a directory or is not writable, or `path` itself is a directory.
+void check_output_path_writable(const std::string& path);
+
+// The temporary name an output is written under until it is complete.
+std::string partial_path_for(const std::string& final_path);
+
+// Renames `partial_path` onto `final_path`, replacing any old file; RuntimeFailure on error.
+void commit_partial(const std::string& partial_path, const std::string& final_path);
+
+// Removes a file when destroyed unless release() was called: the cleanup half of an atomic write,
+// so that an exception anywhere between creating the partial file and renaming it removes it.
+class PartialFileGuard {
+ public:
+  explicit PartialFileGuard(std::string path) : path_(std::move(path)) {}
+  PartialFileGuard(PartialFileGuard&& other) noexcept;
+  PartialFileGuard& operator=(PartialFileGuard&&) = delete;
+  PartialFileGuard(const PartialFileGuard&) = delete;
+  PartialFileGuard& operator=(const PartialFileGuard&) = delete;
+  ~PartialFileGuard();
+
+  const std::string& path() const { return path_; }
+  void release() { armed_ = false; }
+
+ private:
+  std::string path_;
+  bool armed_ = true;
+};
+
+// A text output (CSV, YAML) written atomically:
+//   AtomicOutputFile out(path);  out.stream() << ...;  out.commit();
+// Without commit() (an exception, an early return) the destructor removes the partial file.
+class AtomicOutputFile {
+ public:
+  // Checks the directory (InputError), then creates `path.partial`, truncating it.
+  explicit AtomicOutputFile(const std::string& path);
+  AtomicOutputFile(AtomicOutputFile&&) noexcept = default;
+  AtomicOutputFile& operator=(AtomicOutputFile&&) = delete;
+  ~AtomicOutputFile();
+
+  std::ofstream& stream() { return stream_; }
+  const std::string& path() const { return path_; }
+  const std::string& partial_path() const { return guard_.path(); }
+
+  // Flushes and closes the stream, throws RuntimeFailure if any write failed, then renames the
+  // partial file onto path(). Calling it twice is an error.
+  void commit();
+
+ private:
+  std::string path_;
+  PartialFileGuard guard_;
+  std::ofstream stream_;
+  bool committed_ = false;
+};
+
+}  // namespace vibro::io

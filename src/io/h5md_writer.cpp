@@ -1,0 +1,372 @@
+#include "io/h5md_writer.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <utility>
+
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/h5_handle.hpp"
+#include "io/h5_write.hpp"
+
+namespace vibro::io {
+
+namespace {
+
+using h5::check;
+using h5::create_extendible;
+using h5::Handle;
+using h5::open_or_create_group;
+using h5::set_double_attribute;
+using h5::set_int64_attribute;
+using h5::set_string_attribute;
+using h5::string_type;
+using h5::untimed_plist;
+using h5::write_attribute;
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are written as [N][3] doubles");
+
+// A trajectory chunk stays below HDF5's default 1 MiB per-dataset chunk cache, so frames appended
+// one by one into a partly filled chunk are gathered in memory, not read back from disk.
+constexpr hsize_t kTargetFrameChunkBytes = 256 * 1024;
+constexpr hsize_t kMaxFramesPerChunk = 1024;
+constexpr hsize_t kStepTimeChunk = 1024;
+
+// The value/step/time datasets of one time-dependent H5MD element.
+struct ElementDatasets {
+  Handle value, step, time;
+};
+
+ElementDatasets create_element(hid_t group, hid_t value_type, const std::vector<hsize_t>& tail,
+                               hsize_t chunk_rows, hsize_t step_chunk, const std::string& file) {
+  ElementDatasets element;
+  element.value = create_extendible(group, "value", value_type, tail, chunk_rows, file);
+  element.step = create_extendible(group, "step", H5T_STD_I64LE, {}, step_chunk, file);
+  element.time = create_extendible(group, "time", H5T_IEEE_F64LE, {}, step_chunk, file);
+  set_string_attribute(element.time.get(), "unit", "s", file);
+  return element;
+}
+
+struct ObservableSeries {
+  ElementDatasets datasets;
+  std::vector<std::int64_t> steps;
+  std::vector<double> times, values;
+  std::optional<std::int64_t> last_step;
+};
+
+}  // namespace
+
+struct H5mdWriter::Impl {
+  std::string final_path;
+  PartialFileGuard partial;  // declared before the handles: removes the file after they close
+  Handle file;
+  std::optional<std::size_t> n_particles;
+  bool static_written = false;
+  std::array<Handle, 3> frame_values;  // position, velocity, angular_velocity
+  Handle frame_step, frame_time;       // shared by the three elements through hard links
+  hsize_t frames = 0;
+  std::int64_t last_frame_step = 0;
+  std::map<std::string, ObservableSeries> observables;  // ordered: flush order is deterministic
+  std::optional<Provenance> provenance;
+  bool closed = false;
+
+  Impl(const std::string& path, const std::string& creator, const std::string& creator_version,
+       const std::string& author)
+      : final_path((check_output_path_writable(path), path)), partial(partial_path_for(path)) {
+    h5::silence_error_printing();
+    const Handle fcpl = untimed_plist(H5P_FILE_CREATE, path);  // for the root group
+    const Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), path, "create property list"), H5Pclose);
+    // SEMI: closing fails while an object is still open, instead of silently deferring the close
+    // (and the final flush) until after the rename.
+    check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), path, "set close degree");
+    file = Handle(check(H5Fcreate(partial.path().c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()),
+                        path, "create '" + partial.path() + "'"),
+                  H5Fclose);
+    const Handle h5md = open_or_create_group(file.get(), "h5md", path);
+    h5::set_int_array_attribute(h5md.get(), "version", {1, 1}, path);
+    const Handle author_group = open_or_create_group(h5md.get(), "author", path);
+    set_string_attribute(author_group.get(), "name", author, path);
+    const Handle creator_group = open_or_create_group(h5md.get(), "creator", path);
+    set_string_attribute(creator_group.get(), "name", creator, path);
+    set_string_attribute(creator_group.get(), "version", creator_version, path);
+  }
+
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  ~Impl() {
+    if (!closed) close_objects();  // then `partial` removes the file
+  }
+
+  void require_open(const char* operation) const {
+    if (closed) {
+      throw RuntimeFailure("HDF5 file '" + final_path + "': " + operation + " after finalize()");
+    }
+  }
+
+  // Closes every dataset, then the file. Returns false if any close failed.
+  bool close_objects() noexcept {
+    bool ok = true;
+    for (auto& [name, series] : observables) {
+      ok = series.datasets.value.close() && ok;
+      ok = series.datasets.step.close() && ok;
+      ok = series.datasets.time.close() && ok;
+    }
+    for (auto& value : frame_values) ok = value.close() && ok;
+    ok = frame_step.close() && ok;
+    ok = frame_time.close() && ok;
+    ok = file.close() && ok;
+    closed = true;
+    return ok;
+  }
+
+  void fix_particle_count(std::size_t n, const char* what) {
+    if (!n_particles) {
+      n_particles = n;
+    } else if (*n_particles != n) {
+      throw RuntimeFailure("HDF5 file '" + final_path + "': " + what + " has " + std::to_string(n) +
+                           " particles, earlier data had " + std::to_string(*n_particles));
+    }
+  }
+
+  // /particles/grains with the box H5MD requires in every particles subgroup.
+  Handle grains_group() {
+    const Handle particles = open_or_create_group(file.get(), "particles", final_path);
+    const bool existed =
+        check(H5Lexists(particles.get(), "grains", H5P_DEFAULT), final_path, "look up grains") > 0;
+    Handle grains = open_or_create_group(particles.get(), "grains", final_path);
+    if (!existed) {
+      const Handle box = open_or_create_group(grains.get(), "box", final_path);
+      set_int64_attribute(box.get(), "dimension", 3, final_path);
+      // Walls bound the grains; nothing is periodic.
+      const char boundary[3][5] = {"none", "none", "none"};
+      const hsize_t three = 3;
+      const Handle space(check(H5Screate_simple(1, &three, nullptr), final_path, "dataspace"),
+                         H5Sclose);
+      const Handle type = string_type(4, final_path);
+      write_attribute(box.get(), "boundary", type.get(), type.get(), space.get(), boundary,
+                      final_path);
+    }
+    return grains;
+  }
+
+  void create_trajectory(std::size_t n) {
+    const Handle grains = grains_group();
+    const hsize_t row_bytes = std::max<hsize_t>(1, n * sizeof(Vec3));
+    const hsize_t chunk_rows =
+        std::clamp<hsize_t>(kTargetFrameChunkBytes / row_bytes, 1, kMaxFramesPerChunk);
+    const std::array<const char*, 3> names = {"position", "velocity", "angular_velocity"};
+    const std::array<const char*, 3> units = {"m", "m s-1", "rad s-1"};
+    Handle position_group;
+    for (std::size_t e = 0; e < names.size(); ++e) {
+      Handle group = open_or_create_group(grains.get(), names[e], final_path);
+      if (e == 0) {
+        ElementDatasets element = create_element(group.get(), H5T_IEEE_F64LE, {n, 3}, chunk_rows,
+                                                 kStepTimeChunk, final_path);
+        frame_values[e] = std::move(element.value);
+        frame_step = std::move(element.step);
+        frame_time = std::move(element.time);
+        position_group = std::move(group);
+      } else {
+        // Sampled at the same times: H5MD lets step and time be hard links to position's.
+        frame_values[e] =
+            create_extendible(group.get(), "value", H5T_IEEE_F64LE, {n, 3}, chunk_rows, final_path);
+        for (const char* axis : {"step", "time"}) {
+          check(H5Lcreate_hard(position_group.get(), axis, group.get(), axis, H5P_DEFAULT,
+                               H5P_DEFAULT),
+                final_path, std::string("link ") + names[e] + "/" + axis);
+        }
+      }
+      set_string_attribute(frame_values[e].get(), "unit", units[e], final_path);
+    }
+  }
+
+  ObservableSeries& observable(const std::string& name) {
+    const auto found = observables.find(name);
+    if (found != observables.end()) return found->second;
+    if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
+      throw RuntimeFailure("HDF5 file '" + final_path + "': bad observable name '" + name + "'");
+    }
+    const Handle all = open_or_create_group(file.get(), "observables", final_path);
+    const Handle group = open_or_create_group(all.get(), name, final_path);
+    ObservableSeries series;
+    series.datasets = create_element(group.get(), H5T_IEEE_F64LE, {}, kObservableChunk,
+                                     kObservableChunk, final_path);
+    series.steps.reserve(kObservableChunk);
+    series.times.reserve(kObservableChunk);
+    series.values.reserve(kObservableChunk);
+    return observables.emplace(name, std::move(series)).first->second;
+  }
+
+  void flush_series(const std::string& name, ObservableSeries& series) {
+    const hsize_t rows = series.steps.size();
+    const std::string what = "observable " + name;
+    h5::append_rows(series.datasets.value, rows, H5T_NATIVE_DOUBLE, series.values.data(),
+                    final_path, what + "/value");
+    h5::append_rows(series.datasets.step, rows, H5T_NATIVE_INT64, series.steps.data(), final_path,
+                    what + "/step");
+    h5::append_rows(series.datasets.time, rows, H5T_NATIVE_DOUBLE, series.times.data(), final_path,
+                    what + "/time");
+    series.steps.clear();
+    series.times.clear();
+    series.values.clear();
+  }
+
+  void flush_observables() {
+    for (auto& [name, series] : observables) flush_series(name, series);
+  }
+
+  void write_provenance_group(const Provenance& p) {
+    const Handle group = open_or_create_group(file.get(), "provenance", final_path);
+    const hid_t g = group.get();
+    set_string_attribute(g, "git_describe", p.git_describe, final_path);
+    set_string_attribute(g, "compiler", p.compiler, final_path);
+    set_string_attribute(g, "build_flags", p.build_flags, final_path);
+    set_int64_attribute(g, "dirty", p.dirty ? 1 : 0, final_path);
+    set_int64_attribute(g, "threads", p.threads, final_path);
+    set_double_attribute(g, "wall_time_s", p.wall_time_s, final_path);
+    set_string_attribute(g, "hostname", p.hostname, final_path);
+    set_string_attribute(g, "start_time_utc", p.start_time_utc, final_path);
+  }
+};
+
+H5mdWriter::H5mdWriter(const std::string& final_path, const std::string& creator,
+                       const std::string& creator_version, const std::string& author)
+    : impl_(std::make_unique<Impl>(final_path, creator, creator_version, author)) {}
+
+H5mdWriter::H5mdWriter(H5mdWriter&&) noexcept = default;
+H5mdWriter& H5mdWriter::operator=(H5mdWriter&&) noexcept = default;
+H5mdWriter::~H5mdWriter() = default;
+
+void H5mdWriter::write_parameters(const std::string& yaml_text,
+                                  const std::map<std::string, std::string>& string_attrs,
+                                  const std::map<std::string, double>& number_attrs,
+                                  const std::map<std::string, std::int64_t>& integer_attrs) {
+  Impl& m = *impl_;
+  m.require_open("write_parameters");
+  const std::string& file = m.final_path;
+  const Handle group = open_or_create_group(m.file.get(), "parameters", file);
+  for (const auto& [name, value] : string_attrs)
+    set_string_attribute(group.get(), name, value, file);
+  for (const auto& [name, value] : number_attrs)
+    set_double_attribute(group.get(), name, value, file);
+  for (const auto& [name, value] : integer_attrs)
+    set_int64_attribute(group.get(), name, value, file);
+  if (check(H5Lexists(group.get(), "config_yaml", H5P_DEFAULT), file, "look up config_yaml") > 0) {
+    check(H5Ldelete(group.get(), "config_yaml", H5P_DEFAULT), file, "replace config_yaml");
+  }
+  const Handle type = string_type(yaml_text.size(), file);
+  const Handle space = h5::scalar_space(file);
+  const Handle dcpl = untimed_plist(H5P_DATASET_CREATE, file);
+  const Handle dataset(check(H5Dcreate2(group.get(), "config_yaml", type.get(), space.get(),
+                                        H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                             file, "create dataset /parameters/config_yaml"),
+                       H5Dclose);
+  check(H5Dwrite(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, yaml_text.c_str()), file,
+        "write dataset /parameters/config_yaml");
+}
+
+void H5mdWriter::append_frame(std::int64_t step, double time_s, const std::vector<Vec3>& position,
+                              const std::vector<Vec3>& velocity,
+                              const std::vector<Vec3>& angular_velocity) {
+  Impl& m = *impl_;
+  m.require_open("append_frame");
+  const std::size_t n = position.size();
+  if (velocity.size() != n || angular_velocity.size() != n) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': frame at step " + std::to_string(step) +
+                         " has arrays of different lengths");
+  }
+  if (m.frames > 0 && step <= m.last_frame_step) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': frame step " + std::to_string(step) +
+                         " does not follow step " + std::to_string(m.last_frame_step));
+  }
+  m.fix_particle_count(n, "frame");
+  if (!m.frame_step.valid()) m.create_trajectory(n);
+  const std::array<const std::vector<Vec3>*, 3> arrays = {&position, &velocity, &angular_velocity};
+  for (std::size_t e = 0; e < arrays.size(); ++e) {
+    h5::append_rows(m.frame_values[e], 1, H5T_NATIVE_DOUBLE, arrays[e]->data(), m.final_path,
+                    "frame value");
+  }
+  h5::append_rows(m.frame_step, 1, H5T_NATIVE_INT64, &step, m.final_path, "frame step");
+  h5::append_rows(m.frame_time, 1, H5T_NATIVE_DOUBLE, &time_s, m.final_path, "frame time");
+  ++m.frames;
+  m.last_frame_step = step;
+}
+
+void H5mdWriter::write_static_particle_data(const std::vector<double>& radius_m,
+                                            const std::vector<double>& mass_kg) {
+  Impl& m = *impl_;
+  m.require_open("write_static_particle_data");
+  if (m.static_written) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': radius and mass written twice");
+  }
+  if (radius_m.size() != mass_kg.size()) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': " + std::to_string(radius_m.size()) +
+                         " radii but " + std::to_string(mass_kg.size()) + " masses");
+  }
+  m.fix_particle_count(radius_m.size(), "radius/mass");
+  const Handle grains = m.grains_group();
+  h5::write_fixed_doubles(grains.get(), "radius", radius_m, "m", m.final_path);
+  h5::write_fixed_doubles(grains.get(), "mass", mass_kg, "kg", m.final_path);
+  m.static_written = true;
+}
+
+void H5mdWriter::append_observable(const std::string& name, std::int64_t step, double time_s,
+                                   double value) {
+  Impl& m = *impl_;
+  m.require_open("append_observable");
+  ObservableSeries& series = m.observable(name);
+  if (series.last_step && step <= *series.last_step) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': observable '" + name + "' step " +
+                         std::to_string(step) + " does not follow step " +
+                         std::to_string(*series.last_step));
+  }
+  series.steps.push_back(step);
+  series.times.push_back(time_s);
+  series.values.push_back(value);
+  series.last_step = step;
+  if (series.steps.size() >= kObservableChunk) m.flush_series(name, series);
+}
+
+void H5mdWriter::write_summary(const std::map<std::string, double>& values,
+                               const std::map<std::string, std::string>& strings) {
+  Impl& m = *impl_;
+  m.require_open("write_summary");
+  const Handle group = open_or_create_group(m.file.get(), "summary", m.final_path);
+  for (const auto& [name, value] : values) {
+    set_double_attribute(group.get(), name, value, m.final_path);
+  }
+  for (const auto& [name, value] : strings) {
+    set_string_attribute(group.get(), name, value, m.final_path);
+  }
+}
+
+void H5mdWriter::write_provenance(const Provenance& provenance) {
+  impl_->require_open("write_provenance");
+  impl_->provenance = provenance;
+}
+
+void H5mdWriter::flush() {
+  Impl& m = *impl_;
+  m.require_open("flush");
+  m.flush_observables();
+  check(H5Fflush(m.file.get(), H5F_SCOPE_LOCAL), m.final_path, "flush");
+}
+
+void H5mdWriter::finalize() {
+  Impl& m = *impl_;
+  m.require_open("finalize");
+  m.flush_observables();
+  if (m.provenance) m.write_provenance_group(*m.provenance);
+  if (!m.close_objects()) throw RuntimeFailure(h5::failure_message(m.final_path, "close"));
+  commit_partial(m.partial.path(), m.final_path);
+  m.partial.release();
+}
+
+const std::string& H5mdWriter::final_path() const { return impl_->final_path; }
+const std::string& H5mdWriter::partial_path() const { return impl_->partial.path(); }
+
+}  // namespace vibro::io

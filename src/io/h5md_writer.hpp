@@ -1,0 +1,96 @@
+#pragma once
+// The DEM run's output file in the H5MD 1.1 layout (DESIGN.md "HDF5 output"):
+//   /h5md                      version = [1, 1]; author/name; creator/{name, version}
+//   /particles/grains/box      dimension = 3, boundary = [none, none, none] (walls, no periodicity)
+//   /particles/grains/{position,velocity,angular_velocity}/{value [frames][N][3], step, time}
+//   /particles/grains/{radius,mass} [N]
+//   /observables/<name>/{value, step, time}
+//   /parameters, /summary, /provenance   attributes (+ /parameters/config_yaml)
+// The file is written as `<path>.partial` and renamed by finalize(); without finalize() the
+// destructor removes it. Objects carry no timestamps, so equal calls give byte-identical files.
+// Not thread-safe (nor is the serial HDF5 library): call from one thread.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace vibro::io {
+
+// How a run was made; written to /provenance as attributes.
+struct Provenance {
+  std::string git_describe;
+  std::string compiler;
+  std::string build_flags;
+  bool dirty = false;
+  int threads = 1;
+  double wall_time_s = 0.0;
+  std::string hostname;
+  std::string start_time_utc;
+};
+
+class H5mdWriter {
+ public:
+  // Creates `final_path + ".partial"` (truncating). Throws InputError naming the path, before
+  // creating anything, if the directory does not exist or is not writable; RuntimeFailure if
+  // HDF5 cannot create the file. `author` fills the /h5md/author/name attribute H5MD requires.
+  H5mdWriter(const std::string& final_path, const std::string& creator,
+             const std::string& creator_version, const std::string& author = "unknown");
+  H5mdWriter(H5mdWriter&&) noexcept;
+  H5mdWriter& operator=(H5mdWriter&&) noexcept;
+  H5mdWriter(const H5mdWriter&) = delete;
+  H5mdWriter& operator=(const H5mdWriter&) = delete;
+  // If finalize() did not complete: closes and removes the .partial file.
+  ~H5mdWriter();
+
+  // /parameters: the resolved config as attributes, and its YAML text as the string dataset
+  // /parameters/config_yaml. A second call replaces attributes of the same name.
+  void write_parameters(const std::string& yaml_text,
+                        const std::map<std::string, std::string>& string_attrs,
+                        const std::map<std::string, double>& number_attrs,
+                        const std::map<std::string, std::int64_t>& integer_attrs = {});
+
+  // One trajectory frame. N is fixed by the first call (or by write_static_particle_data); a
+  // different N, or a step not greater than the previous frame's, throws RuntimeFailure.
+  // Written straight to the file (HDF5 caches the partly filled chunk).
+  void append_frame(std::int64_t step, double time_s, const std::vector<Vec3>& position,
+                    const std::vector<Vec3>& velocity, const std::vector<Vec3>& angular_velocity);
+
+  // /particles/grains/radius and /mass, time-independent [N]. Call at most once.
+  void write_static_particle_data(const std::vector<double>& radius_m,
+                                  const std::vector<double>& mass_kg);
+
+  // One sample of the scalar series /observables/<name>. Buffered in memory and written one
+  // chunk (kObservableChunk samples) at a time; flush() or finalize() writes the rest. `name`
+  // must be non-empty without '/'; steps of one series must increase.
+  void append_observable(const std::string& name, std::int64_t step, double time_s, double value);
+
+  // /summary attributes; a later call adds to or replaces earlier values.
+  void write_summary(const std::map<std::string, double>& values,
+                     const std::map<std::string, std::string>& strings = {});
+
+  // Kept and written by finalize(), after all data, so that its run-dependent strings (host,
+  // wall time) cannot shift the position of anything else in the file.
+  void write_provenance(const Provenance& provenance);
+
+  // Writes buffered observables and flushes HDF5's caches to the .partial file (for checkpoints).
+  void flush();
+
+  // Flushes everything, closes the file and renames .partial onto the final path. Nothing may be
+  // written afterwards. On failure throws RuntimeFailure and the destructor removes the partial.
+  void finalize();
+
+  const std::string& final_path() const;
+  const std::string& partial_path() const;
+
+  // Samples per observable buffered before a write; also the chunk length of those datasets.
+  static constexpr std::size_t kObservableChunk = 4096;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vibro::io
