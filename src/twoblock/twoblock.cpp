@@ -1,2 +1,0 @@
-// Placeholder translation unit; the two-block issue replaces it.
-namespace vibro::twoblock {}

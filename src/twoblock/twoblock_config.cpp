@@ -1,0 +1,219 @@
+#include "twoblock/twoblock_config.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace vibro::twoblock {
+namespace {
+
+std::string show(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "(nothing)";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+[[noreturn]] void fail(const std::string& key, const YAML::Node& value, const std::string& want) {
+  throw InputError("config key '" + key + "': got " + show(value) + ", expected " + want);
+}
+
+void reject_unknown(const YAML::Node& map, const std::string& where,
+                    const std::set<std::string>& allowed) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (allowed.count(key) == 0) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError("config key '" + where + key + "': unknown key (allowed here: " + list +
+                       ")");
+    }
+  }
+}
+
+YAML::Node require_map(const YAML::Node& parent, const std::string& key, const std::string& path) {
+  const YAML::Node n = parent[key];
+  if (!n.IsDefined()) throw InputError("config key '" + path + "': missing (a mapping is required)");
+  if (!n.IsMap()) fail(path, n, "a mapping");
+  return n;
+}
+
+double as_number(const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) fail(key, n, "a number");
+  try {
+    const double v = n.as<double>();
+    if (!std::isfinite(v)) fail(key, n, "a finite number");
+    return v;
+  } catch (const YAML::BadConversion&) {
+    fail(key, n, "a number");
+  }
+}
+
+enum class Bound { kPositive, kNonNegative };
+
+double checked(double v, const YAML::Node& n, const std::string& key, Bound b) {
+  if (b == Bound::kPositive && !(v > 0.0)) fail(key, n, "a number > 0");
+  if (b == Bound::kNonNegative && !(v >= 0.0)) fail(key, n, "a number >= 0");
+  return v;
+}
+
+double number(const YAML::Node& map, const std::string& key, const std::string& path, Bound b,
+              double fallback, bool required) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) {
+    if (required) throw InputError("config key '" + path + "': missing (a number is required)");
+    return fallback;
+  }
+  return checked(as_number(n, path), n, path, b);
+}
+
+int integer(const YAML::Node& map, const std::string& key, int fallback, int minimum) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return fallback;
+  const double v = as_number(n, key);
+  if (v != std::floor(v) || v < minimum || v > 1e8) {
+    fail(key, n, "an integer >= " + std::to_string(minimum));
+  }
+  return static_cast<int>(v);
+}
+
+// A value list: a number, a list of numbers, or {min, max, n, log}. All entries must be > 0.
+std::vector<double> value_list(const YAML::Node& map, const std::string& key,
+                               const std::string& path) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) throw InputError("config key '" + path + "': missing");
+  std::vector<double> out;
+  if (n.IsScalar()) {
+    out.push_back(checked(as_number(n, path), n, path, Bound::kPositive));
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      out.push_back(checked(as_number(n[i], item), n[i], item, Bound::kPositive));
+    }
+    if (out.empty()) fail(path, n, "a non-empty list of numbers > 0");
+  } else if (n.IsMap()) {
+    reject_unknown(n, path + ".", {"min", "max", "n", "log"});
+    const double lo = number(n, "min", path + ".min", Bound::kPositive, 0.0, true);
+    const double hi = number(n, "max", path + ".max", Bound::kPositive, 0.0, true);
+    if (!n["n"].IsDefined()) throw InputError("config key '" + path + ".n': missing");
+    const double count_value = as_number(n["n"], path + ".n");
+    if (count_value != std::floor(count_value) || count_value < 1 || count_value > 1e6) {
+      fail(path + ".n", n["n"], "an integer >= 1");
+    }
+    const auto count = static_cast<int>(count_value);
+    if (hi < lo) fail(path + ".max", n["max"], "a number >= " + path + ".min");
+    if (count == 1 && hi != lo) fail(path + ".n", n["n"], "an integer >= 2 when min != max");
+    bool log_spacing = false;
+    if (n["log"].IsDefined()) {
+      try {
+        log_spacing = n["log"].as<bool>();
+      } catch (const YAML::BadConversion&) {
+        fail(path + ".log", n["log"], "true or false");
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      const double u = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
+      out.push_back(log_spacing ? lo * std::pow(hi / lo, u) : lo + (hi - lo) * u);
+    }
+  } else {
+    fail(path, n, "a number, a list of numbers or {min, max, n, log}");
+  }
+  return out;
+}
+
+double beta_value(const YAML::Node& model) {
+  const YAML::Node n = model["beta"];
+  if (!n.IsDefined()) throw InputError("config key 'model.beta': missing (1 or 1.5 is required)");
+  const double b = as_number(n, "model.beta");
+  if (b != 1.0 && b != 1.5) fail("model.beta", n, "1 (Hooke) or 1.5 (Hertz)");
+  return b;
+}
+
+}  // namespace
+
+TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
+  if (!root.IsMap()) throw InputError("config: expected a YAML mapping at the top level");
+  TwoBlockConfig c;
+  reject_unknown(root, "", {"model", "drive", "sweep", "transient_periods", "measure_periods",
+                            "tolerance", "max_transient_time", "irregular_periods",
+                            "max_orbit_period"});
+  const YAML::Node model = require_map(root, "model", "model");
+  std::string kind = "two_block";
+  if (model["kind"].IsDefined()) {
+    if (!model["kind"].IsScalar()) fail("model.kind", model["kind"], "two_block or one_particle");
+    kind = model["kind"].Scalar();
+    if (kind != "two_block" && kind != "one_particle") {
+      fail("model.kind", model["kind"], "two_block or one_particle");
+    }
+  }
+  const YAML::Node drive = require_map(root, "drive", "drive");
+  const YAML::Node sweep = require_map(root, "sweep", "sweep");
+
+  if (kind == "two_block") {
+    c.kind = ModelKind::kTwoBlock;
+    reject_unknown(model, "model.", {"kind", "beta", "k1", "k2", "gamma", "l0", "mass"});
+    auto& m = c.two_block;
+    m.beta = beta_value(model);
+    m.k1 = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
+    m.k2 = number(model, "k2", "model.k2", Bound::kPositive, 1.0, false);
+    m.gamma = number(model, "gamma", "model.gamma", Bound::kPositive, 5.0, false);
+    m.l0 = number(model, "l0", "model.l0", Bound::kPositive, 1.0, false);
+    m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
+    reject_unknown(drive, "drive.", {"A", "F_P"});
+    c.amplitudes = value_list(drive, "A", "drive.A");
+    c.forces = value_list(drive, "F_P", "drive.F_P");
+    reject_unknown(sweep, "sweep.", {"f", "Gamma"});
+  } else {
+    c.kind = ModelKind::kOneParticle;
+    reject_unknown(model, "model.", {"kind", "beta", "k1", "gamma0", "alpha", "mass"});
+    auto& m = c.one_particle;
+    m.beta = beta_value(model);
+    m.stiffness = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
+    m.alpha = number(model, "alpha", "model.alpha", Bound::kNonNegative, 0.67, false);
+    m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
+    c.gamma0_values = value_list(model, "gamma0", "model.gamma0");
+    reject_unknown(drive, "drive.", {"A"});
+    c.amplitudes = value_list(drive, "A", "drive.A");
+    reject_unknown(sweep, "sweep.", {"f"});
+  }
+  const bool has_f = sweep["f"].IsDefined();
+  const bool has_gamma = sweep["Gamma"].IsDefined();
+  if (has_f == has_gamma) {
+    fail("sweep", sweep, kind == "two_block" ? "exactly one of 'f' or 'Gamma'" : "the key 'f'");
+  }
+  c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
+  c.sweep_values = has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
+
+  auto& s = c.measure;
+  s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);
+  s.measure_periods = integer(root, "measure_periods", s.measure_periods, 2);
+  s.irregular_periods = integer(root, "irregular_periods", s.irregular_periods, 2);
+  s.max_orbit_period = integer(root, "max_orbit_period", s.max_orbit_period, 1);
+  s.max_transient_time = number(root, "max_transient_time", "max_transient_time",
+                                Bound::kNonNegative, s.max_transient_time, false);
+  s.tolerance = number(root, "tolerance", "tolerance", Bound::kPositive, s.tolerance, false);
+  if (s.tolerance > 1e-4 || s.tolerance < 1e-14) {
+    fail("tolerance", root["tolerance"], "a number in [1e-14, 1e-4]");
+  }
+  c.energy.transient_periods = s.transient_periods;
+  c.energy.measure_periods = s.measure_periods;
+  c.energy.tolerance = s.tolerance;
+  return c;
+}
+
+TwoBlockConfig load_twoblock_config(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError("config file '" + path + "': cannot be read");
+  } catch (const YAML::Exception& e) {
+    throw InputError("config file '" + path + "': not valid YAML (" + e.what() + ")");
+  }
+  return parse_twoblock_config(root);
+}
+
+}  // namespace vibro::twoblock
