@@ -38,6 +38,7 @@ class H5mdWriter {
   // HDF5 cannot create the file. `author` fills the /h5md/author/name attribute H5MD requires.
   H5mdWriter(const std::string& final_path, const std::string& creator,
              const std::string& creator_version, const std::string& author = "unknown");
+  // A moved-from writer may only be destroyed or assigned to.
   H5mdWriter(H5mdWriter&&) noexcept;
   H5mdWriter& operator=(H5mdWriter&&) noexcept;
   H5mdWriter(const H5mdWriter&) = delete;
