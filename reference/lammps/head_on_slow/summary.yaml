@@ -1,0 +1,25 @@
+case: head_on_slow
+source: LAMMPS (see lmp_version.txt), input.in, command.txt; reduced by workflow/scripts/lammps_reduce.py
+dt_s: 1.0e-07
+steps: 11000
+dump_every: 10
+skin_m: 0.001
+newton: 'off'
+gravity: [0.0, 0.0, 0.0]
+mass_kg_lammps: 0.00026999266143971164
+radius_m: 0.002
+density_kg_m3: 8057.0
+contact: {first_step: 1001, last_step: 8286, n_steps_with_force: 7286, contiguous: true, duration_s: 0.0007285999999999999,
+  resolution: '1 step (per-step |F| on atom 1, force1.txt); duration = (last - first + 1) * dt'}
+max_normal_force_N: 0.006051746442517335
+step_of_max_normal_force: 3910
+overlap_at_max_force_m: 2.0624454243889367e-06
+normal_at_max_force: [-1.0, 0.0, 0.0]
+relative_velocity_before: [0.01, 0.0, 0.0]
+relative_velocity_after: [-0.007182112034774967, 0.0, 0.0]
+restitution_normal: 0.7182112034774967
+restitution_definition: '|(v1 - v2).n| after / before, n = unit(x1 - x2) at the dumped frame of max normal
+  force; ''after'' = last dumped step'
+csv: {file: trajectory.csv, rows: 2202, columns: 'step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz',
+  rows_are: 'one per grain per dumped step (every 10 steps, step 0 included); forces/torques of that step,
+    end-of-step velocities'}

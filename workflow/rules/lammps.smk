@@ -1,0 +1,70 @@
+# LAMMPS cross-check references (reference/lammps/<case>/).
+# `snakemake -s workflow/Snakefile -c1 crosscheck` reruns every case with the installed
+# `lmp` (Debian LAMMPS 29Sep2021, one process) and rewrites the reference folders.
+import sys
+
+LAMMPS_SMALL = ["head_on_slow", "head_on_mid", "head_on_fast", "oblique_sliding",
+                "oblique_sticking", "wall_plane_static", "wall_plane_moving",
+                "wall_cylinder_static", "wall_cylinder_moving", "wall_cone_static",
+                "wall_cone_moving"]
+LAMMPS_CASES = LAMMPS_SMALL + ["shaken_bed_500", "energy_shaken_bed"]
+LAMMPS_SCRIPTS = ["workflow/scripts/lammps_run.py", "workflow/scripts/lammps_reduce.py"]
+LAMMPS_PARTS = glob_wildcards("workflow/lammps/parts/{part}.lmp").part
+LAMMPS_BIN = config.get("lmp", "lmp")
+
+
+rule lammps_small_case:
+    input:
+        template="workflow/lammps/{case}.in",
+        parts=expand("workflow/lammps/parts/{part}.lmp", part=LAMMPS_PARTS),
+        scripts=LAMMPS_SCRIPTS,
+    output:
+        summary="reference/lammps/{case}/summary.yaml",
+        csv="reference/lammps/{case}/trajectory.csv",
+        config="reference/lammps/vibro_configs/{case}.yaml",
+    wildcard_constraints:
+        case="|".join(LAMMPS_SMALL),
+    resources:
+        runtime=5,
+    shell:
+        f"{sys.executable} workflow/scripts/lammps_run.py {{wildcards.case}} --lmp {LAMMPS_BIN}"
+
+
+rule lammps_shaken_bed:
+    input:
+        "workflow/lammps/shaken_bed_500_settle.in",
+        "workflow/lammps/shaken_bed_500.in",
+        expand("workflow/lammps/parts/{part}.lmp", part=LAMMPS_PARTS),
+        LAMMPS_SCRIPTS,
+    output:
+        "reference/lammps/shaken_bed_500/summary.yaml",
+        "reference/lammps/shaken_bed_500/initial.data",
+        "reference/lammps/shaken_bed_500/initial_state.csv",
+        "reference/lammps/shaken_bed_500/statistics.csv",
+        "reference/lammps/vibro_configs/shaken_bed_500.yaml",
+    resources:
+        runtime=15,
+    shell:
+        f"{sys.executable} workflow/scripts/lammps_run.py shaken_bed_500 --lmp {LAMMPS_BIN}"
+
+
+rule lammps_energy:
+    input:
+        "workflow/lammps/energy_shaken_bed.in",
+        "reference/lammps/shaken_bed_500/initial.data",
+        expand("workflow/lammps/parts/{part}.lmp", part=LAMMPS_PARTS),
+        LAMMPS_SCRIPTS,
+    output:
+        "reference/lammps/energy_shaken_bed/summary.yaml",
+        "reference/lammps/energy_shaken_bed/energy.csv",
+        "reference/lammps/vibro_configs/energy_shaken_bed.yaml",
+    resources:
+        runtime=5,
+    shell:
+        f"{sys.executable} workflow/scripts/lammps_run.py energy_shaken_bed --lmp {LAMMPS_BIN}"
+
+
+rule crosscheck:
+    """Every LAMMPS reference case (reference/lammps/README.md indexes them)."""
+    input:
+        expand("reference/lammps/{case}/summary.yaml", case=LAMMPS_CASES),
