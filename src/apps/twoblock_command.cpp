@@ -2,14 +2,14 @@
 // models of docs/twoblock.md. Parsing and physics live in src/twoblock; this file only wires the
 // command line to them and writes the result (CSV there, HDF5 here because only the vibro
 // executable links the HDF5 library).
+#include <hdf5.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
-#include <unistd.h>
-
-#include <hdf5.h>
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
@@ -53,10 +53,12 @@ void write_table_h5(const ResultTable& table, const std::string& path, const std
       std::size_t width = 1;
       for (const auto& s : col.texts) width = std::max(width, s.size());
       std::string packed(width * rows, '\0');
-      for (std::size_t i = 0; i < rows; ++i) packed.replace(i * width, col.texts[i].size(), col.texts[i]);
+      for (std::size_t i = 0; i < rows; ++i)
+        packed.replace(i * width, col.texts[i].size(), col.texts[i]);
       const hid_t type = H5Tcopy(H5T_C_S1);
       H5Tset_size(type, width);
-      const hid_t ds = H5Dcreate2(group, col.name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+      const hid_t ds =
+          H5Dcreate2(group, col.name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
       h5_check(ds >= 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()) >= 0,
                "writing " + col.name);
       H5Dclose(ds);

@@ -11,12 +11,11 @@
 // operator()(const State&, State&, double t) and gaps(const State&, double t).
 #include <algorithm>
 #include <array>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-
-#include <boost/math/tools/toms748_solve.hpp>
-#include <boost/numeric/odeint.hpp>
 
 namespace vibro::twoblock {
 
@@ -121,8 +120,8 @@ class EventLocatingIntegrator {
     const double width_tol = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, t_hi);
     auto converged = [width_tol](double a, double b) { return std::abs(b - a) <= width_tol; };
     auto gap = [this, i](double t) { return gap_at(i, t); };
-    const auto bracket = boost::math::tools::toms748_solve(gap, cursor_, t_hi, g_lo, g_hi,
-                                                           converged, max_iter);
+    const auto bracket =
+        boost::math::tools::toms748_solve(gap, cursor_, t_hi, g_lo, g_hi, converged, max_iter);
     // The side switches at the end of the bracket that lies on the new side.
     const double ga = gap_at(i, bracket.first);
     return ((ga <= 0.0) != closed_[i]) ? bracket.first : bracket.second;

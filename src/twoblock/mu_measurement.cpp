@@ -12,7 +12,7 @@ namespace {
 
 // Return-map threshold: orbit points closer than this (in units of the motion's scales) count as
 // equal. It must sit well above the integration error and well below the 1e-4 target on <mu>.
-double orbit_threshold(double tolerance) { return std::max(1e-6, 1e3 * tolerance); }
+double orbit_threshold(double tolerance) { return std::max(1e-8, 1e3 * tolerance); }
 
 // Drives one integration and records, per drive period, the contact fraction and the
 // dimensionless state at the period's end.
@@ -150,8 +150,8 @@ MuResult measure_mu(const TwoBlockParameters& p, const MeasureSettings& s) {
     const Window fw = run_transient_and_window(fine_run, finer);
     out.dmu_tolerance = std::abs(fine_run.mean_fraction(fw.first) - mu_window);
     out.steps += fine_run.steps();
-    out.converged = out.dmu_duration < s.convergence_threshold &&
-                    out.dmu_tolerance < s.convergence_threshold;
+    out.converged =
+        out.dmu_duration < s.convergence_threshold && out.dmu_tolerance < s.convergence_threshold;
     if (out.regime != Regime::kIrregular) out.mu = mu_doubled;
     out.measured_periods = 2 * window_length;
   }

@@ -9,16 +9,16 @@
 namespace vibro::twoblock {
 
 struct MeasureSettings {
-  int transient_periods = 40;        // the transient lasts at least this many drive periods,
+  int transient_periods = 40;         // the transient lasts at least this many drive periods,
   double max_transient_time = 600.0;  // at most this long (time units; the relaxation is a time,
                                       // not a number of periods), and it ends early once the
                                       // return map is periodic or the contact stays closed
-  int measure_periods = 40;          // averaging window (rounded up to a multiple of the orbit)
-  int irregular_periods = 400;       // longer window used when the motion is irregular
-  double tolerance = 1e-9;           // relative error; absolute error = tolerance * length scale
+  int measure_periods = 40;           // averaging window (rounded up to a multiple of the orbit)
+  int irregular_periods = 400;        // longer window used when the motion is irregular
+  double tolerance = 1e-9;            // relative error; absolute error = tolerance * length scale
   double convergence_threshold = 1e-4;
   int max_orbit_period = 8;
-  bool check_convergence = true;     // run the doubled duration and the halved tolerance
+  bool check_convergence = true;  // run the doubled duration and the halved tolerance
 };
 
 // kContact: the contact stayed closed through the transient's last stretch and the window
@@ -27,7 +27,7 @@ enum class Regime { kContact, kPeriodic, kIrregular };
 
 struct MuResult {
   double mu = 0.0;
-  double mu_error = 0.0;        // standard error of the mean (batch means); 0 for periodic orbits
+  double mu_error = 0.0;  // standard error of the mean (batch means); 0 for periodic orbits
   Regime regime = Regime::kIrregular;
   int orbit_period = 0;         // in drive periods; 0 when irregular
   bool converged = false;       // both checks below under the threshold

@@ -1,11 +1,10 @@
 #include "twoblock/mu_sweep.hpp"
 
 #include <algorithm>
+#include <boost/math/tools/minima.hpp>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
-
-#include <boost/math/tools/minima.hpp>
 
 namespace vibro::twoblock {
 
@@ -37,7 +36,10 @@ MuMinimum find_mu_min(TwoBlockParameters p, const std::vector<double>& frequenci
   out.at_sweep_edge = i_min == 0 || i_min + 1 == coarse.size();
   double f_best = grid[i_min];
   double mu_best = coarse[i_min].result.mu;
-  if (grid.size() >= 3) {
+  // Brent needs a smooth function; on an irregular point <mu> is a noisy estimate and the search
+  // would only chase the noise (and bias the minimum low), so the grid minimum is kept there.
+  out.refined = grid.size() >= 3 && coarse[i_min].result.regime != Regime::kIrregular;
+  if (out.refined) {
     const double lo = std::log(grid[i_min == 0 ? 0 : i_min - 1]);
     const double hi = std::log(grid[std::min(i_min + 1, grid.size() - 1)]);
     auto mu_of_log_f = [&](double log_f) {
@@ -47,7 +49,8 @@ MuMinimum find_mu_min(TwoBlockParameters p, const std::vector<double>& frequenci
     };
     // 16 bits of log f: the minimum is flat there, so f_min to ~1e-5 relative is plenty.
     std::uintmax_t max_iter = 40;
-    const auto [log_f, mu] = boost::math::tools::brent_find_minima(mu_of_log_f, lo, hi, 16, max_iter);
+    const auto [log_f, mu] =
+        boost::math::tools::brent_find_minima(mu_of_log_f, lo, hi, 16, max_iter);
     if (mu < mu_best) {
       f_best = std::exp(log_f);
       mu_best = mu;

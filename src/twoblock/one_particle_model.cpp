@@ -21,8 +21,9 @@ class OneParticleSystem {
 
   void operator()(const OneParticleState& s, OneParticleState& ds, double t) const {
     const double u = s[0] - p_.amplitude * std::cos(omega_ * t);
-    const double spring = p_.beta == 1.0 ? p_.stiffness * u
-                                         : p_.stiffness * std::copysign(std::pow(std::abs(u), p_.beta), u);
+    const double spring = p_.beta == 1.0
+                              ? p_.stiffness * u
+                              : p_.stiffness * std::copysign(std::pow(std::abs(u), p_.beta), u);
     ds[0] = s[1];
     ds[1] = (-spring - gamma_ * s[1]) / p_.mass;
     ds[2] = 0.5 * p_.mass * s[1] * s[1];
@@ -47,10 +48,11 @@ struct EnergyRun {
 
 EnergyRun run(const OneParticleParameters& p, const EnergySettings& s, double tolerance) {
   const double period = p.period();
-  // Envelope decay time 2m/gamma (underdamped) or gamma/k (overdamped): wait ~10 of the longer.
+  // Envelope decay time 2m/gamma (underdamped) or gamma/k (overdamped): wait 20 of the longer,
+  // so that the transient's share of the energy is ~e^-20.
   const double relax_time = std::max(2.0 * p.mass / p.gamma(), p.gamma() / p.stiffness);
   const int transient =
-      std::max(s.transient_periods, static_cast<int>(std::ceil(10.0 * relax_time / period)));
+      std::max(s.transient_periods, static_cast<int>(std::ceil(20.0 * relax_time / period)));
   EventLocatingIntegrator<OneParticleSystem, OneParticleState> integrator(
       OneParticleSystem(p), tolerance * p.amplitude, tolerance, period / 40.0);
   integrator.reset({p.amplitude, 0.0, 0.0}, 0.0);

@@ -38,9 +38,9 @@ struct EnergySettings {
 };
 
 struct EnergyResult {
-  double energy = 0.0;              // <m x'^2 / 2> over the window
-  double drel_duration = -1.0;      // relative change when the window is doubled
-  double drel_tolerance = -1.0;     // relative change when the tolerance is halved
+  double energy = 0.0;           // <m x'^2 / 2> over the window
+  double drel_duration = -1.0;   // relative change when the window is doubled
+  double drel_tolerance = -1.0;  // relative change when the tolerance is halved
   int transient_periods = 0;
 };
 

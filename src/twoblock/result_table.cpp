@@ -1,11 +1,12 @@
 #include "twoblock/result_table.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "core/errors.hpp"
 
@@ -20,7 +21,8 @@ ResultTable::ResultTable(const std::vector<std::string>& names) {
   }
 }
 
-void ResultTable::add_row(const std::vector<double>& numbers, const std::vector<std::string>& texts) {
+void ResultTable::add_row(const std::vector<double>& numbers,
+                          const std::vector<std::string>& texts) {
   std::size_t i_num = 0, i_text = 0;
   for (auto& c : columns_) {
     if (c.is_text) {

@@ -28,7 +28,8 @@ class ResultTable {
   std::size_t rows_ = 0;
 };
 
-// Writes the table as CSV (header line, then one line per row; numbers in the shortest form that round-trips).
+// Writes the table as CSV (header line, then one line per row; numbers in the shortest form that
+// round-trips).
 void write_csv(const ResultTable& table, std::ostream& out);
 
 // Writes the table as CSV to `path` atomically: a temporary file next to it, renamed when

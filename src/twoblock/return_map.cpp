@@ -47,7 +47,8 @@ BatchEstimate batch_mean(const std::vector<double>& series, std::size_t first, i
   }
   const auto nb = static_cast<double>(batches);
   const double mean_of_batches = sum / nb;
-  const double variance = std::max(0.0, (sum_sq - nb * mean_of_batches * mean_of_batches) / (nb - 1));
+  const double variance =
+      std::max(0.0, (sum_sq - nb * mean_of_batches * mean_of_batches) / (nb - 1));
   out.standard_error = std::sqrt(variance / nb);
   return out;
 }

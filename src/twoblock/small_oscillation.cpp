@@ -67,8 +67,8 @@ SmallOscillationRow evaluate_small_oscillation(const SmallOscillationCase& c) {
   const double relax = std::max(2.0 / g, g / c.beta);
   const double t_start = period * std::ceil(20.0 * relax / period + 20.0);
   const double t_window = 200.0 * period;
-  EventLocatingIntegrator<ReducedHertzSystem, ReducedState> integrator(ReducedHertzSystem(c),
-                                                                       1e-12, 1e-11, period / 40);
+  EventLocatingIntegrator<ReducedHertzSystem, ReducedState> integrator(ReducedHertzSystem(c), 1e-12,
+                                                                       1e-11, period / 40);
   integrator.reset({std::pow(1.0 - c.force, 1.0 / c.beta) - 1.0, 0.0, 0.0, 0.0}, 0.0);
   integrator.advance_to(t_start);
   const ReducedState s0 = integrator.state();

@@ -28,10 +28,10 @@ struct SmallOscillationRow {
   double psi2_seed = 0.0;     // the seed's printed expression
   double psi2_inertial = 0.0;
   double psi2_linear = 0.0;
-  double q_seed = 0.0;        // q from the quadratic balance with each <psi^2>
+  double q_seed = 0.0;  // q from the quadratic balance with each <psi^2>
   double q_inertial = 0.0;
   double q_linear = 0.0;
-  double q_static = 0.0;      // q without fluctuations (psi = 0)
+  double q_static = 0.0;  // q without fluctuations (psi = 0)
 };
 
 // Steady-state q of beta q + lambda q^2 = -F - lambda psi2 (the root near zero).

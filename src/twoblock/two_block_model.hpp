@@ -20,12 +20,12 @@
 namespace vibro::twoblock {
 
 struct TwoBlockParameters {
-  double beta = 1.5;    // contact exponent: 1 (Hooke) or 1.5 (Hertz)
-  double k1 = 1.0;      // bottom spring stiffness (force / length^beta)
-  double k2 = 1.0;      // top spring stiffness
-  double gamma = 5.0;   // viscous coefficient of the particle, relative to the bottom plate
-  double l0 = 1.0;      // rest length of both springs
-  double mass = 1.0;    // mass of the particle and of the top plate
+  double beta = 1.5;         // contact exponent: 1 (Hooke) or 1.5 (Hertz)
+  double k1 = 1.0;           // bottom spring stiffness (force / length^beta)
+  double k2 = 1.0;           // top spring stiffness
+  double gamma = 5.0;        // viscous coefficient of the particle, relative to the bottom plate
+  double l0 = 1.0;           // rest length of both springs
+  double mass = 1.0;         // mass of the particle and of the top plate
   double amplitude = 0.037;  // A, bottom plate amplitude (length)
   double force_p = 0.0123;   // F_P, constant downward force on the top plate
   double frequency = 0.3;    // f, drive frequency (cycles per unit time)

@@ -36,7 +36,8 @@ void reject_unknown(const YAML::Node& map, const std::string& where,
 
 YAML::Node require_map(const YAML::Node& parent, const std::string& key, const std::string& path) {
   const YAML::Node n = parent[key];
-  if (!n.IsDefined()) throw InputError("config key '" + path + "': missing (a mapping is required)");
+  if (!n.IsDefined())
+    throw InputError("config key '" + path + "': missing (a mapping is required)");
   if (!n.IsMap()) fail(path, n, "a mapping");
   return n;
 }
@@ -137,9 +138,9 @@ double beta_value(const YAML::Node& model) {
 TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
   if (!root.IsMap()) throw InputError("config: expected a YAML mapping at the top level");
   TwoBlockConfig c;
-  reject_unknown(root, "", {"model", "drive", "sweep", "transient_periods", "measure_periods",
-                            "tolerance", "max_transient_time", "irregular_periods",
-                            "max_orbit_period"});
+  reject_unknown(root, "",
+                 {"model", "drive", "sweep", "transient_periods", "measure_periods", "tolerance",
+                  "max_transient_time", "irregular_periods", "max_orbit_period"});
   const YAML::Node model = require_map(root, "model", "model");
   std::string kind = "two_block";
   if (model["kind"].IsDefined()) {
@@ -185,7 +186,8 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
     fail("sweep", sweep, kind == "two_block" ? "exactly one of 'f' or 'Gamma'" : "the key 'f'");
   }
   c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
-  c.sweep_values = has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
+  c.sweep_values =
+      has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
 
   auto& s = c.measure;
   s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);

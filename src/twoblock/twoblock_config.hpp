@@ -2,10 +2,10 @@
 // The `vibro twoblock` configuration file (YAML), parsed and validated. Every error is a
 // vibro::InputError whose message names the key, the value found and what was expected.
 // The format is documented in docs/twoblock.md.
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "twoblock/mu_measurement.hpp"
 #include "twoblock/one_particle_model.hpp"
@@ -18,7 +18,7 @@ enum class SweepVariable { kFrequency, kReducedAcceleration };  // sweep.f or sw
 
 struct TwoBlockConfig {
   ModelKind kind = ModelKind::kTwoBlock;
-  TwoBlockParameters two_block;     // drive fields (A, F_P, f) unused: they come from the lists
+  TwoBlockParameters two_block;  // drive fields (A, F_P, f) unused: they come from the lists
   OneParticleParameters one_particle;
   std::vector<double> gamma0_values;  // one_particle: model.gamma0 may be a list
   std::vector<double> amplitudes;     // drive.A

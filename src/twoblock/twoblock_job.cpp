@@ -9,12 +9,9 @@ namespace vibro::twoblock {
 namespace {
 
 std::vector<double> mu_numbers(const MuResult& r) {
-  return {r.mu,
-          r.mu_error,
-          static_cast<double>(r.orbit_period),
-          r.converged ? 1.0 : 0.0,
-          r.dmu_duration,
-          r.dmu_tolerance};
+  return {
+      r.mu,           r.mu_error,     static_cast<double>(r.orbit_period), r.converged ? 1.0 : 0.0,
+      r.dmu_duration, r.dmu_tolerance};
 }
 
 }  // namespace
@@ -48,7 +45,8 @@ ResultTable run_mu_sweep(const TwoBlockConfig& c) {
 
 ResultTable run_mu_min(const TwoBlockConfig& c) {
   ResultTable t({"A", "F_P", "f_min", "Gamma_min", "mu_min", "mu_err", "$regime", "orbit_period",
-                 "converged", "dmu_duration", "dmu_tolerance", "at_sweep_edge", "evaluations"});
+                 "converged", "dmu_duration", "dmu_tolerance", "at_sweep_edge", "refined",
+                 "evaluations"});
   for (double fp : c.forces) {
     for (double a : c.amplitudes) {
       TwoBlockParameters p = c.two_block;
@@ -58,6 +56,7 @@ ResultTable run_mu_min(const TwoBlockConfig& c) {
       std::vector<double> row = {a, fp, m.best.frequency, m.best.reduced_acceleration};
       for (double v : mu_numbers(m.best.result)) row.push_back(v);
       row.push_back(m.at_sweep_edge ? 1.0 : 0.0);
+      row.push_back(m.refined ? 1.0 : 0.0);
       row.push_back(m.evaluations);
       t.add_row(row, {regime_name(m.best.result)});
     }
@@ -66,8 +65,8 @@ ResultTable run_mu_min(const TwoBlockConfig& c) {
 }
 
 ResultTable run_one_particle(const TwoBlockConfig& c) {
-  ResultTable t({"A", "gamma0", "alpha", "f", "gamma", "energy", "energy_analytic",
-                 "drel_duration", "drel_tolerance"});
+  ResultTable t({"A", "gamma0", "alpha", "f", "gamma", "energy", "energy_analytic", "drel_duration",
+                 "drel_tolerance"});
   for (double a : c.amplitudes) {
     for (double g0 : c.gamma0_values) {
       for (double f : c.sweep_values) {
@@ -78,8 +77,8 @@ ResultTable run_one_particle(const TwoBlockConfig& c) {
         const EnergyResult e = measure_one_particle_energy(p, c.energy);
         const double exact = p.beta == 1.0 ? one_particle_energy_analytic(p)
                                            : std::numeric_limits<double>::quiet_NaN();
-        t.add_row({a, g0, p.alpha, f, p.gamma(), e.energy, exact, e.drel_duration,
-                   e.drel_tolerance});
+        t.add_row(
+            {a, g0, p.alpha, f, p.gamma(), e.energy, exact, e.drel_duration, e.drel_tolerance});
       }
     }
   }

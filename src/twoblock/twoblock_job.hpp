@@ -13,7 +13,7 @@ std::vector<double> sweep_frequencies(const TwoBlockConfig& c, double amplitude,
 ResultTable run_mu_sweep(const TwoBlockConfig& c);
 
 // mu_min at every (A, F_P). Columns: A, F_P, f_min, Gamma_min, mu_min, mu_err, regime,
-// orbit_period, converged, dmu_duration, dmu_tolerance, at_sweep_edge, evaluations.
+// orbit_period, converged, dmu_duration, dmu_tolerance, at_sweep_edge, refined, evaluations.
 ResultTable run_mu_min(const TwoBlockConfig& c);
 
 // One-particle kinetic energy at every (A, gamma0, f). Columns: A, gamma0, alpha, f, gamma,
