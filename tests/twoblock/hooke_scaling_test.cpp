@@ -38,8 +38,7 @@ MeasureSettings precise() {
 TEST(HookeScaling, PeriodicMuIsInvariantToTightTolerance) {
   // 1e-8: the exact invariance leaves only rounding and jitter differences (~1e-10 at this
   // tolerance); anything above 1e-8 means a scale-dependent choice crept into the integration
-  // (an unscaled tolerance, time step or threshold). With the absolute tolerance fixed instead
-  // of scaled with A, this test fails at s = 0.1 and s = 20 by ~1e-6.
+  // (an unscaled tolerance, time step or threshold).
   for (double f : {0.45, 0.83}) {
     const MuResult base = measure_mu(hooke(0.037, 0.0123, f), precise());
     ASSERT_EQ(base.regime, Regime::kPeriodic) << "f = " << f;
