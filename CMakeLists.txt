@@ -31,6 +31,8 @@ if(VIBRO_WERROR)
   target_compile_options(vibro_warnings INTERFACE -Werror)
 endif()
 add_library(vibro_flags INTERFACE)
+# sqrt without errno lets the compiler emit the instruction inline; results are unchanged.
+target_compile_options(vibro_flags INTERFACE -fno-math-errno)
 if(VIBRO_NATIVE)
   target_compile_options(vibro_flags INTERFACE -march=native)
 endif()

@@ -17,6 +17,8 @@ void register_dem_command(CLI::App& root) {
   auto options = std::make_shared<DemRunOptions>();
   sub->add_option("config", *config_path, "YAML configuration (SI units)")->required();
   sub->add_option("--out", options->out_path, "Output HDF5 (H5MD) file")->required();
+  sub->add_option("--final-state", options->final_state_csv,
+                  "Also write the final state as a particles CSV (a packing for later runs)");
   sub->add_option("--threads", options->threads, "Threads (this build runs one)")
       ->check(CLI::PositiveNumber);
   sub->callback([config_path, options]() {

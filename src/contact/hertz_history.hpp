@@ -45,7 +45,7 @@ struct ContactForce {
 // Evaluates one touching contact (caller guarantees rsq < contact_distance^2) and updates the
 // tangential history `shear` in place when `update_history` is true (LAMMPS skips the update
 // during run setup).
-inline ContactForce hertz_history(const Material& mat, const ContactKinematics& c, double dt,
+[[gnu::always_inline]] inline ContactForce hertz_history(const Material& mat, const ContactKinematics& c, double dt,
                                   bool update_history, Vec3& shear) {
   const double r = std::sqrt(c.rsq);
   const double rinv = 1.0 / r;
@@ -72,7 +72,8 @@ inline ContactForce hertz_history(const Material& mat, const ContactKinematics& 
                  vt.z() - (del.y() * wr.x() - del.x() * wr.y()));
 
   if (update_history) shear += vtr * dt;
-  const double shrmag = std::sqrt(shear.squaredNorm());
+  // LAMMPS tests |s| != 0 (taken before the projection); |s|^2 != 0 is the same test.
+  const bool shear_nonzero = shear.squaredNorm() != 0.0;
   if (update_history) {
     const double rsht = shear.dot(del) * rsqinv;
     shear -= rsht * del;
@@ -82,11 +83,12 @@ inline ContactForce hertz_history(const Material& mat, const ContactKinematics& 
   const double meff_gt = c.reduced_mass * gamma_t;
   Vec3 fs = -polyhertz * (mat.kt * shear + meff_gt * vtr);
 
-  const double fs_mag = std::sqrt(fs.squaredNorm());
+  // Coulomb cap, compared squared to spare two square roots on the common unsliding path.
+  const double fs_sq = fs.squaredNorm();
   const double fn_limit = mat.mu * std::fabs(ccel * r);
-  if (fs_mag > fn_limit) {
-    if (shrmag != 0.0) {
-      const double ratio = fn_limit / fs_mag;
+  if (fs_sq > fn_limit * fn_limit) {
+    if (shear_nonzero) {
+      const double ratio = fn_limit / std::sqrt(fs_sq);
       const Vec3 damp_shift = meff_gt * vtr / mat.kt;
       shear = ratio * (shear + damp_shift) - damp_shift;
       fs *= ratio;

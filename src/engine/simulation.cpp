@@ -46,19 +46,16 @@ void Simulation::build_lists() {
   x_at_build_ = p_.x;
 }
 
-bool Simulation::needs_rebuild() const {
+bool Simulation::needs_rebuild(double max_sq) const {
   // LAMMPS `check yes`: rebuild when any grain moved more than half the skin. A grain-wall gap
   // also changes by the walls' own displacement, so that counts against the same margin.
-  double max_sq = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-  }
   const double half = 0.5 * skin_;
   const double wall_disp = std::fabs(wall_shift() - shift_at_build_);
   return max_sq > half * half || std::sqrt(max_sq) + wall_disp > half;
 }
 
 void Simulation::setup() {
+  precompute_kicks();
   build_lists();
   compute_forces(/*update_history=*/false);
   check_finite();
@@ -69,15 +66,36 @@ void Simulation::setup() {
   setup_done_ = true;
 }
 
-void Simulation::half_kick() {
+void Simulation::precompute_kicks() {
+  // The factors of nve/sphere's half kick, computed as LAMMPS does each step (same rounding).
   const double dtf = 0.5 * dt_;
   const double dtfrotate = dtf / kSphereInertiaFactor;
+  kick_v_.resize(p_.size());
+  kick_w_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    const double dtfm = dtf / p_.mass[i];
-    p_.v[i] += dtfm * p_.f[i];
-    const double dtirotate = dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
-    p_.omega[i] += dtirotate * p_.torque[i];
+    kick_v_[i] = dtf / p_.mass[i];
+    kick_w_[i] = dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
   }
+}
+
+bool Simulation::half_kick() {
+  // Flat loops over the contiguous doubles of the Vec3 arrays, so the compiler vectorises them.
+  const std::size_t n = p_.size();
+  double* __restrict v = p_.v.data()->data();
+  double* __restrict w = p_.omega.data()->data();
+  const double* __restrict f = p_.f.data()->data();
+  const double* __restrict t = p_.torque.data()->data();
+  const double* __restrict kv = kick_v_.data();
+  const double* __restrict kw = kick_w_.data();
+  double probe = 0.0;  // stays finite only if every velocity is finite (NaN and inf propagate)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      v[3 * i + d] += kv[i] * f[3 * i + d];
+      w[3 * i + d] += kw[i] * t[3 * i + d];
+      probe += v[3 * i + d] * 0.0 + w[3 * i + d] * 0.0;
+    }
+  }
+  return probe == 0.0;
 }
 
 void Simulation::step() {
@@ -93,12 +111,17 @@ void Simulation::step() {
   }
   // nve/sphere initial_integrate: kick v and omega, drift x.
   half_kick();
-  for (std::size_t i = 0; i < p_.size(); ++i) p_.x[i] += dt_ * p_.v[i];
+  double max_sq = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_.x[i] += dt_ * p_.v[i];
+    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+  }
   ++step_;
-  if (needs_rebuild()) build_lists();
+  // A non-finite displacement fails the comparison too; check_finite then names the grain.
+  if (!(max_sq <= 1e300)) check_finite();
+  if (needs_rebuild(max_sq)) build_lists();
   compute_forces(/*update_history=*/true);
-  half_kick();
-  check_finite();
+  if (!half_kick()) check_finite();
   if (track_energy_) accumulate_ledger();
 }
 
@@ -107,25 +130,33 @@ void Simulation::run(std::int64_t n) {
 }
 
 void Simulation::compute_forces(bool update_history) {
+  // Pair and wall parts are kept apart (the ledger needs them) and summed in one fixed order,
+  // so a run's bits do not depend on whether the ledger is on.
   zero(f_pair_);
   zero(t_pair_);
   zero(f_wall_);
   zero(t_wall_);
-  pair_forces(update_history);
-  wall_forces(update_history);
+  pair_forces(update_history, f_pair_, t_pair_);
+  wall_forces(update_history, f_wall_, t_wall_);
   for (std::size_t i = 0; i < p_.size(); ++i) {
     p_.f[i] = f_pair_[i] + f_wall_[i] + p_.mass[i] * gravity_;
     p_.torque[i] = t_pair_[i] + t_wall_[i];
   }
 }
 
-void Simulation::pair_forces(bool update_history) {
+void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
   int touching = 0;
   double worst_ratio = 0.0;
   int worst_i = -1, worst_j = -1;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const Vec3 xi = p_.x[i];
+    const Vec3 vi = p_.v[i];
+    const Vec3 wi = p_.omega[i];
     const double ri = p_.radius[i];
+    const double mi = p_.mass[i];
+    // Accumulate grain i's force in registers (same summation order as through memory).
+    Vec3 fi = f[i];
+    Vec3 ti = t[i];
     for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const int j = pairs_.partner(k);
       ContactKinematics c;
@@ -140,14 +171,14 @@ void Simulation::pair_forces(bool update_history) {
       ++touching;
       c.contact_distance = radsum;
       c.reduced_radius = ri * rj / radsum;
-      c.reduced_mass = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
-      c.relative_velocity = p_.v[i] - p_.v[j];
-      c.spin_sum = ri * p_.omega[i] + rj * p_.omega[j];
+      c.reduced_mass = mi * p_.mass[j] / (mi + p_.mass[j]);
+      c.relative_velocity = vi - p_.v[j];
+      c.spin_sum = ri * wi + rj * p_.omega[j];
       const ContactForce out = hertz_history(mat_, c, dt_, update_history, pairs_.shear(k));
-      f_pair_[i] += out.force;
-      f_pair_[j] -= out.force;
-      t_pair_[i] -= ri * out.n_cross_ft;
-      t_pair_[j] -= rj * out.n_cross_ft;
+      fi += out.force;
+      f[j] -= out.force;
+      ti -= ri * out.n_cross_ft;
+      t[j] -= rj * out.n_cross_ft;
       const double ratio = out.overlap / std::min(ri, rj);
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
@@ -155,6 +186,8 @@ void Simulation::pair_forces(bool update_history) {
         worst_j = j;
       }
     }
+    f[i] = fi;
+    t[i] = ti;
   }
   pair_contacts_ = touching;
   if (worst_ratio > max_overlap_ratio_) {
@@ -167,7 +200,7 @@ void Simulation::pair_forces(bool update_history) {
   }
 }
 
-void Simulation::wall_forces(bool update_history) {
+void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
   const double shift = wall_shift();
   const double vz_wall = wall_velocity();
   int touching = 0;
@@ -192,8 +225,8 @@ void Simulation::wall_forces(bool update_history) {
       c.relative_velocity = p_.v[i] - vwall;
       c.spin_sum = ri * p_.omega[i];
       const ContactForce out = hertz_history(mat_, c, dt_, update_history, wall_list_.shear(k));
-      f_wall_[i] += out.force;
-      t_wall_[i] -= ri * out.n_cross_ft;
+      f[i] += out.force;
+      t[i] -= ri * out.n_cross_ft;
       power += out.force.dot(vwall);
       if (out.overlap / ri > max_overlap_ratio_) {
         std::ostringstream s;

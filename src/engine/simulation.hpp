@@ -70,11 +70,12 @@ class Simulation {
 
  private:
   void build_lists();
-  bool needs_rebuild() const;
+  bool needs_rebuild(double max_displacement_sq) const;
   void compute_forces(bool update_history);
-  void pair_forces(bool update_history);
-  void wall_forces(bool update_history);
-  void half_kick();
+  void pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
+  void wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
+  bool half_kick();  // false if a velocity became non-finite
+  void precompute_kicks();
   void accumulate_ledger();
   void check_finite() const;
 
@@ -95,6 +96,7 @@ class Simulation {
   double shift_at_build_ = 0.0;
   bool setup_done_ = false;
 
+  std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
   // Per-grain force parts (the ledger needs them separately).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
   // Previous step's values for the ledger.

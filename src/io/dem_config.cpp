@@ -70,7 +70,7 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
     }
   }
   if (c.kind == "particles") {
-    c.overlap_tolerance = scene.non_negative("overlap_tolerance", 1e-3);
+    c.overlap_tolerance = scene.non_negative("overlap_tolerance", 0.02);
     const bool inline_list = scene.has("particles");
     const bool file = scene.has("particles_file");
     if (inline_list == file) {

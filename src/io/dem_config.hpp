@@ -35,7 +35,9 @@ struct DemConfig {
   std::vector<ParticleSpec> particles;
   std::vector<Wall> walls;
   ShakenBoxSpec box;
-  double overlap_tolerance = 1e-3;  // allowed initial overlap / smaller radius (particles scene)
+  // Allowed initial overlap / smaller radius (particles scene); a bed settled under gravity has
+  // overlaps of a few 1e-3.
+  double overlap_tolerance = 0.02;
 
   Material material;
   Drive drive;

@@ -53,3 +53,26 @@ std::vector<ParticleSpec> read_particles_csv(const std::string& path) {
 }
 
 }  // namespace vibro::io
+
+#include <iomanip>
+#include <numbers>
+
+#include "io/atomic_file.hpp"
+
+namespace vibro::io {
+
+void write_particles_csv(const std::string& path, const ParticleState& p) {
+  AtomicOutputFile out(path);
+  auto& s = out.stream();
+  s << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,density\n" << std::setprecision(17);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    s << p.id[i] << ',' << p.x[i].x() << ',' << p.x[i].y() << ',' << p.x[i].z() << ','
+      << p.v[i].x() << ',' << p.v[i].y() << ',' << p.v[i].z() << ',' << p.omega[i].x() << ','
+      << p.omega[i].y() << ',' << p.omega[i].z() << ',' << r << ',' << density << '\n';
+  }
+  out.commit();
+}
+
+}  // namespace vibro::io

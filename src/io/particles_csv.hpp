@@ -8,3 +8,11 @@
 namespace vibro::io {
 std::vector<ParticleSpec> read_particles_csv(const std::string& path);
 }  // namespace vibro::io
+
+#include "engine/particle_state.hpp"
+
+namespace vibro::io {
+// Writes the state in the same CSV layout (full precision), atomically; density from mass and
+// radius.
+void write_particles_csv(const std::string& path, const ParticleState& p);
+}  // namespace vibro::io

@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/h5md_writer.hpp"
+#include "io/particles_csv.hpp"
 #include "observe/time_average.hpp"
 #include "scenes/scene_builder.hpp"
 #include "vibro/version.hpp"
@@ -100,6 +101,7 @@ class ProgressLine {
 
 DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options) {
   io::check_output_path_writable(options.out_path);
+  if (!options.final_state_csv.empty()) io::check_output_path_writable(options.final_state_csv);
   const auto start = Clock::now();
   const std::string start_utc = utc_now();
 
@@ -213,6 +215,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   prov.hostname = host_name();
   prov.start_time_utc = start_utc;
   writer.write_provenance(prov);
+  if (!options.final_state_csv.empty()) io::write_particles_csv(options.final_state_csv, p);
   writer.finalize();
   return summary;
 }

@@ -10,6 +10,7 @@ namespace vibro {
 
 struct DemRunOptions {
   std::string out_path;
+  std::string final_state_csv;  // optional: the final state as a particles CSV
   int threads = 1;
   bool progress_to_terminal = false;  // live progress line on stderr
 };

@@ -1,5 +1,6 @@
 #include "scenes/scene_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -119,6 +120,30 @@ void insert_random(const io::DemConfig& c, ParticleState& p) {
   }
 }
 
+// Orders grains by cell (z, then y, then x, one diameter per cell) so that neighbours sit close
+// in memory; ids are renumbered in the new order, so ids still follow the stored order.
+void sort_spatially(ParticleState& p, double cell) {
+  const std::size_t n = p.size();
+  if (n == 0) return;
+  Vec3 lo = p.x[0];
+  for (const auto& x : p.x) lo = lo.cwiseMin(x);
+  std::vector<std::pair<std::int64_t, std::size_t>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = (p.x[i] - lo) / cell;
+    const auto ix = static_cast<std::int64_t>(c.x()), iy = static_cast<std::int64_t>(c.y()),
+               iz = static_cast<std::int64_t>(c.z());
+    key[i] = {(iz * 4096 + iy) * 4096 + ix, i};
+  }
+  std::sort(key.begin(), key.end());
+  ParticleState sorted;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = key[k].second;
+    sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
+               p.mass[i]);
+  }
+  p = std::move(sorted);
+}
+
 }  // namespace
 
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
@@ -168,6 +193,7 @@ std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PreparePro
   // shaken_box
   check_dt(c, c.box.radius_m, c.box.density_kg_m3);
   insert_random(c, s.particles);
+  sort_spatially(s.particles, 2.0 * c.box.radius_m);
   check_initial_state(s.particles, s.walls, 0.0);
   const Drive shaking = s.drive;
   s.drive = Drive{};  // walls at rest while settling
