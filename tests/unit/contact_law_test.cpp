@@ -2,12 +2,11 @@
 // here: static Hertz force for pairs and walls, normal damping, Newton's third law and the torque
 // relation, the shear history and its Coulomb rescale, and the two-grain restitution and contact
 // time the SPEC quotes.
-#include "contact/hertz_history.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
-
+#include "contact/hertz_history.hpp"
 #include "engine/timestep_check.hpp"
 #include "geometry/wall.hpp"
 #include "test_helpers.hpp"
@@ -132,8 +131,8 @@ TEST(ContactLaw, NormalDampingIsMinusAMstarGammaVn) {
   expect_vec_near(out.force, expected, kRoundOff * expected.norm(), "damped normal force");
   // The damping term alone: it opposes the approach and is not negligible here.
   const Vec3 damping = out.force - hertz_static(mat.kn, r_star, d) * n;
-  expect_vec_near(damping, -a * m_star * mat.gamma_n * vn * n,
-                  1e-9 * expected.norm(), "damping term");  // difference of two O(F) numbers
+  expect_vec_near(damping, -a * m_star * mat.gamma_n * vn * n, 1e-9 * expected.norm(),
+                  "damping term");  // difference of two O(F) numbers
   EXPECT_GT(damping.dot(n), 0.1 * expected.norm());
   EXPECT_EQ(shear, Vec3::Zero()) << "purely normal motion builds no shear";
 }
@@ -295,8 +294,7 @@ TEST(ContactLaw, TangentialDampingFlagZeroesGammaT) {
   const Vec3 ft_on = -a * (sl.mat.kt * s0 + sl.m_star() * sl.mat.gamma_t * v);
   const Vec3 ft_off = -a * sl.mat.kt * s0;
   expect_vec_near(Vec3(on.force.x(), on.force.y(), 0), ft_on, kRoundOff * ft_on.norm(), "on");
-  expect_vec_near(Vec3(off.force.x(), off.force.y(), 0), ft_off, kRoundOff * ft_off.norm(),
-                  "off");
+  expect_vec_near(Vec3(off.force.x(), off.force.y(), 0), ft_off, kRoundOff * ft_off.norm(), "off");
   EXPECT_GT((ft_on - ft_off).norm(), 0.01 * ft_off.norm()) << "damping must matter here";
 }
 
@@ -325,7 +323,7 @@ TEST(ContactLaw, ContactTimeAtOneCentimeterPerSecond) {
   const double t_formula = 2.9432 * d_max / v;
   const double t_engine = hertz_contact_time(Material{}.kn, r_star, m_star, v);
   EXPECT_NEAR(t_engine, t_formula, 2e-3 * t_formula);  // the engine rounds 2.9432 to 2.94
-  EXPECT_GT(t_engine, 0.5e-3);  // SPEC: "about 1 ms at 1 cm/s"
+  EXPECT_GT(t_engine, 0.5e-3);                         // SPEC: "about 1 ms at 1 cm/s"
   EXPECT_LT(t_engine, 1.5e-3);
 
   // Measured durations, dt = 1e-6 (~700 steps per contact: 0.15 % resolution).

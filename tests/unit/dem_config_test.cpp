@@ -3,12 +3,12 @@
 // particles_file CSV reaches the simulation unchanged.
 #include "io/dem_config.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/errors.hpp"
 #include "scenes/scene_builder.hpp"
@@ -31,8 +31,10 @@ time: {dt: 1.0e-5, steps: 100}
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
-  if (pos == std::string::npos) ADD_FAILURE() << "test setup: '" << from << "' not in config";
-  else text.replace(pos, from.size(), to);
+  if (pos == std::string::npos)
+    ADD_FAILURE() << "test setup: '" << from << "' not in config";
+  else
+    text.replace(pos, from.size(), to);
   return text;
 }
 
@@ -67,7 +69,8 @@ TEST(DemConfig, BaseConfigParsesWithDefaults) {
   EXPECT_EQ(c.gravity, Vec3(0, 0, -9.81));
   // duration instead of steps: steps = duration / dt.
   const auto d = io::parse_dem_config(
-      replace(kBase, "time: {dt: 1.0e-5, steps: 100}", "time: {dt: 1.0e-5, duration: 0.0123}"), ".");
+      replace(kBase, "time: {dt: 1.0e-5, steps: 100}", "time: {dt: 1.0e-5, duration: 0.0123}"),
+      ".");
   EXPECT_EQ(d.steps, 1230);
 }
 
@@ -176,8 +179,9 @@ void expect_build_error(const std::string& yaml, std::initializer_list<std::stri
 
 TEST(SceneBuilder, RefusesOverlapsBeyondTolerance) {
   // Grains 5 and 9, centres 3.9 mm apart: overlap 0.1 mm = 5 % of the radius > 0.1 %.
-  const std::string yaml = replace(replace(kBase, "{id: 1, x: [0, 0, 0.01]}", "{id: 5, x: [0, 0, 0.01]}"),
-                                   "{id: 2, x: [0.005, 0, 0.01]", "{id: 9, x: [0.0039, 0, 0.01]");
+  const std::string yaml =
+      replace(replace(kBase, "{id: 1, x: [0, 0, 0.01]}", "{id: 5, x: [0, 0, 0.01]}"),
+              "{id: 2, x: [0.005, 0, 0.01]", "{id: 9, x: [0.0039, 0, 0.01]");
   expect_build_error(yaml, {"grains 5 and 9", "overlap", "0.05"});
   // Raised tolerance: accepted.
   const io::DemConfig ok = io::parse_dem_config(

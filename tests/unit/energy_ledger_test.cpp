@@ -2,11 +2,11 @@
 // gravity's work matches the potential to O(dt^2) (the exact remainder is known), a system
 // without damping or friction dissipates nothing beyond the integrator's O(dt^2) error, and
 // damping dissipates monotonically.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "engine/simulation.hpp"
 #include "test_helpers.hpp"

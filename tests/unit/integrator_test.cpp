@@ -1,9 +1,9 @@
 // The nve/sphere velocity-Verlet loop: exact for a constant force, rotation untouched without
 // torque, and second-order energy error in an elastic collision.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 #include "engine/simulation.hpp"
 #include "test_helpers.hpp"

@@ -1,15 +1,14 @@
 #pragma once
 // Small builders shared by the DEM unit tests: grain masses, two-grain impacts, temp files.
+#include <unistd.h>
+
+#include <Eigen/Geometry>  // cross products
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <string>
-
-#include <unistd.h>
-
-#include <Eigen/Geometry>  // cross products
 
 #include "contact/material.hpp"
 #include "engine/simulation.hpp"
@@ -59,8 +58,8 @@ inline SimulationSetup head_on_setup(double v_rel, double gap, const Material& m
 }
 
 struct ImpactResult {
-  double v_rel_after = 0.0;    // relative speed of separation (positive = apart) [m/s]
-  double contact_time = 0.0;   // time with overlap > 0 [s]
+  double v_rel_after = 0.0;                // relative speed of separation (positive = apart) [m/s]
+  double contact_time = 0.0;               // time with overlap > 0 [s]
   double ke_before = 0.0, ke_after = 0.0;  // total kinetic energy [J]
   double max_abs_energy_error = 0.0;       // max |KE + U_el - E0| over the run [J]
 };
@@ -81,8 +80,8 @@ inline ImpactResult run_head_on(double v_rel, const Material& mat, double dt, do
     const double dist = (p.x[1] - p.x[0]).norm();
     if (dist < 2.0 * kRadius) ++touching_steps;
     separated = touching_steps > 0 && dist > 2.0 * kRadius + gap;
-    const double e = sim.kinetic_energy_translational() + sim.kinetic_energy_rotational() +
-                     sim.elastic_energy();
+    const double e =
+        sim.kinetic_energy_translational() + sim.kinetic_energy_rotational() + sim.elastic_energy();
     r.max_abs_energy_error = std::max(r.max_abs_energy_error, std::fabs(e - e0));
   }
   const auto& p = sim.particles();

@@ -3,12 +3,12 @@
 // the skin (the list only changes which non-touching pairs are visited).
 #include "neighbor/verlet_list.hpp"
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <random>
 #include <set>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "engine/simulation.hpp"
 #include "test_helpers.hpp"
@@ -18,8 +18,7 @@ namespace {
 
 using Pair = std::pair<int, int>;
 
-std::set<Pair> brute_force(const std::vector<Vec3>& x, const std::vector<double>& r,
-                           double skin) {
+std::set<Pair> brute_force(const std::vector<Vec3>& x, const std::vector<double>& r, double skin) {
   std::set<Pair> out;
   for (std::size_t i = 0; i < x.size(); ++i) {
     for (std::size_t j = i + 1; j < x.size(); ++j) {

@@ -1,14 +1,13 @@
 // Analytic walls against hand-computed distances and normals, and the rheometer container's
 // junctions (cone-cylinder, cone-disk rim): a grain sliding along the wall sees a continuous
 // total force.
-#include "geometry/wall.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "contact/hertz_history.hpp"
+#include "geometry/wall.hpp"
 #include "neighbor/wall_list.hpp"
 #include "test_helpers.hpp"
 
@@ -175,7 +174,7 @@ void check_continuous_along(const std::vector<Vec3>& path, double spacing, doubl
 
 TEST(Walls, ContainerForceContinuousAcrossJunctions) {
   const double r = test::kRadius, d0 = 2e-5;  // 1 % overlap, a typical resting contact
-  const double off = r - d0;                 // centre distance from each wall face
+  const double off = r - d0;                  // centre distance from each wall face
   // Inward unit normal of the cone generator in (rho, z).
   const double len = std::sqrt(0.015 * 0.015 + 0.035 * 0.035);
   const double nr = -0.015 / len, nz = 0.035 / len;
