@@ -109,14 +109,14 @@ void Simulation::step() {
     t_wall_prev_ = t_wall_;
     wall_power_prev_ = wall_power_;
   }
+  ++step_;  // as LAMMPS, the step counter advances before initial_integrate
   // nve/sphere initial_integrate: kick v and omega, drift x.
-  half_kick();
+  if (!half_kick()) check_finite();
   double max_sq = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     p_.x[i] += dt_ * p_.v[i];
     max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
   }
-  ++step_;
   // A non-finite displacement fails the comparison too; check_finite then names the grain.
   if (!(max_sq <= 1e300)) check_finite();
   if (needs_rebuild(max_sq)) build_lists();
@@ -260,9 +260,10 @@ void Simulation::accumulate_ledger() {
 void Simulation::check_finite() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const char* bad = nullptr;
-    if (!p_.x[i].allFinite()) bad = "position";
-    else if (!p_.v[i].allFinite()) bad = "velocity";
+    // Velocities first: a non-finite velocity makes the position non-finite one drift later.
+    if (!p_.v[i].allFinite()) bad = "velocity";
     else if (!p_.omega[i].allFinite()) bad = "angular velocity";
+    else if (!p_.x[i].allFinite()) bad = "position";
     if (bad) {
       std::ostringstream s;
       s << "grain " << p_.id[i] << ": " << bad << " is not finite " << where(step_, time());

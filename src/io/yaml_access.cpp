@@ -28,13 +28,29 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
 
 bool YamlMap::has(const std::string& key) {
   if (!node_.IsMap()) return false;
-  const bool present = static_cast<bool>(node_[key]) && !node_[key].IsNull();
+  // A key given without a value (`dt:`) counts as present, so it is reported as having the
+  // wrong type rather than silently taking the default.
+  const bool present = static_cast<bool>(node_[key]);
   if (present) used_.insert(key);
   return present;
 }
 
+std::string YamlMap::missing(const std::string& what) const {
+  // A required key is often missing because it was misspelt: name the keys nobody used yet.
+  std::string unused;
+  if (node_.IsMap()) {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (!used_.count(k)) unused += (unused.empty() ? "" : ", ") + ("'" + k + "'");
+    }
+  }
+  std::string msg = "missing (required), expected " + what;
+  if (!unused.empty()) msg += "; unrecognised keys here: " + unused;
+  return msg;
+}
+
 YAML::Node YamlMap::require(const std::string& key) {
-  if (!has(key)) fail(key, "missing (required)");
+  if (!has(key)) fail(key, missing("a value"));
   return node_[key];
 }
 
@@ -46,7 +62,7 @@ YAML::Node YamlMap::raw(const std::string& key) {
 double YamlMap::number(const std::string& key, std::optional<double> fallback) {
   if (!has(key)) {
     if (fallback) return *fallback;
-    fail(key, "missing (required), expected a number");
+    fail(key, missing("a number"));
   }
   const YAML::Node n = node_[key];
   try {
@@ -80,7 +96,7 @@ double YamlMap::non_negative(const std::string& key, std::optional<double> fallb
 std::int64_t YamlMap::integer(const std::string& key, std::optional<std::int64_t> fallback) {
   if (!has(key)) {
     if (fallback) return *fallback;
-    fail(key, "missing (required), expected an integer");
+    fail(key, missing("an integer"));
   }
   const YAML::Node n = node_[key];
   try {
@@ -94,7 +110,7 @@ std::int64_t YamlMap::integer(const std::string& key, std::optional<std::int64_t
 bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
   if (!has(key)) {
     if (fallback) return *fallback;
-    fail(key, "missing (required), expected true or false");
+    fail(key, missing("true or false"));
   }
   const YAML::Node n = node_[key];
   try {
@@ -108,7 +124,7 @@ bool YamlMap::boolean(const std::string& key, std::optional<bool> fallback) {
 std::string YamlMap::text(const std::string& key, std::optional<std::string> fallback) {
   if (!has(key)) {
     if (fallback) return *fallback;
-    fail(key, "missing (required), expected a string");
+    fail(key, missing("a string"));
   }
   const YAML::Node n = node_[key];
   if (!n.IsScalar()) fail(key, "is " + describe(n) + ", expected a string");
@@ -146,7 +162,7 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t expecte
 Vec3 YamlMap::vec3(const std::string& key, std::optional<Vec3> fallback) {
   if (!has(key)) {
     if (fallback) return *fallback;
-    fail(key, "missing (required), expected [x, y, z]");
+    fail(key, missing("[x, y, z]"));
   }
   const auto v = numbers(key, 3);
   return Vec3(v[0], v[1], v[2]);

@@ -43,6 +43,7 @@ class YamlMap {
 
  private:
   YAML::Node require(const std::string& key);
+  std::string missing(const std::string& what) const;
   YAML::Node node_;
   std::string path_;
   std::set<std::string> used_;

@@ -42,7 +42,7 @@ bool outside(const Wall& w, const Vec3& x, double z_shift) {
       const Disk& d = std::get<Disk>(w.shape);
       const Vec3 rel = Vec3(x.x(), x.y(), z) - d.center;
       const double h = rel.dot(d.normal);
-      return h < 0.0 && (rel - h * d.normal).norm() <= d.radius && h > -1e-3;
+      return h < 0.0 && (rel - h * d.normal).norm() <= d.radius;
     }
   }
 }
@@ -60,9 +60,21 @@ SimulationSetup common_setup(const io::DemConfig& c) {
   return s;
 }
 
-void check_dt(const io::DemConfig& c, double radius, double density) {
-  const double m = sphere_mass(radius, density);
-  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, m / 2.0,
+// Checks dt against the shortest contact time among the grains: two equal grains of each
+// (radius, mass) meeting at max_impact_velocity.
+void check_dt(const io::DemConfig& c, const ParticleState& grains) {
+  double radius = grains.radius[0], mass = grains.mass[0];
+  double shortest = 1e300;
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double tc = hertz_contact_time(c.material.kn, grains.radius[i] / 2.0,
+                                         grains.mass[i] / 2.0, c.max_impact_velocity_m_s);
+    if (tc < shortest) {
+      shortest = tc;
+      radius = grains.radius[i];
+      mass = grains.mass[i];
+    }
+  }
+  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0,
                                            c.max_impact_velocity_m_s, c.drive.frequency_hz);
   if (!v.error.empty()) throw InputError(v.error);
   for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
@@ -164,6 +176,16 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
       }
     }
     for (const Wall& w : walls) {
+      WallContact wc;
+      if (w.contact(p.x[i], 0.0, wc) && wc.rsq < p.radius[i] * p.radius[i]) {
+        const double ratio = (p.radius[i] - std::sqrt(wc.rsq)) / p.radius[i];
+        if (ratio > overlap_tolerance) {
+          std::ostringstream s;
+          s << "grain " << p.id[i] << " overlaps " << w.name << " by " << ratio
+            << " of its radius, expected at most scene.overlap_tolerance = " << overlap_tolerance;
+          throw InputError(s.str());
+        }
+      }
       if (outside(w, p.x[i], 0.0)) {
         std::ostringstream s;
         s << "grain " << p.id[i] << " at (" << p.x[i].transpose() << ") m lies outside "
@@ -177,22 +199,19 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
 std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress) {
   SimulationSetup s = common_setup(c);
   if (c.kind == "particles") {
-    double rmin = 1e30, density_max = 0.0;
     for (const auto& ps : c.particles) {
       s.particles.add(ps.id, ps.x, ps.v, ps.omega, ps.radius_m,
                       sphere_mass(ps.radius_m, ps.density_kg_m3));
-      rmin = std::min(rmin, ps.radius_m);
-      density_max = std::max(density_max, ps.density_kg_m3);
     }
-    check_dt(c, rmin, density_max);
+    check_dt(c, s.particles);
     check_initial_state(s.particles, s.walls, c.overlap_tolerance);
     auto sim = std::make_unique<Simulation>(std::move(s));
     sim->setup();
     return sim;
   }
   // shaken_box
-  check_dt(c, c.box.radius_m, c.box.density_kg_m3);
   insert_random(c, s.particles);
+  check_dt(c, s.particles);
   sort_spatially(s.particles, 2.0 * c.box.radius_m);
   check_initial_state(s.particles, s.walls, 0.0);
   const Drive shaking = s.drive;

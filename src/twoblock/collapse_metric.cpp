@@ -20,7 +20,7 @@ double interpolate_log_x(const Curve& c, double log_x) {
 
 }  // namespace
 
-double collapse_spread(const std::vector<Curve>& curves, int grid_points) {
+double collapse_spread(const std::vector<Curve>& curves, int grid_points, double x_min) {
   const double inf = std::numeric_limits<double>::infinity();
   if (curves.size() < 2) return 0.0;
   double lo = -inf, hi = inf;
@@ -29,6 +29,7 @@ double collapse_spread(const std::vector<Curve>& curves, int grid_points) {
     lo = std::max(lo, std::log(c.x.front()));
     hi = std::min(hi, std::log(c.x.back()));
   }
+  if (x_min > 0.0) lo = std::max(lo, std::log(x_min));
   if (!(hi > lo)) return inf;
   double total = 0.0;
   for (int k = 0; k < grid_points; ++k) {
@@ -42,6 +43,23 @@ double collapse_spread(const std::vector<Curve>& curves, int grid_points) {
     total += y_max - y_min;
   }
   return total / grid_points;
+}
+
+double first_x_below(const Curve& c, double level) {
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (c.y[i] < level) return c.x[i];
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double log_x_crossing(const Curve& c, double level) {
+  for (std::size_t i = 1; i < c.x.size(); ++i) {
+    if (c.y[i] < level && level <= c.y[i - 1]) {
+      const double a = std::log(c.x[i - 1]), b = std::log(c.x[i]);
+      return a + (c.y[i - 1] - level) / (c.y[i - 1] - c.y[i]) * (b - a);
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace vibro::twoblock

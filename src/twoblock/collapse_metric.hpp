@@ -11,7 +11,15 @@ struct Curve {
   std::vector<double> y;
 };
 
-// Returns +infinity when the curves share no x range.
-double collapse_spread(const std::vector<Curve>& curves, int grid_points = 50);
+// Returns +infinity when the curves share no x range. x_min (> 0), when given, raises the lower
+// end of the common range (e.g. to where every curve has left a plateau).
+double collapse_spread(const std::vector<Curve>& curves, int grid_points = 50, double x_min = 0.0);
+
+// x of the first sample with y < level; +infinity when there is none.
+double first_x_below(const Curve& c, double level);
+
+// log x at which y first drops through level, interpolated linearly in log x between the two
+// samples around it; NaN when y never drops through level.
+double log_x_crossing(const Curve& c, double level);
 
 }  // namespace vibro::twoblock

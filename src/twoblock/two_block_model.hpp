@@ -3,9 +3,15 @@
 //
 // A particle (height z) sits between a bottom plate z_p(t) = A cos(2 pi f t) and a free top plate
 // (height z_t). Both masses are m. One-sided springs act only while compressed:
-//   bottom spring: compression c1 = max(0, l0 - (z - z_p)),   force +k1 c1^beta on the particle,
-//   top spring:    compression c2 = max(0, l0 - (z_t - z)),   force -k2 c2^beta on the particle,
-//                                                             force +k2 c2^beta on the top plate.
+//   bottom spring: compression c1 = max(0, l0 - (z - z_p)),   force +F1 on the particle,
+//   top spring:    compression c2 = max(0, l0 - (z_t - z)),   force -F2 on the particle,
+//                                                             force +F2 on the top plate.
+// Two spring laws (identical for beta = 1), for a spring of length d = l0 - c < l0:
+//   kCompression: F = k c^beta                 (SPEC section 4; a Hertz contact for beta = 3/2)
+//   kLength:      F = k (l0^beta - |d|^beta sign(d))   (seed appendix C: the spring term
+//                 k |z - z_t|^beta sign(z - z_t) plus the reaction N = k l0^beta; in
+//                 y = (d - l0) / l0 it is -k l0^beta (beta y + (3/8) y^2 + ...), the seed's
+//                 expansion with lambda = 3/8)
 // The particle feels a viscous force -gamma (z' - z_p'); the top plate a constant force -F_P.
 //   m z''   = k1 c1^beta - k2 c2^beta - gamma (z' - z_p')
 //   m z_t'' = k2 c2^beta - F_P
@@ -19,8 +25,11 @@
 
 namespace vibro::twoblock {
 
+enum class SpringLaw { kCompression, kLength };
+
 struct TwoBlockParameters {
   double beta = 1.5;         // contact exponent: 1 (Hooke) or 1.5 (Hertz)
+  SpringLaw law = SpringLaw::kCompression;
   double k1 = 1.0;           // bottom spring stiffness (force / length^beta)
   double k2 = 1.0;           // top spring stiffness
   double gamma = 5.0;        // viscous coefficient of the particle, relative to the bottom plate
@@ -40,11 +49,38 @@ struct TwoBlockParameters {
 enum TwoBlockIndex : std::size_t { kParticleX = 0, kParticleV = 1, kTopX = 2, kTopV = 3 };
 using TwoBlockState = std::array<double, 4>;
 
-// One-sided power-law spring force for a gap (negative gap = compression).
+// One-sided power-law spring force for a gap = d - l0 (negative gap = compression).
 inline double spring_force(double stiffness, double gap, double beta) {
   if (gap >= 0.0) return 0.0;
   const double compression = -gap;
   return beta == 1.0 ? stiffness * compression : stiffness * compression * std::sqrt(compression);
+}
+
+// The seed's length law, k (l0^beta - |d|^beta sign(d)) with d = l0 + gap, for gap < 0; written
+// with expm1/log1p so that small compressions keep their relative precision. beta = 1 gives the
+// compression law exactly, and is computed by it.
+inline double length_spring_force(double stiffness, double gap, double beta, double l0) {
+  if (gap >= 0.0) return 0.0;
+  if (beta == 1.0) return spring_force(stiffness, gap, beta);
+  const double scale = stiffness * std::pow(l0, beta);
+  const double u = gap / l0;  // in (-1, 0) while the spring length stays positive
+  if (u > -1.0) return -scale * std::expm1(beta * std::log1p(u));
+  return scale * (1.0 + std::pow(-1.0 - u, beta));
+}
+
+inline double spring_force(const TwoBlockParameters& p, double stiffness, double gap) {
+  return p.law == SpringLaw::kLength ? length_spring_force(stiffness, gap, p.beta, p.l0)
+                                     : spring_force(stiffness, gap, p.beta);
+}
+
+// Static compression c (> 0) of a spring carrying the force F.
+inline double static_compression(const TwoBlockParameters& p, double stiffness, double force) {
+  if (p.law == SpringLaw::kCompression || p.beta == 1.0) {
+    return std::pow(force / stiffness, 1.0 / p.beta);
+  }
+  const double ratio = force / (stiffness * std::pow(p.l0, p.beta));
+  if (ratio < 1.0) return -p.l0 * std::expm1(std::log1p(-ratio) / p.beta);
+  return p.l0 * (1.0 + std::pow(ratio - 1.0, 1.0 / p.beta));
 }
 
 // Right-hand side and contact gaps, in the form the event-locating integrator expects.
@@ -63,8 +99,8 @@ class TwoBlockSystem {
     const double phase = omega_ * t;
     const double zp = p_.amplitude * std::cos(phase);
     const double vp = -p_.amplitude * omega_ * std::sin(phase);
-    const double f_bottom = spring_force(p_.k1, s[kParticleX] - zp, p_.beta);
-    const double f_top = spring_force(p_.k2, s[kTopX] - s[kParticleX], p_.beta);
+    const double f_bottom = spring_force(p_, p_.k1, s[kParticleX] - zp);
+    const double f_top = spring_force(p_, p_.k2, s[kTopX] - s[kParticleX]);
     ds[kParticleX] = s[kParticleV];
     ds[kParticleV] = (f_bottom - f_top - p_.gamma * (s[kParticleV] - vp)) * inv_mass_;
     ds[kTopX] = s[kTopV];
@@ -87,8 +123,8 @@ class TwoBlockSystem {
 
 // Static equilibrium under F_P with the plate at its t = 0 position: both springs carry F_P.
 inline TwoBlockState two_block_rest_state(const TwoBlockParameters& p) {
-  const double c1 = std::pow(p.force_p / p.k1, 1.0 / p.beta);
-  const double c2 = std::pow(p.force_p / p.k2, 1.0 / p.beta);
+  const double c1 = static_compression(p, p.k1, p.force_p);
+  const double c2 = static_compression(p, p.k2, p.force_p);
   const double x = p.amplitude - c1;
   return {x, 0.0, x - c2, 0.0};
 }
@@ -96,7 +132,7 @@ inline TwoBlockState two_block_rest_state(const TwoBlockParameters& p) {
 // Length scale of the motion, used to scale the absolute error tolerance. It is homogeneous of
 // degree one under (A, F_P) -> (s A, s F_P) for beta = 1.
 inline double two_block_length_scale(const TwoBlockParameters& p) {
-  return p.amplitude + std::pow(p.force_p / p.k2, 1.0 / p.beta);
+  return p.amplitude + static_compression(p, p.k2, p.force_p);
 }
 
 }  // namespace vibro::twoblock

@@ -155,9 +155,17 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 
   if (kind == "two_block") {
     c.kind = ModelKind::kTwoBlock;
-    reject_unknown(model, "model.", {"kind", "beta", "k1", "k2", "gamma", "l0", "mass"});
+    reject_unknown(model, "model.",
+                   {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
     auto& m = c.two_block;
     m.beta = beta_value(model);
+    if (model["spring"].IsDefined()) {
+      const YAML::Node n = model["spring"];
+      if (!n.IsScalar() || (n.Scalar() != "compression" && n.Scalar() != "length")) {
+        fail("model.spring", n, "compression (F = k c^beta) or length (F = k (l0^beta - d^beta))");
+      }
+      m.law = n.Scalar() == "length" ? SpringLaw::kLength : SpringLaw::kCompression;
+    }
     m.k1 = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
     m.k2 = number(model, "k2", "model.k2", Bound::kPositive, 1.0, false);
     m.gamma = number(model, "gamma", "model.gamma", Bound::kPositive, 5.0, false);

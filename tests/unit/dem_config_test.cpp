@@ -93,11 +93,7 @@ TEST(DemConfig, MisspeltRequiredKeyIsNamed) {
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("scene.walls[1].radius"), std::string::npos) << msg;
-    if (msg.find("radiuss") == std::string::npos) {
-      GTEST_SKIP() << "ENGINE: the unknown key 'scene.walls[1].radiuss' is not named; the "
-                      "message is only: "
-                   << msg;
-    }
+    EXPECT_NE(msg.find("radiuss"), std::string::npos) << msg;
   }
 }
 

@@ -146,10 +146,8 @@ time: {dt: 2.0e-5, steps: 10}
     refused = true;
     EXPECT_NE(std::string(e.what()).find("time.dt"), std::string::npos) << e.what();
   }
-  if (!refused) {
-    GTEST_SKIP() << "ENGINE: dt = 2e-5 accepted although two 1000 kg/m^3 grains get "
-                 << t_light / 2e-5 << " steps per contact (check_dt uses the largest density)";
-  }
+  EXPECT_TRUE(refused) << "dt = 2e-5 accepted although two 1000 kg/m^3 grains get "
+                       << t_light / 2e-5 << " steps per contact";
 }
 
 // Runs `yaml` (a particles scene) for `steps`: either everything stays finite, or the run stops
@@ -247,11 +245,7 @@ TEST(Stability, InjectedNanIsReportedWithGrainAndQuantity) {
   }
   EXPECT_NE(msg.find("grain 13"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
-  if (msg.find("velocity") == std::string::npos) {
-    GTEST_SKIP() << "ENGINE: a NaN injected into a velocity is reported as: '" << msg
-                 << "' (the drift made the position NaN first and check_finite tests the "
-                    "position before the velocity)";
-  }
+  EXPECT_NE(msg.find("velocity"), std::string::npos) << msg;
 }
 
 }  // namespace

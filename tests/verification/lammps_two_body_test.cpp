@@ -40,7 +40,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"wall_plane_moving", 1e-10}, Case{"wall_cylinder_static", 1e-10},
                       Case{"wall_cylinder_moving", 1e-10}, Case{"wall_cone_static", 1e-10},
                       Case{"wall_cone_moving", 1e-10}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The comparator must see a change of the physics: a stiffness off by 1e-6, or a tangential
 // damping switched off, has to push the deviation far above the tolerance used above.
