@@ -1,6 +1,8 @@
 // Time to produce the full seed-Figure-8 dataset (mu_min over A for three F_P, Hertz and Hooke)
-// from workflow/config/twoblock/fig8_{hertz,hooke}.yaml, single-threaded, with the convergence
-// check on every reported point. Run from the repository root (or pass the config folder).
+// from workflow/config/twoblock/fig8_{hertz,hooke}.yaml (F_P = 0.1 and 0.001, as in the seed), and
+// the Hertz variant with the seed appendix-C spring law (fig8_hertz_length.yaml); single-threaded,
+// with the convergence check on every reported point. Run from the repository root (or pass the
+// config folder).
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -12,7 +14,7 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "workflow/config/twoblock";
   double total_s = 0.0;
   int points = 0, converged = 0, periodic_or_contact = 0, periodic_or_contact_converged = 0;
-  for (const char* model : {"hertz", "hooke"}) {
+  for (const char* model : {"hertz", "hooke", "hertz_length"}) {
     const auto config = vibro::twoblock::load_twoblock_config(dir + "/fig8_" + model + ".yaml");
     const auto t0 = std::chrono::steady_clock::now();
     const auto table = vibro::twoblock::run_mu_min(config);

@@ -28,10 +28,10 @@ namespace vibro::twoblock {
 enum class SpringLaw { kCompression, kLength };
 
 struct TwoBlockParameters {
-  double beta = 1.5;         // contact exponent: 1 (Hooke) or 1.5 (Hertz)
-  SpringLaw law = SpringLaw::kCompression;
-  double k1 = 1.0;           // bottom spring stiffness (force / length^beta)
-  double k2 = 1.0;           // top spring stiffness
+  double beta = 1.5;                        // contact exponent: 1 (Hooke) or 1.5 (Hertz)
+  SpringLaw law = SpringLaw::kCompression;  // spring force law (see above)
+  double k1 = 1.0;                          // bottom spring stiffness (force / length^beta)
+  double k2 = 1.0;                          // top spring stiffness
   double gamma = 5.0;        // viscous coefficient of the particle, relative to the bottom plate
   double l0 = 1.0;           // rest length of both springs
   double mass = 1.0;         // mass of the particle and of the top plate

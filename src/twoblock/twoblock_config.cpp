@@ -155,8 +155,7 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 
   if (kind == "two_block") {
     c.kind = ModelKind::kTwoBlock;
-    reject_unknown(model, "model.",
-                   {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
+    reject_unknown(model, "model.", {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
     auto& m = c.two_block;
     m.beta = beta_value(model);
     if (model["spring"].IsDefined()) {
