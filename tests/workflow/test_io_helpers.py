@@ -1,0 +1,59 @@
+"""Atomic outputs, config merging and sidecars."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+import twoblock_config
+import wfio
+from conftest import REPO, SCRIPTS
+
+
+def test_atomic_output_leaves_nothing_on_failure(tmp_path):
+    target = tmp_path / "out.csv"
+    with pytest.raises(RuntimeError):
+        with wfio.atomic_output(target) as tmp:
+            tmp.write_text("half")
+            raise RuntimeError("interrupted")
+    assert list(tmp_path.iterdir()) == []
+    with wfio.atomic_output(target) as tmp:
+        tmp.write_text("whole")
+    assert target.read_text() == "whole" and list(tmp_path.iterdir()) == [target]
+
+
+def test_merge_rules():
+    base = {"model": {"beta": 1.5, "k1": 1}, "drive": {"A": [0.1], "F_P": 0.01},
+            "sweep": {"Gamma": {"min": 0.1, "max": 1, "n": 3}}, "tolerance": 1e-9}
+    out = twoblock_config.merge(base, {"model": {"k1": 2}, "drive": {"A": [0.3]},
+                                       "sweep": {"f": [0.2]}})
+    assert out["model"] == {"beta": 1.5, "k1": 2}
+    assert out["drive"] == {"A": [0.3], "F_P": 0.01}
+    assert out["sweep"] == {"f": [0.2]}          # replaced whole, never both f and Gamma
+    assert base["model"]["k1"] == 1              # base untouched
+
+
+def test_figure_writes_png_pdf_and_sidecar(tmp_path):
+    data = tmp_path / "in.csv"
+    data.write_text("A,F_P\n1,2\n")
+    script = tmp_path / "tiny_fig.py"
+    script.write_text(
+        "import sys\n"
+        f"sys.path.insert(0, {str(SCRIPTS)!r})\n"
+        "import figlib, matplotlib.pyplot as plt\n"
+        "p = figlib.figure_parser('t'); p.add_argument('--data'); a = p.parse_args()\n"
+        "fig, ax = plt.subplots(); ax.plot([1, 2], [3, 4])\n"
+        "figlib.finish(fig, a, [a.data])\n")
+    stem = tmp_path / "figX_test"
+    cmd = [sys.executable, str(script), "--data", str(data), "--out", str(stem), "--scale",
+           "smoke", "--section", json.dumps({"k": 1})]
+    subprocess.run(cmd, check=True, cwd=REPO)
+    first = (tmp_path / "figX_test.pdf").read_bytes()
+    side = json.loads((tmp_path / "figX_test.json").read_text())
+    assert side["scale"] == "smoke" and side["config"] == {"k": 1}
+    assert side["inputs"][0]["sha256"] == wfio.sha256_of(data)
+    assert side["git_commit"]
+    assert set(side["outputs_sha256"]) == {"figX_test.png", "figX_test.pdf"}
+    assert not [p for p in tmp_path.iterdir() if ".partial" in p.name]
+    subprocess.run(cmd, check=True, cwd=REPO)
+    assert (tmp_path / "figX_test.pdf").read_bytes() == first    # byte-reproducible PDF

@@ -1,0 +1,84 @@
+"""The config schema accepts the three scales and rejects what it should."""
+import copy
+
+import jsonschema
+import pytest
+import yaml
+
+from conftest import REPO
+
+SCHEMA = yaml.safe_load((REPO / "workflow/schemas/config.schema.yaml").read_text())
+
+
+def load(scale):
+    return yaml.safe_load((REPO / f"workflow/config/{scale}.yaml").read_text())
+
+
+def errors(cfg):
+    return list(jsonschema.Draft7Validator(SCHEMA).iter_errors(cfg))
+
+
+@pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
+def test_scales_are_valid(scale):
+    assert errors(load(scale)) == []
+
+
+def test_scale_name_matches_file():
+    for scale in ["smoke", "quick", "paper"]:
+        assert load(scale)["scale"] == scale
+
+
+def mutate(fn):
+    cfg = copy.deepcopy(load("smoke"))
+    fn(cfg)
+    return errors(cfg)
+
+
+def test_negative_dem_amplitude_rejected():
+    assert mutate(lambda c: c["dem"]["fig1_K_map"].update(amplitudes_m=[-6e-6, 26e-6]))
+
+
+def test_negative_twoblock_amplitude_rejected():
+    assert mutate(lambda c: c["twoblock"]["fig7"]["override"]["drive"].update(A=[-0.1]))
+    assert mutate(lambda c: c["twoblock"]["fig7"]["override"]["drive"].update(
+        A={"min": -0.1, "max": 1, "n": 3}))
+
+
+def test_zero_frequency_rejected():
+    assert mutate(lambda c: c["dem"].update(frequencies_Hz=[0, 100]))
+
+
+def test_unknown_keys_rejected():
+    assert mutate(lambda c: c.update(scael="smoke"))                        # top level
+    assert mutate(lambda c: c["twoblock"].update(fig10={"base": "x", "mu_min": False}))
+    assert mutate(lambda c: c["twoblock"]["fig7"]["override"].update(sweeps={}))
+    assert mutate(lambda c: c["dem"]["fig4_eta_pressure"].update(presure_Pa=[92]))
+
+
+def test_unknown_scale_rejected():
+    assert mutate(lambda c: c.update(scale="huge"))
+
+
+def test_sweep_needs_exactly_one_variable():
+    assert mutate(lambda c: c["twoblock"]["fig7"]["override"].update(
+        sweep={"f": 0.1, "Gamma": 1.0}))
+
+
+def test_dem_parts_marked_as_needing_rheometer():
+    for scale in ["smoke", "quick", "paper"]:
+        dem = load(scale)["dem"]
+        assert dem["enabled"] is False
+        assert "rheometer" in dem["requires"]
+
+
+def test_paper_grids_are_the_spec_grids():
+    dem = load("paper")["dem"]
+    assert dem["frequencies_Hz"] == [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000]
+    um = lambda xs: [round(x * 1e6, 6) for x in xs]  # noqa: E731
+    assert um(dem["fig1_K_map"]["amplitudes_m"]) == [6, 10, 14, 20, 26, 40, 58]
+    assert um(dem["fig3_eta_gamma"]["amplitudes_m"]) == [14, 26, 58]
+    assert dem["fig3_eta_gamma"]["seeds"] == 3
+    assert um(dem["fig4_eta_pressure"]["amplitudes_m"]) == [6, 14, 26, 58]
+    assert dem["fig4_eta_pressure"]["pressures_Pa"] == [31, 92, 308, 924]
+    assert dem["fig5_K_pressure"]["frequency_Hz"] == 400
+    assert dem["time"]["transient"] == 13.0 and dem["time"]["measure"] == 33.0

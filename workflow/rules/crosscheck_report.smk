@@ -1,0 +1,79 @@
+# Summary of vibro against the LAMMPS references: runs the verification binaries of
+# tests/verification (built by tools/setup.sh), collects the deviations they print into
+# results/<scale>/crosscheck/table.csv and draws figures/crosscheck_lammps.{png,pdf}.
+# The references themselves are not inputs (that would tie this report to the LAMMPS reruns of
+# rules/lammps.smk); their content digest is a parameter instead, so regenerated references
+# rerun the binaries. The binaries are ancient() inputs with their digest as a parameter
+# (see file_digest in common.smk).
+import hashlib
+from pathlib import Path
+
+CROSSCHECK_TESTS = config["crosscheck"]["tests"]
+
+
+def reference_digest(root="reference/lammps"):
+    h = hashlib.sha256()
+    for p in sorted(Path(root).rglob("*")):
+        if p.is_file():
+            h.update(str(p).encode())
+            h.update(hashlib.sha256(p.read_bytes()).digest())
+    return h.hexdigest()
+
+
+localrules: crosscheck_table, crosscheck_figure, crosscheck_report
+
+
+rule crosscheck_test:
+    """One verification binary with --gtest_output=json; its stdout carries the deviations."""
+    input:
+        binary=lambda w: ancient(CROSSCHECK_TESTS[w.kind]),
+        script="workflow/scripts/crosscheck_run.py",
+    output:
+        json=f"{RES}/crosscheck/{{kind}}.json",
+        stdout=f"{RES}/crosscheck/{{kind}}.txt",
+    params:
+        references=reference_digest(),
+        binary_sha256=lambda w: file_digest(CROSSCHECK_TESTS[w.kind]),
+    wildcard_constraints:
+        kind="|".join(sorted(CROSSCHECK_TESTS)),
+    threads: 1
+    resources:
+        runtime=10,
+        mem_mb=1000,
+    shell:
+        "{PY} {input.script} {input.binary} --json {output.json} --stdout {output.stdout}"
+
+
+rule crosscheck_table:
+    input:
+        runs=expand(f"{RES}/crosscheck/{{kind}}.{{ext}}", kind=sorted(CROSSCHECK_TESTS),
+                    ext=["txt", "json"]),
+        script="workflow/scripts/crosscheck_table.py",
+        lib=["workflow/scripts/crosscheck_parse.py", "workflow/scripts/wfio.py"],
+    output:
+        f"{RES}/crosscheck/table.csv",
+    params:
+        runs=" ".join(f"{k}:{RES}/crosscheck/{k}.txt:{RES}/crosscheck/{k}.json"
+                      for k in sorted(CROSSCHECK_TESTS)),
+    shell:
+        "{PY} {input.script} --out {output} {params.runs}"
+
+
+rule crosscheck_figure:
+    input:
+        table=f"{RES}/crosscheck/table.csv",
+        script="workflow/scripts/crosscheck_figure.py",
+        lib=FIGLIB,
+    output:
+        **figure_files("crosscheck_lammps"),
+    params:
+        args=figure_args("crosscheck_lammps", "crosscheck_figure", config["crosscheck"]),
+    shell:
+        "{PY} {input.script} --table {input.table} {params.args}"
+
+
+rule crosscheck_report:
+    """Target: the deviation table and its figure."""
+    input:
+        rules.crosscheck_table.output,
+        rules.crosscheck_figure.output,

@@ -1,0 +1,130 @@
+# Two-block and one-particle models (seed appendix C; docs/twoblock.md): Figures 7, 8, 9 and the
+# one-particle energy. Each job is a base config from workflow/config/twoblock/ with the scale's
+# overrides (config twoblock.<job>), run by `vibro twoblock`.
+TWOBLOCK = config["twoblock"]
+
+
+wildcard_constraints:
+    job="|".join(sorted(TWOBLOCK)),
+
+
+localrules: twoblock_config, twoblock_collapse, fig7_twoblock_mu, fig8_twoblock_mumin,
+    fig9_twoblock_schematic, one_particle_energy_figure, twoblock_figures
+
+
+rule twoblock_config:
+    """The vibro config of one job: base config + the scale's overrides."""
+    input:
+        base=lambda w: TWOBLOCK[w.job]["base"],
+        script="workflow/scripts/twoblock_config.py",
+    output:
+        f"{RES}/twoblock/{{job}}.yaml",
+    params:
+        override=lambda w: json_arg(TWOBLOCK[w.job].get("override", {})),
+    shell:
+        "{PY} {input.script} {input.base} --override {params.override} --out {output}"
+
+
+rule twoblock_run:
+    """`vibro twoblock` (sweep, or --mu-min); vibro writes OUT.tmp.<pid> and renames it."""
+    input:
+        config=f"{RES}/twoblock/{{job}}.yaml",
+        vibro=ancient(VIBRO),
+    output:
+        f"{RES}/twoblock/{{job}}.csv",
+    log:
+        f"{RES}/logs/twoblock/{{job}}.log",
+    params:
+        mode=lambda w: "--mu-min" if TWOBLOCK[w.job]["mu_min"] else "",
+        vibro_sha256=file_digest(VIBRO),
+    threads: 1
+    resources:
+        runtime=60,
+        mem_mb=1000,
+    shell:
+        "{input.vibro} --version > {log} && "
+        "{input.vibro} twoblock {input.config} {params.mode} --out {output} 2>> {log}"
+
+
+rule twoblock_collapse:
+    """How well mu_min(A) collapses over A/F_P, A^1.5/F_P and A^2/F_P (Hertz and Hooke)."""
+    input:
+        hertz=f"{RES}/twoblock/fig8_hertz.csv",
+        hooke=f"{RES}/twoblock/fig8_hooke.csv",
+        script="workflow/scripts/twoblock_collapse.py",
+        lib=["workflow/scripts/twoblock_analysis.py", "workflow/scripts/wfio.py"],
+    output:
+        f"{RES}/twoblock/fig8_collapse.csv",
+    shell:
+        "{PY} {input.script} --hertz {input.hertz} --hooke {input.hooke} --out {output}"
+
+
+rule fig7_twoblock_mu:
+    input:
+        data=f"{RES}/twoblock/fig7.csv",
+        config=f"{RES}/twoblock/fig7.yaml",
+        script="workflow/scripts/fig7_twoblock_mu.py",
+        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+    output:
+        **figure_files("fig7_twoblock_mu"),
+    params:
+        args=figure_args("fig7_twoblock_mu", "fig7_twoblock_mu", TWOBLOCK["fig7"]),
+    shell:
+        "{PY} {input.script} --data {input.data} --config {input.config} {params.args}"
+
+
+rule fig8_twoblock_mumin:
+    input:
+        hertz=f"{RES}/twoblock/fig8_hertz.csv",
+        hooke=f"{RES}/twoblock/fig8_hooke.csv",
+        collapse=f"{RES}/twoblock/fig8_collapse.csv",
+        configs=[f"{RES}/twoblock/fig8_hertz.yaml", f"{RES}/twoblock/fig8_hooke.yaml"],
+        script="workflow/scripts/fig8_twoblock_mumin.py",
+        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+    output:
+        **figure_files("fig8_twoblock_mumin"),
+    params:
+        args=figure_args("fig8_twoblock_mumin", "fig8_twoblock_mumin",
+                         {k: TWOBLOCK[k] for k in ("fig8_hertz", "fig8_hooke")}),
+    shell:
+        "{PY} {input.script} --hertz {input.hertz} --hooke {input.hooke}"
+        " --collapse {input.collapse} --configs {input.configs} {params.args}"
+
+
+rule fig9_twoblock_schematic:
+    """A drawing of the model; the parameter values shown are read from the Figure 7 config."""
+    input:
+        config=f"{RES}/twoblock/fig7.yaml",
+        script="workflow/scripts/fig9_twoblock_schematic.py",
+        lib=FIGLIB,
+    output:
+        **figure_files("fig9_twoblock_schematic"),
+    params:
+        args=figure_args("fig9_twoblock_schematic", "fig9_twoblock_schematic", TWOBLOCK["fig7"]),
+    shell:
+        "{PY} {input.script} --config {input.config} {params.args}"
+
+
+rule one_particle_energy_figure:
+    input:
+        data=f"{RES}/twoblock/one_particle_energy.csv",
+        config=f"{RES}/twoblock/one_particle_energy.yaml",
+        script="workflow/scripts/one_particle_energy.py",
+        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+    output:
+        **figure_files("one_particle_energy"),
+    params:
+        args=figure_args("one_particle_energy", "one_particle_energy_figure",
+                         TWOBLOCK["one_particle_energy"]),
+    shell:
+        "{PY} {input.script} --data {input.data} --config {input.config} {params.args}"
+
+
+rule twoblock_figures:
+    """Target: every two-block figure (7, 8, 9, one-particle energy) and the collapse table."""
+    input:
+        rules.fig7_twoblock_mu.output,
+        rules.fig8_twoblock_mumin.output,
+        rules.fig9_twoblock_schematic.output,
+        rules.one_particle_energy_figure.output,
+        rules.twoblock_collapse.output,

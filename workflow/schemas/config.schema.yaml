@@ -1,0 +1,161 @@
+# JSON schema (draft-07, written in YAML) of a workflow config: workflow/config/{smoke,quick,paper}.yaml.
+# The Snakefile validates the merged config against it before building the DAG; unknown keys are
+# errors, as in vibro's own configs. All quantities in SI units unless the key says otherwise;
+# the two-block model is dimensionless (m = k = l0 = 1).
+$schema: "http://json-schema.org/draft-07/schema#"
+description: vibro workflow configuration
+type: object
+additionalProperties: false
+required: [scale, twoblock, crosscheck, dem]
+
+definitions:
+  positive_number:
+    type: number
+    exclusiveMinimum: 0
+  positive_list:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/positive_number"}
+  # vibro twoblock grid forms: a number, a list, or {min, max, n, log}
+  grid:
+    oneOf:
+      - $ref: "#/definitions/positive_number"
+      - $ref: "#/definitions/positive_list"
+      - type: object
+        additionalProperties: false
+        required: [min, max, n]
+        properties:
+          min: {$ref: "#/definitions/positive_number"}
+          max: {$ref: "#/definitions/positive_number"}
+          n: {type: integer, minimum: 1}
+          log: {type: boolean}
+  twoblock_override:
+    description: >-
+      keys replaced in the base config (docs/twoblock.md); mappings merge key by key except
+      `sweep`, which is replaced whole
+    type: object
+    additionalProperties: false
+    properties:
+      model:
+        type: object
+        additionalProperties: false
+        properties:
+          kind: {enum: [two_block, one_particle]}
+          beta: {enum: [1, 1.5]}
+          k1: {$ref: "#/definitions/positive_number"}
+          k2: {$ref: "#/definitions/positive_number"}
+          gamma: {$ref: "#/definitions/positive_number"}
+          l0: {$ref: "#/definitions/positive_number"}
+          mass: {$ref: "#/definitions/positive_number"}
+          gamma0: {$ref: "#/definitions/grid"}
+          alpha: {type: number}
+      drive:
+        type: object
+        additionalProperties: false
+        properties:
+          A: {$ref: "#/definitions/grid"}
+          F_P: {$ref: "#/definitions/grid"}
+      sweep:
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        maxProperties: 1
+        properties:
+          f: {$ref: "#/definitions/grid"}
+          Gamma: {$ref: "#/definitions/grid"}
+      transient_periods: {type: integer, minimum: 1}
+      measure_periods: {type: integer, minimum: 2}
+      irregular_periods: {type: integer, minimum: 2}
+      max_orbit_period: {type: integer, minimum: 1}
+      max_transient_time: {$ref: "#/definitions/positive_number"}
+      tolerance: {type: number, minimum: 1.0e-14, maximum: 1.0e-4}
+  twoblock_job:
+    type: object
+    additionalProperties: false
+    required: [base, mu_min]
+    properties:
+      base: {type: string, description: "vibro twoblock config the job starts from"}
+      mu_min: {type: boolean, description: "run with --mu-min"}
+      override: {$ref: "#/definitions/twoblock_override", default: {}}
+  dem_grid:
+    type: object
+    additionalProperties: false
+    properties:
+      amplitudes_m: {$ref: "#/definitions/positive_list"}
+      amplitude_m: {$ref: "#/definitions/positive_number"}
+      pressure_Pa: {$ref: "#/definitions/positive_number"}
+      pressures_Pa: {$ref: "#/definitions/positive_list"}
+      frequency_Hz: {$ref: "#/definitions/positive_number"}
+      frequencies_Hz: {$ref: "#/definitions/positive_list"}
+      seeds: {type: integer, minimum: 1}
+      vane: {type: boolean}
+      lid: {type: boolean}
+      wall_tangential: {type: boolean}
+
+properties:
+  scale:
+    enum: [smoke, quick, paper]
+    description: "names the results folder results/<scale>/ and is recorded in every sidecar"
+  vibro: {type: string, default: build/vibro, description: "the vibro binary"}
+  lmp: {type: string, default: lmp, description: "LAMMPS binary (rules/lammps.smk)"}
+  results: {type: string, default: results, description: "root of the results/<scale>/ trees"}
+  figures: {type: string, default: figures, description: "folder of the figures and sidecars"}
+
+  twoblock:
+    type: object
+    additionalProperties: false
+    required: [fig7, fig8_hertz, fig8_hooke, one_particle_energy]
+    properties:
+      fig7: {$ref: "#/definitions/twoblock_job"}
+      fig8_hertz: {$ref: "#/definitions/twoblock_job"}
+      fig8_hooke: {$ref: "#/definitions/twoblock_job"}
+      one_particle_energy: {$ref: "#/definitions/twoblock_job"}
+
+  crosscheck:
+    type: object
+    additionalProperties: false
+    required: [tests]
+    properties:
+      tests:
+        description: GoogleTest binaries of tests/verification, run with --gtest_output=json
+        type: object
+        additionalProperties: false
+        required: [two_body, shaken_bed]
+        properties:
+          two_body: {type: string}
+          shaken_bed: {type: string}
+
+  experiment:
+    description: >-
+      experimental data files (not available offline); a missing file leaves the panel with a note
+    type: object
+    additionalProperties: false
+    properties:
+      fig3a: {type: string, default: reference/experiment/fig3a_eta_vs_gamma.csv}
+    default: {}
+
+  dem:
+    description: >-
+      DEM sweeps of Figures 1-6 (SPEC grids). They need the rheometer scene (vane, lid,
+      funnel container), which vibro does not have yet: `enabled` must stay false until
+      rules/dem.smk exists.
+    type: object
+    additionalProperties: false
+    required: [enabled, time, frequencies_Hz]
+    properties:
+      enabled: {type: boolean}
+      requires: {type: string}
+      time:
+        type: object
+        additionalProperties: false
+        required: [dt, transient, measure]
+        properties:
+          dt: {$ref: "#/definitions/positive_number"}
+          transient: {$ref: "#/definitions/positive_number", description: "t0 [s]"}
+          measure: {$ref: "#/definitions/positive_number", description: "T [s]"}
+      frequencies_Hz: {$ref: "#/definitions/positive_list"}
+      fig1_K_map: {$ref: "#/definitions/dem_grid"}
+      fig3_eta_gamma: {$ref: "#/definitions/dem_grid"}
+      fig4_eta_pressure: {$ref: "#/definitions/dem_grid"}
+      fig5_K_pressure: {$ref: "#/definitions/dem_grid"}
+      fig6_wall_power: {$ref: "#/definitions/dem_grid"}
