@@ -42,6 +42,7 @@ definitions:
         properties:
           kind: {enum: [two_block, one_particle]}
           beta: {enum: [1, 1.5]}
+          spring: {enum: [compression, length], description: "force law, docs/twoblock.md"}
           k1: {$ref: "#/definitions/positive_number"}
           k2: {$ref: "#/definitions/positive_number"}
           gamma: {$ref: "#/definitions/positive_number"}
