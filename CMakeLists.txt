@@ -32,7 +32,10 @@ if(VIBRO_WERROR)
 endif()
 add_library(vibro_flags INTERFACE)
 # sqrt without errno lets the compiler emit the instruction inline; results are unchanged.
-target_compile_options(vibro_flags INTERFACE -fno-math-errno)
+# No contraction into fused multiply-adds: results then do not depend on the instruction set
+# (the vectorised contact law runs AVX-512, AVX2 or SSE4.1 code by machine) and follow LAMMPS'
+# own rounding on x86-64.
+target_compile_options(vibro_flags INTERFACE -fno-math-errno -ffp-contract=off)
 if(VIBRO_NATIVE)
   target_compile_options(vibro_flags INTERFACE -march=native)
 endif()

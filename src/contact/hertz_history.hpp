@@ -75,7 +75,7 @@ struct ContactForce {
   // LAMMPS tests |s| != 0 (taken before the projection); |s|^2 != 0 is the same test.
   const bool shear_nonzero = shear.squaredNorm() != 0.0;
   if (update_history) {
-    const double rsht = shear.dot(del) * rsqinv;
+    const double rsht = (shear.x() * del.x() + shear.y() * del.y() + shear.z() * del.z()) * rsqinv;
     shear -= rsht * del;
   }
 
@@ -84,7 +84,7 @@ struct ContactForce {
   Vec3 fs = -polyhertz * (mat.kt * shear + meff_gt * vtr);
 
   // Coulomb cap, compared squared to spare two square roots on the common unsliding path.
-  const double fs_sq = fs.squaredNorm();
+  const double fs_sq = fs.x() * fs.x() + fs.y() * fs.y() + fs.z() * fs.z();
   const double fn_limit = mat.mu * std::fabs(ccel * r);
   if (fs_sq > fn_limit * fn_limit) {
     if (shear_nonzero) {

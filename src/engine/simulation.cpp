@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "contact/hertz_history.hpp"
+#include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 
 namespace vibro {
@@ -31,7 +32,8 @@ Simulation::Simulation(SimulationSetup s)
       dt_(s.dt_s),
       skin_(s.skin_m),
       track_energy_(s.track_energy),
-      max_overlap_ratio_(s.max_overlap_ratio) {
+      max_overlap_ratio_(s.max_overlap_ratio),
+      block_(std::make_unique<ContactBlock>()) {
   const std::size_t n = p_.size();
   for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &v_prev_, &w_prev_, &f_pair_prev_,
                   &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
@@ -145,56 +147,73 @@ void Simulation::compute_forces(bool update_history) {
 }
 
 void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
+  // Touching pairs are gathered into blocks of arrays, the contact law runs vectorised over a
+  // block, and the forces are scattered back in list order: the same sums in the same order as
+  // a contact-by-contact loop, so the results are identical.
+  ContactBlock& b = *block_;
+  int slot_i[ContactBlock::kSize], slot_j[ContactBlock::kSize], slot_k[ContactBlock::kSize];
+  std::size_t n = 0;
   int touching = 0;
   double worst_ratio = 0.0;
   int worst_i = -1, worst_j = -1;
+  auto flush = [&]() {
+    hertz_history_block(mat_, dt_, update_history, n, b);
+    for (std::size_t m = 0; m < n; ++m) {
+      const int i = slot_i[m], j = slot_j[m];
+      const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
+      const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
+      f[i] += force;
+      f[j] -= force;
+      t[i] -= p_.radius[i] * g;
+      t[j] -= p_.radius[j] * g;
+      pairs_.shear(slot_k[m]) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
+      const double ratio = b.overlap[m] / std::min(p_.radius[i], p_.radius[j]);
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst_i = i;
+        worst_j = j;
+      }
+    }
+    n = 0;
+  };
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const Vec3 xi = p_.x[i];
-    const Vec3 vi = p_.v[i];
-    const Vec3 wi = p_.omega[i];
     const double ri = p_.radius[i];
     const double mi = p_.mass[i];
-    // Accumulate grain i's force in registers (same summation order as through memory).
-    Vec3 fi = f[i];
-    Vec3 ti = t[i];
     for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const int j = pairs_.partner(k);
-      ContactKinematics c;
-      c.delta = xi - p_.x[j];
-      c.rsq = c.delta.squaredNorm();
+      const Vec3 del = xi - p_.x[j];
+      const double rsq = del.squaredNorm();
       const double rj = p_.radius[j];
       const double radsum = ri + rj;
-      if (c.rsq >= radsum * radsum) {
+      if (rsq >= radsum * radsum) {
         pairs_.shear(k).setZero();  // contact open: history dropped
         continue;
       }
       ++touching;
-      c.contact_distance = radsum;
-      c.reduced_radius = ri * rj / radsum;
-      c.reduced_mass = mi * p_.mass[j] / (mi + p_.mass[j]);
-      c.relative_velocity = vi - p_.v[j];
-      c.spin_sum = ri * wi + rj * p_.omega[j];
-      const ContactForce out = hertz_history(mat_, c, dt_, update_history, pairs_.shear(k));
-      fi += out.force;
-      f[j] -= out.force;
-      ti -= ri * out.n_cross_ft;
-      t[j] -= rj * out.n_cross_ft;
-      const double ratio = out.overlap / std::min(ri, rj);
-      if (ratio > worst_ratio) {
-        worst_ratio = ratio;
-        worst_i = static_cast<int>(i);
-        worst_j = j;
-      }
+      const Vec3 vr = p_.v[i] - p_.v[j];
+      const Vec3 ws = ri * p_.omega[i] + rj * p_.omega[j];
+      const Vec3& sh = pairs_.shear(k);
+      b.dx[n] = del.x(), b.dy[n] = del.y(), b.dz[n] = del.z();
+      b.vx[n] = vr.x(), b.vy[n] = vr.y(), b.vz[n] = vr.z();
+      b.wx[n] = ws.x(), b.wy[n] = ws.y(), b.wz[n] = ws.z();
+      b.sx[n] = sh.x(), b.sy[n] = sh.y(), b.sz[n] = sh.z();
+      b.radsum[n] = radsum;
+      b.reff[n] = ri * rj / radsum;
+      b.meff[n] = mi * p_.mass[j] / (mi + p_.mass[j]);
+      slot_i[n] = static_cast<int>(i);
+      slot_j[n] = j;
+      slot_k[n] = k;
+      if (++n == ContactBlock::kSize) flush();
     }
-    f[i] = fi;
-    t[i] = ti;
   }
+  flush();
   pair_contacts_ = touching;
   if (worst_ratio > max_overlap_ratio_) {
     std::ostringstream s;
     s << "grains " << p_.id[worst_i] << " and " << p_.id[worst_j] << " overlap by "
-      << worst_ratio << " of the smaller radius " << where(step_, time())
-      << " (limit " << max_overlap_ratio_
+      << worst_ratio << " of the smaller radius " << where(step_, time()) << " (limit "
+      << max_overlap_ratio_
       << "): the time step is too coarse for the impact speeds, or the initial state is bad";
     throw RuntimeFailure(s.str());
   }

@@ -6,9 +6,11 @@
 // Forces: grain-grain contacts, then wall contacts, then gravity, in that order (LAMMPS'
 // pair-then-fixes order).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "contact/hertz_history_batch.hpp"
 #include "contact/material.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particle_state.hpp"
@@ -96,6 +98,7 @@ class Simulation {
   double shift_at_build_ = 0.0;
   bool setup_done_ = false;
 
+  std::unique_ptr<ContactBlock> block_;  // scratch for the vectorised contact law
   std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
   // Per-grain force parts (the ledger needs them separately).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
