@@ -35,6 +35,19 @@ Simulation::Simulation(SimulationSetup s)
       max_overlap_ratio_(s.max_overlap_ratio),
       block_(std::make_unique<ContactBlock>()) {
   const std::size_t n = p_.size();
+  bodies_ = std::move(s.bodies);
+  body_of_.assign(n, -1);
+  contact_mass_ = p_.mass;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    for (int i : bodies_[b]->members()) {
+      if (i < 0 || static_cast<std::size_t>(i) >= n || body_of_[i] != -1) {
+        throw InputError("body " + bodies_[b]->name() + ": member index " + std::to_string(i) +
+                         " is out of range or already in another body");
+      }
+      body_of_[i] = static_cast<int>(b);
+      contact_mass_[i] = bodies_[b]->body_mass();
+    }
+  }
   for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &v_prev_, &w_prev_, &f_pair_prev_,
                   &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
     a->assign(n, Vec3::Zero());
@@ -42,7 +55,7 @@ Simulation::Simulation(SimulationSetup s)
 }
 
 void Simulation::build_lists() {
-  pairs_.build(p_.x, p_.radius, skin_);
+  pairs_.build(p_.x, p_.radius, skin_, bodies_.empty() ? nullptr : &body_of_);
   shift_at_build_ = wall_shift();
   wall_list_.build(p_.x, p_.radius, walls_, shift_at_build_, skin_);
   x_at_build_ = p_.x;
@@ -58,8 +71,10 @@ bool Simulation::needs_rebuild(double max_sq) const {
 
 void Simulation::setup() {
   precompute_kicks();
+  for (const auto& b : bodies_) b->place_members(p_, time());
   build_lists();
   compute_forces(/*update_history=*/false);
+  for (const auto& b : bodies_) b->setup_forces(p_, time());
   check_finite();
   ledger_ = EnergyLedger{};
   ledger_.kinetic_initial = kinetic_energy_translational() + kinetic_energy_rotational();
@@ -75,8 +90,10 @@ void Simulation::precompute_kicks() {
   kick_v_.resize(p_.size());
   kick_w_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    kick_v_[i] = dtf / p_.mass[i];
-    kick_w_[i] = dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]);
+    // Body members move with their body, not by nve/sphere.
+    const bool free = body_of_[i] < 0;
+    kick_v_[i] = free ? dtf / p_.mass[i] : 0.0;
+    kick_w_[i] = free ? dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]) : 0.0;
   }
 }
 
@@ -119,10 +136,17 @@ void Simulation::step() {
     p_.x[i] += dt_ * p_.v[i];
     max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
   }
+  if (!bodies_.empty()) {
+    for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (body_of_[i] >= 0) max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+    }
+  }
   // A non-finite displacement fails the comparison too; check_finite then names the grain.
   if (!(max_sq <= 1e300)) check_finite();
   if (needs_rebuild(max_sq)) build_lists();
   compute_forces(/*update_history=*/true);
+  for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
   if (!half_kick()) check_finite();
   if (track_energy_) accumulate_ledger();
 }
@@ -141,7 +165,9 @@ void Simulation::compute_forces(bool update_history) {
   pair_forces(update_history, f_pair_, t_pair_);
   wall_forces(update_history, f_wall_, t_wall_);
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    p_.f[i] = f_pair_[i] + f_wall_[i] + p_.mass[i] * gravity_;
+    // Bodies apply their own gravity (their mass need not be the members' sum).
+    const double m_grav = body_of_[i] < 0 ? p_.mass[i] : 0.0;
+    p_.f[i] = f_pair_[i] + f_wall_[i] + m_grav * gravity_;
     p_.torque[i] = t_pair_[i] + t_wall_[i];
   }
 }
@@ -179,7 +205,7 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const Vec3 xi = p_.x[i];
     const double ri = p_.radius[i];
-    const double mi = p_.mass[i];
+    const double mi = contact_mass_[i];
     for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
       const int j = pairs_.partner(k);
       const Vec3 del = xi - p_.x[j];
@@ -200,7 +226,7 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
       b.sx[n] = sh.x(), b.sy[n] = sh.y(), b.sz[n] = sh.z();
       b.radsum[n] = radsum;
       b.reff[n] = ri * rj / radsum;
-      b.meff[n] = mi * p_.mass[j] / (mi + p_.mass[j]);
+      b.meff[n] = mi * contact_mass_[j] / (mi + contact_mass_[j]);
       slot_i[n] = static_cast<int>(i);
       slot_j[n] = j;
       slot_k[n] = k;
@@ -240,7 +266,7 @@ void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vec
       c.rsq = wc.rsq;
       c.contact_distance = ri;
       c.reduced_radius = wall_reduced_radius(ri, wc.curvature_radius);
-      c.reduced_mass = p_.mass[i];
+      c.reduced_mass = contact_mass_[i];
       c.relative_velocity = p_.v[i] - vwall;
       c.spin_sum = ri * p_.omega[i];
       const ContactForce out = hertz_history(mat_, c, dt_, update_history, wall_list_.shear(k));

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bodies/rigid_body.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "contact/material.hpp"
 #include "engine/energy_ledger.hpp"
@@ -32,6 +33,8 @@ struct SimulationSetup {
   bool track_energy = true;
   // A contact whose overlap exceeds this fraction of the smaller radius stops the run.
   double max_overlap_ratio = 0.5;
+  // Rigid clumps whose members are entries of `particles` (see bodies/rigid_body.hpp).
+  std::vector<std::shared_ptr<RigidBody>> bodies;
 };
 
 class Simulation {
@@ -65,6 +68,9 @@ class Simulation {
   double dissipated_energy() const { return ledger_.dissipated(elastic_energy()); }
   std::int64_t neighbor_builds() const { return pairs_.build_count(); }
   const VerletList& pair_list() const { return pairs_; }
+  const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
+  // Index of the body grain i belongs to, or -1 for a free grain.
+  int body_of(std::size_t i) const { return body_of_[i]; }
 
   // Moves the time origin (after a settling phase): the step counter restarts at 0.
   void reset_clock();
@@ -83,6 +89,9 @@ class Simulation {
 
   ParticleState p_;
   std::vector<Wall> walls_;
+  std::vector<std::shared_ptr<RigidBody>> bodies_;
+  std::vector<int> body_of_;            // -1: free grain
+  std::vector<double> contact_mass_;    // m used in m*: the grain's, or its body's
   Material mat_;
   Drive drive_;
   Vec3 gravity_;

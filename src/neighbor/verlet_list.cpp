@@ -7,7 +7,7 @@
 namespace vibro {
 
 void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                       double skin) {
+                       double skin, const std::vector<int>* group) {
   const std::size_t n = x.size();
   ++builds_;
   new_offsets_.assign(n + 1, 0);
@@ -69,6 +69,7 @@ void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& ra
           const std::size_t c = (static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + xc;
           for (int j = cell_head_[c]; j >= 0; j = cell_next_[j]) {
             if (static_cast<std::size_t>(j) <= i) continue;
+            if (group && (*group)[i] >= 0 && (*group)[i] == (*group)[j]) continue;
             const double cut = radius[i] + radius[j] + skin;
             if ((x[i] - x[j]).squaredNorm() < cut * cut) new_partner_.push_back(j);
           }

@@ -13,7 +13,10 @@ namespace vibro {
 
 class VerletList {
  public:
-  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin);
+  // `group`, if given, holds a group index per particle (-1: none); pairs within one group (the
+  // members of one rigid body) are not listed.
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+             const std::vector<int>* group = nullptr);
 
   std::size_t pair_count() const { return partner_.size(); }
   int begin(std::size_t i) const { return offsets_[i]; }

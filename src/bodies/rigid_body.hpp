@@ -1,0 +1,38 @@
+#pragma once
+// A rigid clump of grains with constrained degrees of freedom (the vane: rotation about a fixed
+// axis; the lid: translation along z). Its members are ordinary entries of the ParticleState, so
+// contacts with them use the same pair and wall code; the engine
+//   - uses body_mass() as the member's m in m* (as LAMMPS does for `fix rigid` bodies),
+//   - skips pairs of members of the same body, applies no gravity and no nve/sphere update to
+//     members,
+//   - calls initial_integrate() after the grains' drift (the body sets its members' x, v, omega)
+//     and final_integrate() after the forces (the body reads its members' f and torque, adds its
+//     own external loads, and sets its members' v and omega).
+// One virtual call per body per half step; nothing per contact.
+#include <string>
+#include <vector>
+
+#include "engine/particle_state.hpp"
+
+namespace vibro {
+
+class RigidBody {
+ public:
+  virtual ~RigidBody() = default;
+  virtual const std::vector<int>& members() const = 0;  // indices into the ParticleState
+  virtual double body_mass() const = 0;                 // [kg]
+  virtual std::string name() const = 0;
+  // Half kick of the body's velocity from the last forces, drift of its coordinate, then the
+  // members' x, v, omega from the new state. `t_s` is the time after the drift.
+  virtual void initial_integrate(ParticleState& p, double dt, double t_s) = 0;
+  // Second half kick from the members' current f and torque; sets members' v and omega.
+  virtual void final_integrate(ParticleState& p, double dt, double t_s) = 0;
+  // Sets the members' x, v, omega from the body's current state (at setup, before any force).
+  virtual void place_members(ParticleState& p, double t_s) const = 0;
+  // Reads the members' forces at setup (no kick) so that the first half kick has them.
+  virtual void setup_forces(const ParticleState& p, double t_s) = 0;
+  // Kinetic energy of the body's constrained motion [J].
+  virtual double kinetic_energy() const = 0;
+};
+
+}  // namespace vibro
