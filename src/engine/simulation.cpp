@@ -1,6 +1,9 @@
 #include "engine/simulation.hpp"
 
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <sstream>
 
 #include "contact/hertz_history.hpp"
@@ -172,16 +175,102 @@ void Simulation::compute_forces(bool update_history) {
   }
 }
 
+void Simulation::set_threads(int threads) {
+  if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
+#ifndef _OPENMP
+  threads = 1;  // built without OpenMP
+#endif
+  threads_ = threads;
+  thread_blocks_.clear();
+  thread_f_.clear();
+  thread_t_.clear();
+  if (threads_ > 1) {
+    for (int k = 0; k < threads_; ++k) {
+      thread_blocks_.push_back(std::make_unique<ContactBlock>());
+      thread_f_.emplace_back(p_.size(), Vec3::Zero());
+      thread_t_.emplace_back(p_.size(), Vec3::Zero());
+    }
+  }
+}
+
+namespace {
+
+// Combines per-thread overlap statistics in thread order (deterministic).
+void merge(const Simulation::OverlapStats& in, Simulation::OverlapStats& out) {
+  out.touching += in.touching;
+  out.power += in.power;
+  if (in.worst_ratio > out.worst_ratio) {
+    out.worst_ratio = in.worst_ratio;
+    out.worst_i = in.worst_i;
+    out.worst_j = in.worst_j;
+    out.worst_wall = in.worst_wall;
+  }
+}
+
+}  // namespace
+
 void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
+  OverlapStats stats;
+  const std::size_t n = p_.size();
+  if (threads_ <= 1) {
+    pair_range(0, n, update_history, f, t, *block_, stats);
+  } else {
+    // Each thread takes a contiguous range of grains holding about the same number of listed
+    // pairs, accumulates into its own buffers, and the buffers are summed in thread order.
+    std::vector<std::size_t> cut(threads_ + 1, n);
+    cut[0] = 0;
+    const double per_thread = static_cast<double>(pairs_.pair_count()) / threads_;
+    int next = 1;
+    for (std::size_t i = 0; i < n && next < threads_; ++i) {
+      if (pairs_.begin(i) >= per_thread * next) cut[next++] = i;
+    }
+    for (; next < threads_; ++next) cut[next] = n;
+    std::vector<OverlapStats> part(threads_);
+#pragma omp parallel num_threads(threads_)
+    {
+#ifdef _OPENMP
+      const int tid = omp_get_thread_num();
+#else
+      const int tid = 0;
+#endif
+      auto& fb = thread_f_[tid];
+      auto& tb = thread_t_[tid];
+      zero(fb);
+      zero(tb);
+      pair_range(cut[tid], cut[tid + 1], update_history, fb, tb, *thread_blocks_[tid], part[tid]);
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec3 fi = thread_f_[0][i], ti = thread_t_[0][i];
+        for (int k = 1; k < threads_; ++k) {
+          fi += thread_f_[k][i];
+          ti += thread_t_[k][i];
+        }
+        f[i] = fi;
+        t[i] = ti;
+      }
+    }
+    for (const auto& s : part) merge(s, stats);
+  }
+  pair_contacts_ = stats.touching;
+  if (stats.worst_ratio > max_overlap_ratio_) {
+    std::ostringstream s;
+    s << "grains " << p_.id[stats.worst_i] << " and " << p_.id[stats.worst_j] << " overlap by "
+      << stats.worst_ratio << " of the smaller radius " << where(step_, time()) << " (limit "
+      << max_overlap_ratio_
+      << "): the time step is too coarse for the impact speeds, or the initial state is bad";
+    throw RuntimeFailure(s.str());
+  }
+}
+
+void Simulation::pair_range(std::size_t i_begin, std::size_t i_end, bool update_history,
+                            std::vector<Vec3>& f, std::vector<Vec3>& t, ContactBlock& b,
+                            OverlapStats& stats) {
   // Touching pairs are gathered into blocks of arrays, the contact law runs vectorised over a
   // block, and the forces are scattered back in list order: the same sums in the same order as
   // a contact-by-contact loop, so the results are identical.
-  ContactBlock& b = *block_;
   int slot_i[ContactBlock::kSize], slot_j[ContactBlock::kSize], slot_k[ContactBlock::kSize];
   std::size_t n = 0;
-  int touching = 0;
-  double worst_ratio = 0.0;
-  int worst_i = -1, worst_j = -1;
   auto flush = [&]() {
     hertz_history_block(mat_, dt_, update_history, n, b);
     for (std::size_t m = 0; m < n; ++m) {
@@ -194,15 +283,15 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
       t[j] -= p_.radius[j] * g;
       pairs_.shear(slot_k[m]) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       const double ratio = b.overlap[m] / std::min(p_.radius[i], p_.radius[j]);
-      if (ratio > worst_ratio) {
-        worst_ratio = ratio;
-        worst_i = i;
-        worst_j = j;
+      if (ratio > stats.worst_ratio) {
+        stats.worst_ratio = ratio;
+        stats.worst_i = i;
+        stats.worst_j = j;
       }
     }
     n = 0;
   };
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  for (std::size_t i = i_begin; i < i_end; ++i) {
     const Vec3 xi = p_.x[i];
     const double ri = p_.radius[i];
     const double mi = contact_mass_[i];
@@ -216,7 +305,7 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
         pairs_.shear(k).setZero();  // contact open: history dropped
         continue;
       }
-      ++touching;
+      ++stats.touching;
       const Vec3 vr = p_.v[i] - p_.v[j];
       const Vec3 ws = ri * p_.omega[i] + rj * p_.omega[j];
       const Vec3& sh = pairs_.shear(k);
@@ -234,23 +323,45 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
     }
   }
   flush();
-  pair_contacts_ = touching;
-  if (worst_ratio > max_overlap_ratio_) {
+}
+
+void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
+  OverlapStats stats;
+  const std::size_t n = p_.size();
+  if (threads_ <= 1) {
+    wall_range(0, n, update_history, f, t, stats);
+  } else {
+    // Each grain's wall forces touch only that grain: static chunks, partial sums in order.
+    std::vector<OverlapStats> part(threads_);
+#pragma omp parallel num_threads(threads_)
+    {
+#ifdef _OPENMP
+      const int tid = omp_get_thread_num();
+#else
+      const int tid = 0;
+#endif
+      const std::size_t chunk = (n + threads_ - 1) / threads_;
+      const std::size_t b = std::min(n, chunk * tid), e = std::min(n, b + chunk);
+      wall_range(b, e, update_history, f, t, part[tid]);
+    }
+    for (const auto& s : part) merge(s, stats);
+  }
+  wall_contacts_ = stats.touching;
+  wall_power_ = stats.power;
+  if (stats.worst_ratio > max_overlap_ratio_) {
     std::ostringstream s;
-    s << "grains " << p_.id[worst_i] << " and " << p_.id[worst_j] << " overlap by "
-      << worst_ratio << " of the smaller radius " << where(step_, time()) << " (limit "
-      << max_overlap_ratio_
-      << "): the time step is too coarse for the impact speeds, or the initial state is bad";
+    s << "grain " << p_.id[stats.worst_i] << " overlaps wall " << walls_[stats.worst_wall].name
+      << " by " << stats.worst_ratio << " of its radius " << where(step_, time()) << " (limit "
+      << max_overlap_ratio_ << ")";
     throw RuntimeFailure(s.str());
   }
 }
 
-void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
+void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
+                            std::vector<Vec3>& f, std::vector<Vec3>& t, OverlapStats& stats) {
   const double shift = wall_shift();
   const double vz_wall = wall_velocity();
-  int touching = 0;
-  double power = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  for (std::size_t i = i_begin; i < i_end; ++i) {
     const double ri = p_.radius[i];
     for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
       const Wall& w = walls_[wall_list_.wall(k)];
@@ -259,7 +370,7 @@ void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vec
         wall_list_.shear(k).setZero();
         continue;
       }
-      ++touching;
+      ++stats.touching;
       const Vec3 vwall(0.0, 0.0, w.moving ? vz_wall : 0.0);
       ContactKinematics c;
       c.delta = wc.delta;
@@ -272,18 +383,15 @@ void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vec
       const ContactForce out = hertz_history(mat_, c, dt_, update_history, wall_list_.shear(k));
       f[i] += out.force;
       t[i] -= ri * out.n_cross_ft;
-      power += out.force.dot(vwall);
-      if (out.overlap / ri > max_overlap_ratio_) {
-        std::ostringstream s;
-        s << "grain " << p_.id[i] << " overlaps wall " << w.name << " by " << out.overlap / ri
-          << " of its radius " << where(step_, time()) << " (limit " << max_overlap_ratio_
-          << ")";
-        throw RuntimeFailure(s.str());
+      stats.power += out.force.dot(vwall);
+      const double ratio = out.overlap / ri;
+      if (ratio > stats.worst_ratio) {
+        stats.worst_ratio = ratio;
+        stats.worst_i = static_cast<int>(i);
+        stats.worst_wall = wall_list_.wall(k);
       }
     }
   }
-  wall_contacts_ = touching;
-  wall_power_ = power;
 }
 
 void Simulation::accumulate_ledger() {

@@ -39,6 +39,14 @@ struct SimulationSetup {
 
 class Simulation {
  public:
+  // Worst overlap found in a force pass (the run stops if it exceeds the limit).
+  struct OverlapStats {
+    int touching = 0;
+    double worst_ratio = 0.0;
+    int worst_i = -1, worst_j = -1;  // worst_j = -1 for a wall (worst_wall then)
+    int worst_wall = -1;
+    double power = 0.0;  // wall power of the pass [W]
+  };
   explicit Simulation(SimulationSetup setup);
 
   void setup();             // forces at the current state, no history update
@@ -67,6 +75,10 @@ class Simulation {
   const EnergyLedger& ledger() const { return ledger_; }
   double dissipated_energy() const { return ledger_.dissipated(elastic_energy()); }
   std::int64_t neighbor_builds() const { return pairs_.build_count(); }
+  // Threads of the force loops (OpenMP). Results are bitwise identical for a fixed count; one
+  // thread (the default) reproduces the LAMMPS-order sums exactly.
+  void set_threads(int threads);
+  int threads() const { return threads_; }
   const VerletList& pair_list() const { return pairs_; }
   const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
   // Index of the body grain i belongs to, or -1 for a free grain.
@@ -81,7 +93,12 @@ class Simulation {
   bool needs_rebuild(double max_displacement_sq) const;
   void compute_forces(bool update_history);
   void pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
+  void pair_range(std::size_t i_begin, std::size_t i_end, bool update_history,
+                  std::vector<Vec3>& f, std::vector<Vec3>& t, ContactBlock& b,
+                  OverlapStats& stats);
   void wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
+  void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
+                  std::vector<Vec3>& f, std::vector<Vec3>& t, OverlapStats& stats);
   bool half_kick();  // false if a velocity became non-finite
   void precompute_kicks();
   void accumulate_ledger();
@@ -108,6 +125,9 @@ class Simulation {
   bool setup_done_ = false;
 
   std::unique_ptr<ContactBlock> block_;  // scratch for the vectorised contact law
+  int threads_ = 1;
+  std::vector<std::unique_ptr<ContactBlock>> thread_blocks_;
+  std::vector<std::vector<Vec3>> thread_f_, thread_t_;  // per-thread force buffers
   std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
   // Per-grain force parts (the ledger needs them separately).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
