@@ -33,6 +33,10 @@ class RigidBody {
   virtual void setup_forces(const ParticleState& p, double t_s) = 0;
   // Kinetic energy of the body's constrained motion [J].
   virtual double kinetic_energy() const = 0;
+  // The body's own state (coordinate, velocity, last loads) for checkpoints; a body that
+  // does not override these cannot be checkpointed.
+  virtual std::vector<double> save_state() const;
+  virtual void load_state(const std::vector<double>& state);
 };
 
 }  // namespace vibro

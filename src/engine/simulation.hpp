@@ -13,6 +13,7 @@
 #include "bodies/rigid_body.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "contact/material.hpp"
+#include "engine/checkpoint_state.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particle_state.hpp"
 #include "geometry/wall.hpp"
@@ -83,6 +84,12 @@ class Simulation {
   const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
   // Index of the body grain i belongs to, or -1 for a free grain.
   int body_of(std::size_t i) const { return body_of_[i]; }
+
+  // The full state for a checkpoint, and its restoration into a Simulation built from the
+  // same configuration (same grains, walls and bodies); continuing then gives the same bits
+  // as a run that was never interrupted.
+  CheckpointState save_checkpoint() const;
+  void restore_checkpoint(const CheckpointState& state);
 
   // Moves the time origin (after a settling phase): the step counter restarts at 0.
   void reset_clock();

@@ -96,7 +96,8 @@ void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& ra
 }
 
 void VerletList::restore(std::vector<int> offsets, std::vector<int> partners,
-                         std::vector<Vec3> shears) {
+                         std::vector<Vec3> shears, std::int64_t builds) {
+  builds_ = builds;
   offsets_ = std::move(offsets);
   partner_ = std::move(partners);
   shear_ = std::move(shears);

@@ -30,7 +30,8 @@ class VerletList {
   const std::vector<int>& offsets() const { return offsets_; }
   const std::vector<int>& partners() const { return partner_; }
   const std::vector<Vec3>& shears() const { return shear_; }
-  void restore(std::vector<int> offsets, std::vector<int> partners, std::vector<Vec3> shears);
+  void restore(std::vector<int> offsets, std::vector<int> partners, std::vector<Vec3> shears,
+               std::int64_t builds);
 
  private:
   std::vector<int> offsets_{0};
