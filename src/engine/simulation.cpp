@@ -195,6 +195,14 @@ void Simulation::set_threads(int threads) {
 
 namespace {
 
+int thread_id() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 // Combines per-thread overlap statistics in thread order (deterministic).
 void merge(const Simulation::OverlapStats& in, Simulation::OverlapStats& out) {
   out.touching += in.touching;
@@ -228,11 +236,7 @@ void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vec
     std::vector<OverlapStats> part(threads_);
 #pragma omp parallel num_threads(threads_)
     {
-#ifdef _OPENMP
-      const int tid = omp_get_thread_num();
-#else
-      const int tid = 0;
-#endif
+      const int tid = thread_id();
       auto& fb = thread_f_[tid];
       auto& tb = thread_t_[tid];
       zero(fb);
@@ -335,11 +339,7 @@ void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vec
     std::vector<OverlapStats> part(threads_);
 #pragma omp parallel num_threads(threads_)
     {
-#ifdef _OPENMP
-      const int tid = omp_get_thread_num();
-#else
-      const int tid = 0;
-#endif
+      const int tid = thread_id();
       const std::size_t chunk = (n + threads_ - 1) / threads_;
       const std::size_t b = std::min(n, chunk * tid), e = std::min(n, b + chunk);
       wall_range(b, e, update_history, f, t, part[tid]);
