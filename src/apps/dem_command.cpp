@@ -1,6 +1,7 @@
 // `vibro dem CONFIG.yaml --out RUN.h5 [--threads N]`: one DEM run.
 #include <unistd.h>
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -36,6 +37,20 @@ void register_dem_command(CLI::App& root) {
               << v.at("particle_steps_per_s") << " particle-steps/s); K = " << v.at("K")
               << " J; mean contacts " << v.at("contacts_mean") << "; wrote "
               << options->out_path << "\n";
+    if (config.kind == "rheometer") {
+      auto get = [&v](const char* k) {
+        const auto it = v.find(k);
+        return it == v.end() ? std::nan("") : it->second;
+      };
+      std::cerr << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
+                << config.rheo.transient_s << ", "
+                << config.rheo.transient_s + config.rheo.measure_s << "] s: <Omega> = "
+                << get("mean_omega_deg_s") << " +- " << get("mean_omega_stderr_deg_s")
+                << " deg/s, eta = " << get("eta") << " +- " << get("eta_stderr")
+                << " N m s/deg, K = " << get("K") << " +- " << get("K_stderr")
+                << " J (container frame " << get("K_container") << " J), Kbar = "
+                << get("Kbar") << ", lid z = " << get("lid_z_mean") << " m\n";
+    }
   });
 }
 

@@ -59,8 +59,84 @@ Wall parse_wall(YamlMap m) {
   return w;
 }
 
+std::string resolve(const std::string& path, const std::string& base_dir) {
+  std::filesystem::path p(path);
+  if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+  return p.string();
+}
+
+void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec& r) {
+  if (scene.has("walls")) {
+    scene.fail("walls", "is given, but the rheometer builds its own container (scene.container)");
+  }
+  r.amplitude_m = scene.non_negative("amplitude", r.amplitude_m);
+  r.frequency_hz = scene.positive("frequency", r.frequency_hz);
+  r.pressure_pa = scene.positive("pressure", r.pressure_pa);
+  r.vane = scene.boolean("vane", true);
+  r.torque_n_m = scene.number("torque", r.torque_n_m);
+  if (scene.has("packing")) r.packing_path = resolve(scene.text("packing"), base_dir);
+  if (scene.has("save_packing")) r.save_packing_path = resolve(scene.text("save_packing"), base_dir);
+  r.count = scene.integer("count", r.count);
+  if (r.count <= 0) scene.fail("count", "is " + std::to_string(r.count) + ", expected > 0");
+  r.radius_m = scene.positive("radius", r.radius_m);
+  r.density_kg_m3 = scene.positive("density", r.density_kg_m3);
+
+  YamlMap box = scene.map("container");
+  r.disk_radius_m = box.positive("disk_radius", r.disk_radius_m);
+  r.cone_height_m = box.positive("cone_height", r.cone_height_m);
+  r.container_radius_m = box.positive("radius", r.container_radius_m);
+  r.container_height_m = box.positive("height", r.container_height_m);
+  if (!(r.container_radius_m > r.disk_radius_m)) box.fail("radius", "must exceed disk_radius");
+  if (!(r.container_height_m > r.cone_height_m)) box.fail("height", "must exceed cone_height");
+  box.finish();
+
+  YamlMap blade = scene.map("blade");
+  const std::int64_t n_long = blade.integer("long", r.vane_long);
+  const std::int64_t n_high = blade.integer("high", r.vane_high);
+  if (n_long < 1 || n_long > 1000) blade.fail("long", "expected an integer in [1, 1000]");
+  if (n_high < 1 || n_high > 1000) blade.fail("high", "expected an integer in [1, 1000]");
+  r.vane_long = static_cast<int>(n_long);
+  r.vane_high = static_cast<int>(n_high);
+  r.vane_radius_m = blade.positive("radius", r.radius_m);
+  r.vane_spacing_m = blade.positive("spacing", 1.5 * r.vane_radius_m);
+  r.vane_center_z_m = blade.number("center_z", r.vane_center_z_m);
+  r.vane_density_kg_m3 = blade.positive("density", r.density_kg_m3);
+  blade.finish();
+
+  YamlMap lid = scene.map("lid");
+  r.lid_model = lid.choice("model", {"spheres", "plate"}, "spheres");
+  if (r.lid_model == "plate") {
+    lid.fail("model", "is 'plate': the flat-plate lid is not implemented yet, use 'spheres'");
+  }
+  const std::int64_t lid_count = lid.integer("count", r.lid_count);
+  if (lid_count < 1 || lid_count > 10000000) lid.fail("count", "expected a positive integer");
+  r.lid_count = static_cast<int>(lid_count);
+  r.lid_radius_m = lid.positive("radius", r.radius_m);
+  r.lid_gap_m = lid.non_negative("gap", r.lid_gap_m);
+  if (!(r.container_radius_m > r.lid_radius_m)) {
+    lid.fail("radius", "must be below scene.container.radius");
+  }
+  lid.finish();
+
+  YamlMap prep = scene.map("prepare");
+  r.settle_time_s = prep.non_negative("settle_time", r.settle_time_s);
+  YamlMap compact = prep.map("compact");
+  r.compact_amplitude_m = compact.non_negative("amplitude", r.compact_amplitude_m);
+  r.compact_frequency_hz = compact.positive("frequency", r.compact_frequency_hz);
+  r.compact_time_s = compact.non_negative("time", r.compact_time_s);
+  compact.finish();
+  r.rest_time_s = prep.non_negative("rest_time", r.rest_time_s);
+  r.lid_settle_time_s = prep.non_negative("lid_settle_time", r.lid_settle_time_s);
+  prep.finish();
+}
+
 void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
-  c.kind = scene.choice("kind", {"particles", "shaken_box"});
+  c.kind = scene.choice("kind", {"particles", "shaken_box", "rheometer"});
+  if (c.kind == "rheometer") {
+    parse_rheometer(scene, base_dir, c.rheo);
+    scene.finish();
+    return;
+  }
   if (scene.has("walls")) {
     const YAML::Node walls = scene.raw("walls");
     if (!walls.IsSequence()) scene.fail("walls", "is " + describe(walls) + ", expected a list");
@@ -157,13 +233,27 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
 
   YamlMap time = top.map("time");
   c.dt_s = time.positive("dt", 1e-5);
-  const bool has_steps = time.has("steps"), has_duration = time.has("duration");
-  if (has_steps == has_duration) time.fail("steps", "give exactly one of 'steps' or 'duration'");
-  if (has_steps) {
-    c.steps = time.integer("steps");
-    if (c.steps < 0) time.fail("steps", "is negative, expected >= 0");
-  } else {
-    c.steps = static_cast<std::int64_t>(std::llround(time.positive("duration") / c.dt_s));
+  if (c.kind == "rheometer") {
+    // The run is the transient t0 followed by the measurement window T.
+    if (time.has("steps") || time.has("duration")) {
+      time.fail(time.has("steps") ? "steps" : "duration",
+                "is given, but a rheometer run lasts time.transient + time.measure");
+    }
+    c.rheo.transient_s = time.positive("transient", c.rheo.transient_s);
+    c.rheo.measure_s = time.positive("measure", c.rheo.measure_s);
+    c.steps = static_cast<std::int64_t>(
+        std::llround((c.rheo.transient_s + c.rheo.measure_s) / c.dt_s));
+  }
+  if (c.kind != "rheometer") {
+    const bool has_steps = time.has("steps"), has_duration = time.has("duration");
+    if (has_steps == has_duration) {
+      time.fail("steps", "give exactly one of 'steps' or 'duration'");
+    } else if (has_steps) {
+      c.steps = time.integer("steps");
+      if (c.steps < 0) time.fail("steps", "is negative, expected >= 0");
+    } else {
+      c.steps = static_cast<std::int64_t>(std::llround(time.positive("duration") / c.dt_s));
+    }
   }
   c.max_impact_velocity_m_s = time.positive("max_impact_velocity", 1.0);
   time.finish();
@@ -183,6 +273,15 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
           ? WallVelocity::kAnalytic
           : WallVelocity::kBackwardDifference;
   drive.finish();
+  if (c.kind == "rheometer") {
+    // The measuring run's drive comes from scene.amplitude / scene.frequency.
+    if (c.drive.amplitude_m != 0.0 || c.drive.frequency_hz != 0.0) {
+      throw InputError("config key 'drive' is given for a rheometer scene, expected the drive in "
+                       "scene.amplitude and scene.frequency");
+    }
+    c.drive.amplitude_m = c.rheo.amplitude_m;
+    c.drive.frequency_hz = c.rheo.frequency_hz;
+  }
 
   YamlMap nb = top.map("neighbor");
   c.skin_m = nb.positive("skin", 1e-3);

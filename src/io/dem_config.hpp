@@ -30,11 +30,57 @@ struct ShakenBoxSpec {
   double settle_time_s = 0.2;
 };
 
+// scene.kind: rheometer — the seed's vane rheometer (SPEC section 2). Every dimension is a
+// config key; the defaults are the SPEC's (several of them assumed there).
+struct RheometerSpec {
+  // Drive of the measuring run dz = A sin(2 pi f t) and the confining pressure p = M g / (pi R^2).
+  double amplitude_m = 0.0;
+  double frequency_hz = 100.0;
+  double pressure_pa = 92.0;
+  bool vane = true;
+  std::string lid_model = "spheres";  // spheres | plate (plate not implemented yet)
+  std::string packing_path;           // read a packing instead of pouring one
+  std::string save_packing_path;      // write the prepared packing here (CSV + .yaml sidecar)
+
+  // Grains.
+  std::int64_t count = 2600;
+  double radius_m = 0.002;
+  double density_kg_m3 = 8057.0;
+  // Container: flat disk at z = 0, cone from the disk's rim to the cylinder, cylinder above.
+  double disk_radius_m = 0.010;
+  double cone_height_m = 0.015;      // z of the cone-cylinder junction
+  double container_radius_m = 0.045;
+  double container_height_m = 0.100;
+  // Vane: n_long x n_high spheres (radius = grain radius unless set), centre spacing, centre z.
+  int vane_long = 10;
+  int vane_high = 4;
+  double vane_radius_m = 0.002;
+  double vane_spacing_m = 0.003;
+  double vane_center_z_m = 0.020;
+  double vane_density_kg_m3 = 8057.0;
+  double torque_n_m = 0.006;
+  // Lid: spheres on a square lattice within R - r, the count as close as possible to lid_count.
+  int lid_count = 1773;
+  double lid_radius_m = 0.002;
+  double lid_gap_m = 0.0002;  // clearance between the highest grain and the lid at the drop
+  // Preparation: settle (walls at rest), compact by strong shaking, settle, lid drop and settle.
+  double settle_time_s = 0.3;
+  double compact_amplitude_m = 3.0e-4;
+  double compact_frequency_hz = 50.0;
+  double compact_time_s = 0.2;
+  double rest_time_s = 0.1;
+  double lid_settle_time_s = 0.15;
+  // Measuring run.
+  double transient_s = 13.0;  // t0
+  double measure_s = 33.0;    // T
+};
+
 struct DemConfig {
-  std::string kind;  // particles | shaken_box
+  std::string kind;  // particles | shaken_box | rheometer
   std::vector<ParticleSpec> particles;
   std::vector<Wall> walls;
   ShakenBoxSpec box;
+  RheometerSpec rheo;
   // Allowed initial overlap / smaller radius (particles scene); a bed settled under gravity has
   // overlaps of a few 1e-3.
   double overlap_tolerance = 0.02;

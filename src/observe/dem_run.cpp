@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <numbers>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "io/h5md_writer.hpp"
 #include "io/particles_csv.hpp"
 #include "observe/time_average.hpp"
+#include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
 #include "vibro/version.hpp"
 
@@ -71,6 +73,42 @@ void record_parameters(io::H5mdWriter& w, const io::DemConfig& c) {
     d["scene.settle_time"] = c.box.settle_time_s;
     i["scene.count"] = c.box.count;
   }
+  if (c.kind == "rheometer") {
+    // Every assumed dimension of the apparatus is recorded with the value used.
+    const io::RheometerSpec& r = c.rheo;
+    s["scene.lid.model"] = r.lid_model;
+    s["scene.packing"] = r.packing_path;
+    d["scene.amplitude"] = r.amplitude_m;
+    d["scene.frequency"] = r.frequency_hz;
+    d["scene.pressure"] = r.pressure_pa;
+    d["scene.torque"] = r.torque_n_m;
+    d["scene.radius"] = r.radius_m;
+    d["scene.density"] = r.density_kg_m3;
+    d["scene.container.disk_radius"] = r.disk_radius_m;
+    d["scene.container.cone_height"] = r.cone_height_m;
+    d["scene.container.radius"] = r.container_radius_m;
+    d["scene.container.height"] = r.container_height_m;
+    d["scene.blade.radius"] = r.vane_radius_m;
+    d["scene.blade.spacing"] = r.vane_spacing_m;
+    d["scene.blade.center_z"] = r.vane_center_z_m;
+    d["scene.blade.density"] = r.vane_density_kg_m3;
+    d["scene.lid.radius"] = r.lid_radius_m;
+    d["scene.lid.gap"] = r.lid_gap_m;
+    d["scene.lid.mass"] = rheometer_lid_mass(r, c.gravity);
+    d["scene.prepare.settle_time"] = r.settle_time_s;
+    d["scene.prepare.compact.amplitude"] = r.compact_amplitude_m;
+    d["scene.prepare.compact.frequency"] = r.compact_frequency_hz;
+    d["scene.prepare.compact.time"] = r.compact_time_s;
+    d["scene.prepare.rest_time"] = r.rest_time_s;
+    d["scene.prepare.lid_settle_time"] = r.lid_settle_time_s;
+    d["time.transient"] = r.transient_s;
+    d["time.measure"] = r.measure_s;
+    i["scene.count"] = r.count;
+    i["scene.vane"] = r.vane ? 1 : 0;
+    i["scene.blade.long"] = r.vane_long;
+    i["scene.blade.high"] = r.vane_high;
+    i["scene.lid.count_target"] = r.lid_count;
+  }
   w.write_parameters(c.yaml_text, s, d, i);
 }
 
@@ -118,28 +156,52 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   const ParticleState& p = sim->particles();
   writer.write_static_particle_data(p.radius, p.mass);
 
-  const double n = static_cast<double>(p.size());
-  TimeAverage k_lab, k_container, power, contacts;
+  // Grains are the particles that belong to no body (vane and lid members are not grains).
+  std::vector<std::size_t> grains;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (sim->body_of(i) < 0) grains.push_back(i);
+  }
+  const double n = static_cast<double>(grains.size());
+  const bool has_bodies = !sim->bodies().empty();
+  const bool rheometer = config.kind == "rheometer";
+  const auto vane = find_vane(*sim);
+  const auto lid = find_lid(*sim);
+  // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run.
+  const double t_measure_start = rheometer ? config.rheo.transient_s : 0.0;
+  TimeAverage k_lab, k_container, power, contacts, omega_deg, lid_z, lid_force;
   double max_ledger_residual = 0.0;
+  constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
   auto observe = [&]() {
     const std::int64_t s = sim->step_count();
     const double t = sim->time();
-    const double ke_t = sim->kinetic_energy_translational();
-    const double ke_r = sim->kinetic_energy_rotational();
+    double ke_t = 0.0, ke_r = 0.0;
+    for (std::size_t i : grains) {
+      ke_t += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+      ke_r += 0.5 * kSphereInertiaFactor * p.mass[i] * p.radius[i] * p.radius[i] *
+              p.omega[i].squaredNorm();
+    }
     // Container frame: subtract the moving walls' velocity (vertical) from each grain.
     const double vw = sim->wall_velocity();
     double ke_c = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t i : grains) {
       Vec3 rel = p.v[i];
       rel.z() -= vw;
       ke_c += 0.5 * p.mass[i] * rel.squaredNorm();
     }
     const double k_inst = ke_t / n;
-    k_lab.add(k_inst);
-    k_container.add(ke_c / n);
-    power.add(sim->wall_power());
-    contacts.add(sim->contact_count());
+    // Half a step of slack so that the sample at t0 counts despite the clock's rounding.
+    if (t >= t_measure_start - 0.5 * sim->dt()) {
+      k_lab.add(k_inst);
+      k_container.add(ke_c / n);
+      power.add(sim->wall_power());
+      contacts.add(sim->contact_count());
+      if (vane) omega_deg.add(kDegPerRad * vane->angular_velocity());
+      if (lid) {
+        lid_z.add(lid->z());
+        lid_force.add(lid->contact_force_z());
+      }
+    }
     writer.append_observable("kinetic_energy", s, t, ke_t + ke_r);
     writer.append_observable("kinetic_energy_translational", s, t, ke_t);
     writer.append_observable("kinetic_energy_rotational", s, t, ke_r);
@@ -149,6 +211,16 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     writer.append_observable("wall_displacement", s, t, sim->wall_shift());
     writer.append_observable("contact_count", s, t, sim->contact_count());
     writer.append_observable("wall_contact_count", s, t, sim->wall_contact_count());
+    if (vane) {
+      writer.append_observable("vane_omega", s, t, kDegPerRad * vane->angular_velocity());
+      writer.append_observable("vane_angle", s, t, kDegPerRad * vane->angle());
+      writer.append_observable("vane_contact_torque", s, t, vane->contact_torque());
+    }
+    if (lid) {
+      writer.append_observable("lid_z", s, t, lid->z());
+      writer.append_observable("lid_velocity", s, t, lid->vz());
+      writer.append_observable("lid_contact_force", s, t, lid->contact_force_z());
+    }
     if (config.track_energy) {
       const EnergyLedger& L = sim->ledger();
       const double el = sim->elastic_energy();
@@ -159,14 +231,18 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       writer.append_observable("work_wall_contacts", s, t, L.work_wall_contact);
       writer.append_observable("work_walls_injected", s, t, L.work_walls_injected);
       writer.append_observable("dissipated_energy", s, t, L.dissipated(el));
-      // Exact discrete identity: change of kinetic energy = works of all forces.
-      const double residual = (ke_t + ke_r - L.kinetic_initial) -
-                              (L.work_gravity + L.work_pair + L.work_wall_contact);
-      writer.append_observable("ledger_residual", s, t, residual);
-      const double scale = std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) +
-                                        std::abs(L.work_wall_contact),
-                                    1e-300);
-      max_ledger_residual = std::max(max_ledger_residual, std::abs(residual) / scale);
+      // The engine's ledger does not yet book the bodies' own loads (lid weight, vane torque)
+      // or their kinetic energy, so its balance is only checked for scenes without bodies.
+      if (!has_bodies) {
+        // Exact discrete identity: change of kinetic energy = works of all forces.
+        const double residual = (ke_t + ke_r - L.kinetic_initial) -
+                                (L.work_gravity + L.work_pair + L.work_wall_contact);
+        writer.append_observable("ledger_residual", s, t, residual);
+        const double scale = std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) +
+                                          std::abs(L.work_wall_contact),
+                                      1e-300);
+        max_ledger_residual = std::max(max_ledger_residual, std::abs(residual) / scale);
+      }
     }
   };
   auto frame = [&]() {
@@ -202,7 +278,36 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   if (config.track_energy) {
     v["work_walls_injected"] = sim->ledger().work_walls_injected;
     v["dissipated_energy"] = sim->dissipated_energy();
-    v["ledger_max_relative_residual"] = max_ledger_residual;
+    if (!has_bodies) v["ledger_max_relative_residual"] = max_ledger_residual;
+  }
+  if (rheometer) {
+    const io::RheometerSpec& r = config.rheo;
+    v["measure_samples"] = static_cast<double>(k_lab.count());
+    v["gamma"] = config.drive.gamma(config.gravity.norm());
+    v["pressure_pa"] = r.pressure_pa;
+    v["torque_n_m"] = r.torque_n_m;
+    // Kp = p pi r^3: the confinement's energy scale (seed, Sec. III).
+    const double kp = r.pressure_pa * std::numbers::pi * r.radius_m * r.radius_m * r.radius_m;
+    v["Kp"] = kp;
+    v["Kbar"] = v["K"] / kp;
+    v["Kbar_stderr"] = v["K_stderr"] / kp;
+    if (lid) {
+      v["lid_z_mean"] = lid_z.mean();
+      v["lid_z_stderr"] = lid_z.standard_error();
+      v["lid_contact_force_mean"] = lid_force.mean();
+      v["lid_weight"] = -lid->weight_z();
+    }
+    if (vane) {
+      const double mean = omega_deg.mean();
+      const double se = omega_deg.standard_error();
+      v["mean_omega_deg_s"] = mean;
+      v["mean_omega_stderr_deg_s"] = se;
+      // eta = T / |<Omega>| in N m s / deg (the seed's unit); first-order error propagation.
+      v["eta"] = r.torque_n_m / std::abs(mean);
+      v["eta_stderr"] = v["eta"] * se / std::abs(mean);
+      v["vane_moment_of_inertia"] = vane->moment_of_inertia();
+      v["vane_final_angle_deg"] = kDegPerRad * vane->angle();
+    }
   }
   writer.write_summary(v, {{"scene", config.kind}});
   io::Provenance prov;

@@ -10,14 +10,11 @@
 #include "core/errors.hpp"
 #include "engine/timestep_check.hpp"
 #include "neighbor/verlet_list.hpp"
+#include "scenes/rheometer.hpp"
 
 namespace vibro {
 
 namespace {
-
-double sphere_mass(double radius, double density) {
-  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
-}
 
 // True when x is on the wrong side of the wall (outside the container it bounds).
 bool outside(const Wall& w, const Vec3& x, double z_shift) {
@@ -45,39 +42,6 @@ bool outside(const Wall& w, const Vec3& x, double z_shift) {
       return h < 0.0 && (rel - h * d.normal).norm() <= d.radius;
     }
   }
-}
-
-SimulationSetup common_setup(const io::DemConfig& c) {
-  SimulationSetup s;
-  s.walls = c.walls;
-  s.material = c.material;
-  s.drive = c.drive;
-  s.gravity = c.gravity;
-  s.dt_s = c.dt_s;
-  s.skin_m = c.skin_m;
-  s.track_energy = c.track_energy;
-  s.max_overlap_ratio = c.max_overlap_ratio;
-  return s;
-}
-
-// Checks dt against the shortest contact time among the grains: two equal grains of each
-// (radius, mass) meeting at max_impact_velocity.
-void check_dt(const io::DemConfig& c, const ParticleState& grains) {
-  double radius = grains.radius[0], mass = grains.mass[0];
-  double shortest = 1e300;
-  for (std::size_t i = 0; i < grains.size(); ++i) {
-    const double tc = hertz_contact_time(c.material.kn, grains.radius[i] / 2.0,
-                                         grains.mass[i] / 2.0, c.max_impact_velocity_m_s);
-    if (tc < shortest) {
-      shortest = tc;
-      radius = grains.radius[i];
-      mass = grains.mass[i];
-    }
-  }
-  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0,
-                                           c.max_impact_velocity_m_s, c.drive.frequency_hz);
-  if (!v.error.empty()) throw InputError(v.error);
-  for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
 }
 
 void insert_random(const io::DemConfig& c, ParticleState& p) {
@@ -132,6 +96,45 @@ void insert_random(const io::DemConfig& c, ParticleState& p) {
   }
 }
 
+}  // namespace
+
+double sphere_mass(double radius, double density) {
+  return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+}
+
+SimulationSetup common_setup(const io::DemConfig& c) {
+  SimulationSetup s;
+  s.walls = c.walls;
+  s.material = c.material;
+  s.drive = c.drive;
+  s.gravity = c.gravity;
+  s.dt_s = c.dt_s;
+  s.skin_m = c.skin_m;
+  s.track_energy = c.track_energy;
+  s.max_overlap_ratio = c.max_overlap_ratio;
+  return s;
+}
+
+// Checks dt against the shortest contact time among the grains: two equal grains of each
+// (radius, mass) meeting at max_impact_velocity.
+void check_dt(const io::DemConfig& c, const ParticleState& grains) {
+  double radius = grains.radius[0], mass = grains.mass[0];
+  double shortest = 1e300;
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double tc = hertz_contact_time(c.material.kn, grains.radius[i] / 2.0,
+                                         grains.mass[i] / 2.0, c.max_impact_velocity_m_s);
+    if (tc < shortest) {
+      shortest = tc;
+      radius = grains.radius[i];
+      mass = grains.mass[i];
+    }
+  }
+  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0,
+                                           c.max_impact_velocity_m_s, c.drive.frequency_hz);
+  if (!v.error.empty()) throw InputError(v.error);
+  for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
+}
+
 // Orders grains by cell (z, then y, then x, one diameter per cell) so that neighbours sit close
 // in memory; ids are renumbered in the new order, so ids still follow the stored order.
 void sort_spatially(ParticleState& p, double cell) {
@@ -155,8 +158,6 @@ void sort_spatially(ParticleState& p, double cell) {
   }
   p = std::move(sorted);
 }
-
-}  // namespace
 
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
                          double overlap_tolerance) {
@@ -197,6 +198,7 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
 }
 
 std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress) {
+  if (c.kind == "rheometer") return build_rheometer(c, progress);
   SimulationSetup s = common_setup(c);
   if (c.kind == "particles") {
     for (const auto& ps : c.particles) {

@@ -19,6 +19,14 @@ std::unique_ptr<Simulation> build_scene(const io::DemConfig& config,
 
 // Input checks shared by scenes: overlaps beyond a tolerance and grains on the wrong side of a
 // wall raise InputError naming the grains.
+// Helpers shared by the scene builders.
+double sphere_mass(double radius, double density);
+SimulationSetup common_setup(const io::DemConfig& c);
+// Refuses (InputError) a dt too coarse for the shortest contact time among `grains`.
+void check_dt(const io::DemConfig& c, const ParticleState& grains);
+// Orders grains by cell (one `cell` per cell, z then y then x) and renumbers ids in that order.
+void sort_spatially(ParticleState& p, double cell);
+
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
                          double overlap_tolerance);
 

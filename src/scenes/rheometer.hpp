@@ -1,0 +1,36 @@
+#pragma once
+// scene.kind: rheometer — the seed's vibrated vane rheometer (SPEC section 2).
+//   Container: a flat disk of radius disk_radius at z = 0, a cone from the disk's rim up to the
+//   cylinder (radius R) at z = cone_height, the cylinder up to `height`; all three follow the
+//   drive dz = A sin(2 pi f t).
+//   Vane: an AxisRotor blade (bodies/axis_rotor.hpp) on the vertical axis, held at rest while
+//   the packing is prepared, then driven by the constant torque.
+//   Lid: a VerticalSlider (bodies/vertical_slider.hpp) of mass M = p pi R^2 / g.
+// Preparation (without scene.packing): grains inserted at random above the funnel (outside the
+// vane), settled with the walls at rest, compacted by strong shaking (a whole number of
+// periods, so the walls end where they started), rested, the lid placed just above the highest
+// grain and settled. The packing can be saved (scene.save_packing) and reused (scene.packing).
+#include <memory>
+
+#include "bodies/axis_rotor.hpp"
+#include "bodies/vertical_slider.hpp"
+#include "engine/simulation.hpp"
+#include "io/dem_config.hpp"
+#include "scenes/scene_builder.hpp"
+
+namespace vibro {
+
+std::vector<Wall> rheometer_walls(const io::RheometerSpec& r);
+
+// Lid mass from the pressure: M = p pi R^2 / |g| [kg].
+double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity);
+
+// A ready measuring run: drive (A, f) set, the clock at 0, the vane free under its torque.
+std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
+                                            const PrepareProgress& progress = {});
+
+// The bodies of a rheometer simulation, or null where the scene has none.
+std::shared_ptr<AxisRotor> find_vane(const Simulation& sim);
+std::shared_ptr<VerticalSlider> find_lid(const Simulation& sim);
+
+}  // namespace vibro

@@ -1,0 +1,116 @@
+#include "scenes/rheometer_packing.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/particles_csv.hpp"
+
+namespace vibro {
+
+namespace {
+
+// The geometry a packing depends on, as (key, value) in a fixed order.
+std::vector<std::pair<std::string, double>> geometry_of(const io::RheometerSpec& r) {
+  return {{"count", static_cast<double>(r.count)},
+          {"radius", r.radius_m},
+          {"density", r.density_kg_m3},
+          {"container.disk_radius", r.disk_radius_m},
+          {"container.cone_height", r.cone_height_m},
+          {"container.radius", r.container_radius_m},
+          {"container.height", r.container_height_m},
+          {"vane", r.vane ? 1.0 : 0.0},
+          {"blade.long", r.vane_long},
+          {"blade.high", r.vane_high},
+          {"blade.radius", r.vane_radius_m},
+          {"blade.spacing", r.vane_spacing_m},
+          {"blade.center_z", r.vane_center_z_m},
+          {"lid.count", r.lid_count},
+          {"lid.radius", r.lid_radius_m}};
+}
+
+}  // namespace
+
+std::string packing_sidecar_path(const std::string& csv_path) {
+  return csv_path + ".geometry.yaml";
+}
+
+void write_rheometer_packing(const std::string& csv_path, const io::RheometerSpec& spec,
+                             const RheometerPacking& packing) {
+  io::write_particles_csv(csv_path, packing.grains);
+  io::AtomicOutputFile out(packing_sidecar_path(csv_path));
+  auto& s = out.stream();
+  s << std::setprecision(17);
+  s << "# vibro rheometer packing: the geometry it was prepared in (scene.* keys, SI units)\n"
+    << "# and the bodies' state; the grains are in "
+    << std::filesystem::path(csv_path).filename().string() << "\n";
+  s << "geometry:\n";
+  for (const auto& [k, v] : geometry_of(spec)) s << "  " << k << ": " << v << "\n";
+  s << "prepared_with:\n  pressure: " << spec.pressure_pa << "\n";
+  s << "state:\n  lid_z: " << packing.lid_z_m << "\n  lid_vz: " << packing.lid_vz_m_s
+    << "\n  vane_angle: " << packing.vane_angle_rad << "\n";
+  out.commit();
+}
+
+RheometerPacking read_rheometer_packing(const std::string& csv_path,
+                                        const io::RheometerSpec& spec) {
+  const std::string side = packing_sidecar_path(csv_path);
+  if (!std::filesystem::exists(side)) {
+    throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
+                     side + "' is missing, expected a packing written by the rheometer scene");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(side);
+  } catch (const YAML::Exception& e) {
+    throw InputError("packing sidecar '" + side + "' is not valid YAML: " + e.what());
+  }
+  auto number = [&](const YAML::Node& n, const std::string& key) {
+    try {
+      if (!n[key]) throw InputError("");
+      return n[key].as<double>();
+    } catch (const std::exception&) {
+      throw InputError("packing sidecar '" + side + "': key '" + key +
+                       "' is missing or not a number");
+    }
+  };
+  const YAML::Node geo = root["geometry"];
+  for (const auto& [k, want] : geometry_of(spec)) {
+    const double have = number(geo, k);
+    // Written with 17 digits, so a value from the same config reads back exactly; the
+    // tolerance only forgives decimal spellings of the same number in the config.
+    if (std::fabs(have - want) > 1e-12 * std::max(std::fabs(want), 1e-300)) {
+      std::ostringstream s;
+      s << "config key 'scene.packing' is '" << csv_path << "': it was prepared with " << k
+        << " = " << have << ", but this config has scene." << k << " = " << want
+        << "; a packing is only valid in the geometry it was prepared in";
+      throw InputError(s.str());
+    }
+  }
+  RheometerPacking out;
+  const YAML::Node st = root["state"];
+  out.lid_z_m = number(st, "lid_z");
+  out.lid_vz_m_s = number(st, "lid_vz");
+  out.vane_angle_rad = number(st, "vane_angle");
+  const auto list = io::read_particles_csv(csv_path);
+  if (static_cast<std::int64_t>(list.size()) != spec.count) {
+    throw InputError("packing '" + csv_path + "' holds " + std::to_string(list.size()) +
+                     " grains, expected scene.count = " + std::to_string(spec.count));
+  }
+  for (const auto& p : list) {
+    const double m = p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m *
+                     p.radius_m;
+    out.grains.add(p.id, p.x, p.v, p.omega, p.radius_m, m);
+  }
+  return out;
+}
+
+}  // namespace vibro
