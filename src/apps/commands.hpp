@@ -6,4 +6,5 @@
 namespace vibro::apps {
 void register_dem_command(CLI::App& root);
 void register_twoblock_command(CLI::App& root);
+void register_dump_command(CLI::App& root);
 }  // namespace vibro::apps

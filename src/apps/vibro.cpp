@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.add_flag("--version", show_version, "Print the version and exit");
   vibro::apps::register_dem_command(app);
   vibro::apps::register_twoblock_command(app);
+  vibro::apps::register_dump_command(app);
   try {
     app.parse(argc, argv);
     if (show_version) {

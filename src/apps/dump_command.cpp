@@ -1,0 +1,37 @@
+// `vibro dump RUN.h5 --out RUN.dump [--xdmf RUN.xdmf] [--from T] [--to T]`: trajectories for
+// OVITO (LAMMPS text dump) and ParaView (XDMF sidecar to the HDF5 file).
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "io/lammps_dump.hpp"
+
+namespace vibro::apps {
+
+void register_dump_command(CLI::App& root) {
+  auto* sub = root.add_subcommand("dump", "Convert a run's trajectory to a LAMMPS dump / XDMF");
+  struct Options {
+    std::string h5, dump, xdmf;
+    double t_min = -1e300, t_max = 1e300;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("run", o->h5, "H5MD file written by `vibro dem`")->required();
+  sub->add_option("--out", o->dump, "LAMMPS text dump to write (OVITO reads it)");
+  sub->add_option("--xdmf", o->xdmf, "XDMF sidecar to write (ParaView opens it)");
+  sub->add_option("--from", o->t_min, "First time to include [s]");
+  sub->add_option("--to", o->t_max, "Last time to include [s]");
+  sub->callback([o]() {
+    if (o->dump.empty() && o->xdmf.empty()) {
+      throw CLI::ValidationError("--out/--xdmf", "give --out FILE.dump and/or --xdmf FILE.xdmf");
+    }
+    if (!o->dump.empty()) {
+      const auto n = io::write_lammps_dump(o->h5, o->dump, o->t_min, o->t_max);
+      std::cerr << "vibro dump: " << n << " frames to " << o->dump << "\n";
+    }
+    if (!o->xdmf.empty()) {
+      io::write_xdmf_sidecar(o->h5, o->xdmf);
+      std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
+    }
+  });
+}
+
+}  // namespace vibro::apps
