@@ -6,6 +6,8 @@
 #include <cmath>
 #include <ctime>
 #include <numbers>
+#include <type_traits>
+#include <vector>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -108,6 +110,12 @@ void record_parameters(io::H5mdWriter& w, const io::DemConfig& c) {
     i["scene.blade.long"] = r.vane_long;
     i["scene.blade.high"] = r.vane_high;
     i["scene.lid.count_target"] = r.lid_count;
+    // The lattice actually used (the count closest to the target, see bodies/vertical_slider).
+    const LidLattice lattice =
+        VerticalSlider::square_lattice(r.container_radius_m - r.lid_radius_m, r.lid_count);
+    d["scene.lid.spacing"] = lattice.spacing_m;
+    i["scene.lid.members"] = static_cast<std::int64_t>(lattice.offsets_m.size());
+    i["scene.lid.centred"] = lattice.centred ? 1 : 0;
   }
   w.write_parameters(c.yaml_text, s, d, i);
 }
@@ -150,11 +158,11 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     }
   });
   if (options.progress_to_terminal) std::cerr << "\r";
+  const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
 
   io::H5mdWriter writer(options.out_path, "vibro", kGitDescribe);
   record_parameters(writer, config);
   const ParticleState& p = sim->particles();
-  writer.write_static_particle_data(p.radius, p.mass);
 
   // Grains are the particles that belong to no body (vane and lid members are not grains).
   std::vector<std::size_t> grains;
@@ -162,6 +170,14 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     if (sim->body_of(i) < 0) grains.push_back(i);
   }
   const double n = static_cast<double>(grains.size());
+  // /particles/grains holds the free grains only; the bodies' state is in /observables.
+  auto grains_of = [&](const auto& all) {
+    std::remove_cvref_t<decltype(all)> out;
+    out.reserve(grains.size());
+    for (std::size_t i : grains) out.push_back(all[i]);
+    return out;
+  };
+  writer.write_static_particle_data(grains_of(p.radius), grains_of(p.mass));
   const bool has_bodies = !sim->bodies().empty();
   const bool rheometer = config.kind == "rheometer";
   const auto vane = find_vane(*sim);
@@ -246,7 +262,13 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     }
   };
   auto frame = [&]() {
-    if (config.write_trajectory) writer.append_frame(sim->step_count(), sim->time(), p.x, p.v, p.omega);
+    if (!config.write_trajectory) return;
+    if (has_bodies) {
+      writer.append_frame(sim->step_count(), sim->time(), grains_of(p.x), grains_of(p.v),
+                          grains_of(p.omega));
+    } else {
+      writer.append_frame(sim->step_count(), sim->time(), p.x, p.v, p.omega);
+    }
   };
 
   observe();
@@ -274,6 +296,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   v["contacts_mean"] = contacts.mean();
   v["neighbor_builds"] = static_cast<double>(sim->neighbor_builds());
   v["loop_wall_time_s"] = loop_s;
+  v["prepare_wall_time_s"] = prepare_s;  // scene building: pouring and settling included
   v["particle_steps_per_s"] = loop_s > 0 ? n * static_cast<double>(config.steps) / loop_s : 0.0;
   if (config.track_energy) {
     v["work_walls_injected"] = sim->ledger().work_walls_injected;
