@@ -49,7 +49,9 @@ void register_dem_command(CLI::App& root) {
                 << " deg/s, eta = " << get("eta") << " +- " << get("eta_stderr")
                 << " N m s/deg, K = " << get("K") << " +- " << get("K_stderr")
                 << " J (container frame " << get("K_container") << " J), Kbar = "
-                << get("Kbar") << ", lid z = " << get("lid_z_mean") << " m; scene prepared in "
+                << get("Kbar") << ", lid z = " << get("lid_z_mean") << " m, grains carry "
+                << get("lid_contact_force_mean") / get("lid_weight")
+                << " of the lid's weight; scene prepared in "
                 << get("prepare_wall_time_s") << " s\n";
     }
   });
