@@ -20,15 +20,12 @@ void register_dem_command(CLI::App& root) {
   sub->add_option("--out", options->out_path, "Output HDF5 (H5MD) file")->required();
   sub->add_option("--final-state", options->final_state_csv,
                   "Also write the final state as a particles CSV (a packing for later runs)");
-  sub->add_option("--threads", options->threads, "Threads (this build runs one)")
+  sub->add_option("--threads", options->threads,
+                  "OpenMP threads of the step loop (scene preparation included)")
       ->check(CLI::PositiveNumber);
   sub->callback([config_path, options]() {
     const io::DemConfig config = io::load_dem_config(*config_path);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
-    if (options->threads > 1) {
-      std::cerr << "vibro: note: the DEM step loop runs on one thread; --threads "
-                << options->threads << " is recorded but not used\n";
-    }
     const DemRunSummary s = run_dem(config, *options);
     const auto& v = s.values;
     std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "

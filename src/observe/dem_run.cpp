@@ -151,12 +151,15 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   const auto start = Clock::now();
   const std::string start_utc = utc_now();
 
-  auto sim = build_scene(config, [&](const std::string& phase, double frac) {
-    if (options.progress_to_terminal) {
-      std::cerr << "\r" << phase << " " << std::setprecision(3) << 100.0 * frac << " %   "
-                << std::flush;
-    }
-  });
+  auto sim = build_scene(
+      config,
+      [&](const std::string& phase, double frac) {
+        if (options.progress_to_terminal) {
+          std::cerr << "\r" << phase << " " << std::setprecision(3) << 100.0 * frac << " %   "
+                    << std::flush;
+        }
+      },
+      options.threads);
   if (options.progress_to_terminal) std::cerr << "\r";
   const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
 

@@ -126,14 +126,16 @@ std::shared_ptr<VerticalSlider> add_lid(const io::RheometerSpec& r, const Vec3& 
 }
 
 std::unique_ptr<Simulation> make_sim(const io::DemConfig& c, ParticleState p,
-                                     const Bodies& b) {
+                                     const Bodies& b, int threads) {
   SimulationSetup s = common_setup(c);
   s.walls = rheometer_walls(c.rheo);
   s.particles = std::move(p);
   s.drive = Drive{};
   if (b.vane) s.bodies.push_back(b.vane);
   if (b.lid) s.bodies.push_back(b.lid);
-  return std::make_unique<Simulation>(std::move(s));
+  auto sim = std::make_unique<Simulation>(std::move(s));
+  sim->set_threads(threads);
+  return sim;
 }
 
 void run_for(Simulation& sim, std::int64_t steps, const std::string& phase,
@@ -185,7 +187,8 @@ void check_immersion(const io::RheometerSpec& r, const AxisRotor& vane, double t
   }
 }
 
-RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& progress) {
+RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& progress,
+                                 int threads) {
   const io::RheometerSpec& r = c.rheo;
   ParticleState vane_probe;
   std::vector<Vec3> obstacles;
@@ -201,7 +204,7 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
   Bodies b1;
   ParticleState p1 = grains;
   if (r.vane) b1.vane = add_vane(r, p1, 0.0);
-  auto sim = make_sim(c, std::move(p1), b1);
+  auto sim = make_sim(c, std::move(p1), b1, threads);
   run_for(*sim, steps_for(r.settle_time_s, c.dt_s), "pouring", progress);
   if (r.compact_time_s > 0.0 && r.compact_amplitude_m > 0.0) {
     // A whole number of drive periods from t = 0, so the walls end (up to the step's
@@ -227,7 +230,7 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
   if (r.vane) b2.vane = add_vane(r, p2, 0.0);
   const double lid_z = top + r.lid_radius_m + r.lid_gap_m;
   b2.lid = add_lid(r, c.gravity, p2, lid_z, 0.0);
-  auto sim2 = make_sim(c, std::move(p2), b2);
+  auto sim2 = make_sim(c, std::move(p2), b2, threads);
   run_for(*sim2, steps_for(r.lid_settle_time_s, c.dt_s), "lid settling", progress);
 
   RheometerPacking out;
@@ -258,14 +261,14 @@ double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity) {
 }
 
 std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
-                                            const PrepareProgress& progress) {
+                                            const PrepareProgress& progress, int threads) {
   const io::RheometerSpec& r = c.rheo;
   RheometerPacking packing;
   if (!r.packing_path.empty()) {
     packing = read_rheometer_packing(r.packing_path, r);
     check_dt(c, packing.grains);
   } else {
-    packing = prepare_packing(c, progress);
+    packing = prepare_packing(c, progress, threads);
     if (!r.save_packing_path.empty()) write_rheometer_packing(r.save_packing_path, r, packing);
   }
   Bodies b;
@@ -276,7 +279,7 @@ std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
     b.vane->set_external_torque(r.torque_n_m);
   }
   b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
-  auto sim = make_sim(c, std::move(p), b);
+  auto sim = make_sim(c, std::move(p), b, threads);
   sim->set_drive(c.drive);
   sim->setup();
   return sim;

@@ -27,7 +27,8 @@ double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity);
 
 // A ready measuring run: drive (A, f) set, the clock at 0, the vane free under its torque.
 std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
-                                            const PrepareProgress& progress = {});
+                                            const PrepareProgress& progress = {},
+                                            int threads = 1);
 
 // The bodies of a rheometer simulation, or null where the scene has none.
 std::shared_ptr<AxisRotor> find_vane(const Simulation& sim);

@@ -197,8 +197,9 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
   }
 }
 
-std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress) {
-  if (c.kind == "rheometer") return build_rheometer(c, progress);
+std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress,
+                                        int threads) {
+  if (c.kind == "rheometer") return build_rheometer(c, progress, threads);
   SimulationSetup s = common_setup(c);
   if (c.kind == "particles") {
     for (const auto& ps : c.particles) {
@@ -208,6 +209,7 @@ std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PreparePro
     check_dt(c, s.particles);
     check_initial_state(s.particles, s.walls, c.overlap_tolerance);
     auto sim = std::make_unique<Simulation>(std::move(s));
+    sim->set_threads(threads);
     sim->setup();
     return sim;
   }
@@ -219,6 +221,7 @@ std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PreparePro
   const Drive shaking = s.drive;
   s.drive = Drive{};  // walls at rest while settling
   auto sim = std::make_unique<Simulation>(std::move(s));
+  sim->set_threads(threads);
   const auto settle_steps = static_cast<std::int64_t>(std::llround(c.box.settle_time_s / c.dt_s));
   sim->setup();
   const std::int64_t chunk = std::max<std::int64_t>(1, settle_steps / 100);

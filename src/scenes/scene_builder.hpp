@@ -14,8 +14,9 @@ namespace vibro {
 // Progress callback for long preparation phases (settling): (phase, fraction done).
 using PrepareProgress = std::function<void(const std::string&, double)>;
 
+// `threads` is the OpenMP thread count of the Simulation (preparation phases included).
 std::unique_ptr<Simulation> build_scene(const io::DemConfig& config,
-                                        const PrepareProgress& progress = {});
+                                        const PrepareProgress& progress = {}, int threads = 1);
 
 // Input checks shared by scenes: overlaps beyond a tolerance and grains on the wrong side of a
 // wall raise InputError naming the grains.
