@@ -32,6 +32,7 @@ class AxisRotor : public RigidBody {
   void place_members(ParticleState& p, double t_s) const override;
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * inertia_ * omega_ * omega_; }
+  double external_power() const override { return locked_ ? 0.0 : torque_ext_ * omega_; }
 
   double moment_of_inertia() const { return inertia_; }  // [kg m^2]
   double angle() const { return theta_; }                // [rad]

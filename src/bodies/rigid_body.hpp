@@ -33,6 +33,10 @@ class RigidBody {
   virtual void setup_forces(const ParticleState& p, double t_s) = 0;
   // Kinetic energy of the body's constrained motion [J].
   virtual double kinetic_energy() const = 0;
+  // Power of the body's own external loads (its weight, an applied torque) at the current
+  // state [W], for the energy ledger: constant loads make the trapezoid dt/2 (P_old + P_new)
+  // exact for velocity Verlet.
+  virtual double external_power() const { return 0.0; }
   // The body's own state (coordinate, velocity, last loads) for checkpoints; a body that
   // does not override these cannot be checkpointed.
   virtual std::vector<double> save_state() const;

@@ -38,6 +38,7 @@ class VerticalSlider : public RigidBody {
   void place_members(ParticleState& p, double t_s) const override;
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * mass_ * vz_ * vz_; }
+  double external_power() const override { return mass_ * gz_ * vz_; }
 
   double z() const { return z_; }          // [m]
   double vz() const { return vz_; }        // [m/s]

@@ -75,6 +75,9 @@ TEST(AxisRotor, ConstantTorqueAloneGivesOmegaEqualTorqueTimesTimeOverInertia) {
   // Velocity Verlet is exact for a constant torque: only round-off (2000 adds) remains.
   EXPECT_NEAR(rig.vane->angular_velocity(), omega, 1e-12 * omega);
   EXPECT_NEAR(rig.vane->angle(), 0.5 * torque * t * t / inertia, 1e-11 * omega * t);
+  // The torque's work T theta is the kinetic energy gained; the trapezoid of T Omega is exact.
+  EXPECT_NEAR(rig.vane->external_power(), torque * rig.vane->angular_velocity(), 1e-18);
+  EXPECT_NEAR(rig.vane->kinetic_energy(), torque * rig.vane->angle(), 1e-10 * torque * omega * t);
 }
 
 TEST(AxisRotor, MembersStayRigidlyPlacedAndMoveWithTheBlade) {

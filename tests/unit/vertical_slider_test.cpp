@@ -78,6 +78,9 @@ TEST(VerticalSlider, FreeFallFollowsZ0PlusHalfGT2) {
   // Velocity Verlet is exact for a constant force; the tolerances cover round-off of n adds.
   EXPECT_NEAR(rig.lid->z(), z0 + 0.5 * g * t * t, 1e-13);
   EXPECT_NEAR(rig.lid->vz(), g * t, 1e-12 * std::abs(g * t));
+  // Kinetic energy gained = work of the weight M g (z - z0).
+  EXPECT_NEAR(rig.lid->kinetic_energy(), 0.06 * g * (rig.lid->z() - z0), 1e-12);
+  EXPECT_NEAR(rig.lid->external_power(), 0.06 * g * rig.lid->vz(), 1e-15);
 }
 
 TEST(VerticalSlider, MembersStayRigidlyPlacedAndMoveOnlyAlongZ) {

@@ -121,6 +121,15 @@ TEST_F(Rheometer, GranularTemperatureVanishesWithoutDrive) {
   EXPECT_LT(v["K_container"], 1e-4 * v["Kp"]);
 }
 
+TEST_F(Rheometer, RunFromAPackingIsDeterministic) {
+  // A run is a function of its config: the same config twice gives the same bits.
+  auto a = run(2.0e-4, 50.0, 0.006, "det_a");
+  auto b = run(2.0e-4, 50.0, 0.006, "det_b");
+  EXPECT_EQ(a["mean_omega_deg_s"], b["mean_omega_deg_s"]);
+  EXPECT_EQ(a["K"], b["K"]);
+  EXPECT_EQ(a["lid_z_mean"], b["lid_z_mean"]);
+}
+
 TEST_F(Rheometer, PackingFromAnotherGeometryIsRefused) {
   std::string yaml = scene_yaml("  packing: " + packing_path() + "\n");
   yaml.replace(yaml.find("center_z: 0.014"), 15, "center_z: 0.013");
