@@ -7,4 +7,5 @@ namespace vibro::apps {
 void register_dem_command(CLI::App& root);
 void register_twoblock_command(CLI::App& root);
 void register_dump_command(CLI::App& root);
+void register_lammps_export_command(CLI::App& root);
 }  // namespace vibro::apps

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   vibro::apps::register_dem_command(app);
   vibro::apps::register_twoblock_command(app);
   vibro::apps::register_dump_command(app);
+  vibro::apps::register_lammps_export_command(app);
   try {
     app.parse(argc, argv);
     if (show_version) {

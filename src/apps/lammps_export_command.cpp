@@ -1,0 +1,35 @@
+// `vibro lammps-export CONFIG.yaml --dir DIR`: builds the scene exactly as `vibro dem` does
+// (build_scene: for a rheometer, the config's packing or a fresh pour) and writes a LAMMPS data
+// file + input reproducing it (io/lammps_export.hpp).
+#include <iostream>
+
+#include "apps/commands.hpp"
+#include "io/dem_config.hpp"
+#include "io/lammps_export.hpp"
+#include "scenes/scene_builder.hpp"
+
+namespace vibro::apps {
+
+void register_lammps_export_command(CLI::App& root) {
+  auto* sub = root.add_subcommand("lammps-export",
+                                  "Write a LAMMPS data file + input reproducing a DEM scene");
+  struct Options {
+    std::string config, dir;
+  };
+  auto o = std::make_shared<Options>();
+  sub->add_option("config", o->config, "DEM config (YAML)")->required();
+  sub->add_option("--dir", o->dir, "Directory to create (data.lmp, in.lmp, README.txt)")
+      ->required();
+  sub->callback([o]() {
+    const io::DemConfig c = io::load_dem_config(o->config);
+    // Refuse unexportable walls before a (possibly long) scene preparation.
+    io::check_walls_exportable(io::config_walls(c));
+    auto sim = build_scene(c);
+    const auto info = io::write_lammps_export(c, *sim, o->dir);
+    std::cerr << "vibro lammps-export: " << info.grains << " grains, " << info.vane_members
+              << " vane members, " << info.lid_members << " lid members, " << info.steps
+              << " steps -> " << o->dir << "\n";
+  });
+}
+
+}  // namespace vibro::apps
