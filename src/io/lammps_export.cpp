@@ -231,7 +231,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
     if (vane) in << " exclude group vane vane";
     if (lid) in << " exclude group lid lid";
     in << "\ntimestep        " << num(sim.dt()) << "\n"
-       << "thermo_modify   lost error\n";
+       ;
     in << "# drive: dz(t) = offset + A sin(2 pi f t + phase); moving regions get the backward\n"
        << "# difference (dz(t_n) - dz(t_n-1))/dt as wall velocity (0 at step 0)\n"
        << "variable        dz equal " << num(drv.offset_m) << "+" << num(drv.amplitude_m)
@@ -297,6 +297,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
        << "  \"dump traj all custom ${dump_every} traj.dump id x y z vx vy vz omegax omegay omegaz\" &\n"
        << "  \"dump_modify traj format float %.17g sort id\"\n"
        << "thermo_style    custom step time " << obs << "\n"
+       << "thermo_modify   lost error\n"
        << "thermo          ${obs_every}\n"
        << "run             ${steps}\n";
     if (!in) throw RuntimeFailure("cannot write " + (partial / "in.lmp").string());
