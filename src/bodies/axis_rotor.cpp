@@ -92,4 +92,16 @@ void AxisRotor::final_integrate(ParticleState& p, double dt, double /*t_s*/) {
   set_member_velocities(p);
 }
 
+void AxisRotor::load_state(const std::vector<double>& s) {
+  if (s.size() != 5) {
+    throw InputError("checkpoint: body " + name() + " state has " + std::to_string(s.size()) +
+                     " values, expected 5");
+  }
+  theta_ = s[0];
+  omega_ = s[1];
+  torque_contacts_ = s[2];
+  torque_ext_ = s[3];
+  locked_ = s[4] != 0.0;
+}
+
 }  // namespace vibro

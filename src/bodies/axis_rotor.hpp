@@ -33,6 +33,12 @@ class AxisRotor : public RigidBody {
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * inertia_ * omega_ * omega_; }
   double external_power() const override { return locked_ ? 0.0 : torque_ext_ * omega_; }
+  double generalized_velocity() const override { return omega_; }
+  double contact_load() const override { return torque_contacts_; }
+  std::vector<double> save_state() const override {
+    return {theta_, omega_, torque_contacts_, torque_ext_, locked_ ? 1.0 : 0.0};
+  }
+  void load_state(const std::vector<double>& s) override;
 
   double moment_of_inertia() const { return inertia_; }  // [kg m^2]
   double angle() const { return theta_; }                // [rad]

@@ -37,6 +37,12 @@ class RigidBody {
   // state [W], for the energy ledger: constant loads make the trapezoid dt/2 (P_old + P_new)
   // exact for velocity Verlet.
   virtual double external_power() const { return 0.0; }
+  // The body's one degree of freedom for the ledger: its velocity (vz, or Omega) and the
+  // generalised load of the contacts on its members (force z, or torque z) at the last force
+  // evaluation; dt/4 (Q_old + Q_new)(u_old + u_new) is then exactly the change of kinetic
+  // energy that the contacts cause in a velocity-Verlet step.
+  virtual double generalized_velocity() const = 0;
+  virtual double contact_load() const = 0;
   // The body's own state (coordinate, velocity, last loads) for checkpoints; a body that
   // does not override these cannot be checkpointed.
   virtual std::vector<double> save_state() const;

@@ -106,4 +106,15 @@ void VerticalSlider::final_integrate(ParticleState& p, double dt, double /*t_s*/
   }
 }
 
+void VerticalSlider::load_state(const std::vector<double>& s) {
+  if (s.size() != 4) {
+    throw InputError("checkpoint: body " + name() + " state has " + std::to_string(s.size()) +
+                     " values, expected 4");
+  }
+  z_ = s[0];
+  vz_ = s[1];
+  fz_contacts_ = s[2];
+  locked_ = s[3] != 0.0;
+}
+
 }  // namespace vibro

@@ -39,6 +39,12 @@ class VerticalSlider : public RigidBody {
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * mass_ * vz_ * vz_; }
   double external_power() const override { return mass_ * gz_ * vz_; }
+  double generalized_velocity() const override { return vz_; }
+  double contact_load() const override { return fz_contacts_; }
+  std::vector<double> save_state() const override {
+    return {z_, vz_, fz_contacts_, locked_ ? 1.0 : 0.0};
+  }
+  void load_state(const std::vector<double>& s) override;
 
   double z() const { return z_; }          // [m]
   double vz() const { return vz_; }        // [m/s]

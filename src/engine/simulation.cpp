@@ -130,6 +130,11 @@ void Simulation::step() {
     f_wall_prev_ = f_wall_;
     t_wall_prev_ = t_wall_;
     wall_power_prev_ = wall_power_;
+    body_prev_.resize(bodies_.size());
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      body_prev_[b] = {bodies_[b]->generalized_velocity(), bodies_[b]->contact_load(),
+                       bodies_[b]->external_power()};
+    }
   }
   ++step_;  // as LAMMPS, the step counter advances before initial_integrate
   // nve/sphere initial_integrate: kick v and omega, drift x.
@@ -398,6 +403,8 @@ void Simulation::accumulate_ledger() {
   const double q = 0.25 * dt_;
   double w_pair = 0.0, w_wall = 0.0, w_grav = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
+    // Body members move with their body; their contact loads are booked through it below.
+    if (body_of_[i] >= 0) continue;
     const Vec3 vsum = v_prev_[i] + p_.v[i];
     const Vec3 wsum = w_prev_[i] + p_.omega[i];
     w_pair += (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
@@ -408,6 +415,13 @@ void Simulation::accumulate_ledger() {
   ledger_.work_wall_contact += q * w_wall;
   ledger_.work_gravity += q * w_grav;
   ledger_.work_walls_injected += 0.5 * dt_ * (wall_power_prev_ + wall_power_);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const RigidBody& body = *bodies_[b];
+    const BodyLedgerState& prev = body_prev_[b];
+    ledger_.work_body_contacts += q * (prev.load + body.contact_load()) *
+                                  (prev.velocity + body.generalized_velocity());
+    ledger_.work_body_external += 0.5 * dt_ * (prev.external_power + body.external_power());
+  }
 }
 
 void Simulation::check_finite() const {

@@ -141,6 +141,10 @@ class Simulation {
   // Previous step's values for the ledger.
   std::vector<Vec3> v_prev_, w_prev_, f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
   double wall_power_prev_ = 0.0;
+  struct BodyLedgerState {
+    double velocity, load, external_power;
+  };
+  std::vector<BodyLedgerState> body_prev_;
   double wall_power_ = 0.0;
   int pair_contacts_ = 0;
   int wall_contacts_ = 0;

@@ -13,7 +13,7 @@ namespace vibro::io {
 
 namespace {
 
-constexpr char kMagic[8] = {'V', 'I', 'B', 'R', 'O', 'C', 'K', '1'};
+constexpr char kMagic[8] = {'V', 'I', 'B', 'R', 'O', 'C', 'K', '2'};
 
 std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -97,6 +97,8 @@ void put_ledger(Writer& w, const EnergyLedger& l) {
   w.pod(l.work_walls_injected);
   w.pod(l.kinetic_initial);
   w.pod(l.elastic_initial);
+  w.pod(l.work_body_contacts);
+  w.pod(l.work_body_external);
 }
 
 EnergyLedger get_ledger(Reader& r) {
@@ -107,6 +109,8 @@ EnergyLedger get_ledger(Reader& r) {
   l.work_walls_injected = r.pod<double>();
   l.kinetic_initial = r.pod<double>();
   l.elastic_initial = r.pod<double>();
+  l.work_body_contacts = r.pod<double>();
+  l.work_body_external = r.pod<double>();
   return l;
 }
 

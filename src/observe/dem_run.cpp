@@ -250,18 +250,19 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       writer.append_observable("work_wall_contacts", s, t, L.work_wall_contact);
       writer.append_observable("work_walls_injected", s, t, L.work_walls_injected);
       writer.append_observable("dissipated_energy", s, t, L.dissipated(el));
-      // The engine's ledger does not yet book the bodies' own loads (lid weight, vane torque)
-      // or their kinetic energy, so its balance is only checked for scenes without bodies.
-      if (!has_bodies) {
-        // Exact discrete identity: change of kinetic energy = works of all forces.
-        const double residual = (ke_t + ke_r - L.kinetic_initial) -
-                                (L.work_gravity + L.work_pair + L.work_wall_contact);
-        writer.append_observable("ledger_residual", s, t, residual);
-        const double scale = std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) +
-                                          std::abs(L.work_wall_contact),
-                                      1e-300);
-        max_ledger_residual = std::max(max_ledger_residual, std::abs(residual) / scale);
-      }
+      writer.append_observable("work_body_contacts", s, t, L.work_body_contacts);
+      writer.append_observable("work_body_external", s, t, L.work_body_external);
+      // Exact discrete identity: change of kinetic energy (grains and bodies) = works of all
+      // forces and loads.
+      const double ke_all =
+          sim->kinetic_energy_translational() + sim->kinetic_energy_rotational();
+      const double residual = (ke_all - L.kinetic_initial) - L.kinetic_change_from_works();
+      writer.append_observable("ledger_residual", s, t, residual);
+      const double scale =
+          std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) + std::abs(L.work_wall_contact) +
+                       std::abs(L.work_body_contacts) + std::abs(L.work_body_external),
+                   1e-300);
+      max_ledger_residual = std::max(max_ledger_residual, std::abs(residual) / scale);
     }
   };
   auto frame = [&]() {
@@ -304,7 +305,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   if (config.track_energy) {
     v["work_walls_injected"] = sim->ledger().work_walls_injected;
     v["dissipated_energy"] = sim->dissipated_energy();
-    if (!has_bodies) v["ledger_max_relative_residual"] = max_ledger_residual;
+    v["ledger_max_relative_residual"] = max_ledger_residual;
   }
   if (rheometer) {
     const io::RheometerSpec& r = config.rheo;

@@ -193,10 +193,9 @@ output: {every: 100, observe_every: 1}
 seed: 3
 )";
 
-// DISABLED: in-process build_scene of this rheometer config crashes (heap corruption seen in
-// ~Simulation) against the rheometer/bodies code being edited concurrently; the CLI export of the
-// same config works. Re-enable once the scene code is settled.
-TEST(LammpsExport, DISABLED_RheometerVaneAndLidAgreeOverFirstSteps) {
+// The exported rheometer (fix rigid vane and lid, addforce torque, region walls) against vibro's
+// 1-DOF bodies over the first 100 steps of a run from the same state.
+TEST(LammpsExport, RheometerVaneAndLidAgreeOverFirstSteps) {
   const fs::path dir = scratch("rheometer");
   const io::DemConfig c = io::parse_dem_config(kRheometer, dir.string());
   auto sim = build_scene(c);
@@ -220,9 +219,13 @@ TEST(LammpsExport, DISABLED_RheometerVaneAndLidAgreeOverFirstSteps) {
   std::cout << "rheometer, 100 steps: |d omega| " << worst_omega << " rad/s (max |omega| "
             << omega_scale << "), |d lid z| " << worst_z << " m (max lid displacement "
             << dz_scale << " m)\n";
-  // Tolerances: see the measured numbers printed above and the comment in the report.
-  EXPECT_LT(worst_omega, 1e-3 * omega_scale + 1e-9);
-  EXPECT_LT(worst_z, 1e-3 * dz_scale + 1e-12);
+  // Measured: |d omega| 1.3e-11 of |omega| ~ 1 rad/s, |d lid z| 3.5e-17 m. fix rigid updates
+  // its bodies with its own (quaternion) formulas, which for a pure rotation about z or a pure
+  // z translation agree with vibro's 1-DOF Verlet up to round-off, amplified by the stiff
+  // contacts over 100 steps; 1e-8 relative leaves 1000x margin and still catches any
+  // difference of physics (a wrong inertia or torque changes omega at the 1e-3 level).
+  EXPECT_LT(worst_omega, 1e-8 * omega_scale);
+  EXPECT_LT(worst_z, 1e-8 * dz_scale);
   fs::remove_all(dir);
 }
 

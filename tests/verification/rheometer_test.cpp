@@ -190,5 +190,48 @@ TEST(RheometerScene, ShallowBedFailsTheImmersionCheck) {
   }
 }
 
+
+// The energy ledger closes with the bodies in: the change of kinetic energy of grains, lid and
+// vane equals the works of gravity, contacts, bodies' contact loads, lid weight and vane torque.
+TEST_F(Rheometer, EnergyLedgerClosesWithBodies) {
+  std::ostringstream y;
+  y << scene_yaml("") << "  packing: " << packing_path() << "\n  amplitude: 2.0e-4"
+    << "\n  frequency: 50\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.04}\n"
+    << "output: {every: 100000, observe_every: 50, trajectory: false, energy: true}\n";
+  DemRunOptions opt;
+  opt.out_path = (work_dir() / "ledger.h5").string();
+  auto v = run_dem(io::parse_dem_config(y.str(), "."), opt).values;
+  std::cout << "ledger with bodies: max relative residual " << v["ledger_max_relative_residual"]
+            << "\n";
+  // Exact discrete identities summed over ~1e3 grains and 5e3 steps: round-off only.
+  EXPECT_LT(v["ledger_max_relative_residual"], 1e-12);
+  EXPECT_GT(v["dissipated_energy"], 0.0);
+}
+
+// A restart from a checkpoint continues bit for bit with the lid and the vane in the scene.
+TEST_F(Rheometer, CheckpointRestartIsBitwiseWithBodies) {
+  std::ostringstream y;
+  y << scene_yaml("") << "  packing: " << packing_path() << "\n  amplitude: 2.0e-4"
+    << "\n  frequency: 50\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n";
+  const io::DemConfig cfg = io::parse_dem_config(y.str(), ".");
+  auto straight = build_scene(cfg);
+  straight->run(1500);
+  auto first = build_scene(cfg);
+  first->run(700);
+  const CheckpointState state = first->save_checkpoint();
+  first.reset();
+  auto resumed = build_scene(cfg);
+  resumed->restore_checkpoint(state);
+  resumed->run(800);
+  const auto& a = straight->particles();
+  const auto& b = resumed->particles();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]) << "particle " << i;
+    ASSERT_EQ(a.v[i], b.v[i]) << "particle " << i;
+  }
+  EXPECT_EQ(find_vane(*straight)->angle(), find_vane(*resumed)->angle());
+  EXPECT_EQ(find_lid(*straight)->z(), find_lid(*resumed)->z());
+}
+
 }  // namespace
 }  // namespace vibro
