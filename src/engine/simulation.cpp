@@ -37,6 +37,9 @@ Simulation::Simulation(SimulationSetup s)
       track_energy_(s.track_energy),
       max_overlap_ratio_(s.max_overlap_ratio),
       block_(std::make_unique<ContactBlock>()) {
+  mat_normal_only_ = mat_;
+  mat_normal_only_.mu = 0.0;
+  mat_normal_only_.tangential_damping = false;
   const std::size_t n = p_.size();
   bodies_ = std::move(s.bodies);
   body_of_.assign(n, -1);
@@ -385,7 +388,9 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
       c.reduced_mass = contact_mass_[i];
       c.relative_velocity = p_.v[i] - vwall;
       c.spin_sum = ri * p_.omega[i];
-      const ContactForce out = hertz_history(mat_, c, dt_, update_history, wall_list_.shear(k));
+      // A frictionless wall: mu = 0 and no tangential damping leave F_t = 0 and the history 0.
+      const ContactForce out = hertz_history(w.tangential ? mat_ : mat_normal_only_, c, dt_,
+                                             update_history, wall_list_.shear(k));
       f[i] += out.force;
       t[i] -= ri * out.n_cross_ft;
       stats.power += out.force.dot(vwall);

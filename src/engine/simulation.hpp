@@ -117,6 +117,7 @@ class Simulation {
   std::vector<int> body_of_;            // -1: free grain
   std::vector<double> contact_mass_;    // m used in m*: the grain's, or its body's
   Material mat_;
+  Material mat_normal_only_;  // for walls with tangential = false
   Drive drive_;
   Vec3 gravity_;
   double dt_;

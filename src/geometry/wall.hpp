@@ -16,6 +16,9 @@ using WallShape = std::variant<Plane, Cylinder, Cone, Disk>;
 struct Wall {
   WallShape shape;
   bool moving = false;  // follows the drive dz(t)
+  // false: the wall exerts normal forces only (no friction, no tangential damping, no torque),
+  // the variant the seed uses to measure the walls' power input (its Appendix B).
+  bool tangential = true;
   std::string name;     // for messages ("walls[2] (cone)")
 
   // Fills `c` for a grain at x with the wall shifted by z_shift; false if the wall is not seen.

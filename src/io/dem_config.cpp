@@ -25,6 +25,7 @@ Wall parse_wall(YamlMap m) {
   const std::string type = m.choice("type", {"plane", "cylinder", "cone", "disk"});
   Wall w;
   w.moving = m.boolean("moving", false);
+  w.tangential = m.boolean("friction", true);
   w.name = m.path() + " (" + type + ")";
   if (type == "plane") {
     w.shape = Plane{m.vec3("point"), unit(m, "normal", Vec3(0, 0, 1))};
@@ -86,6 +87,7 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
   r.cone_height_m = box.positive("cone_height", r.cone_height_m);
   r.container_radius_m = box.positive("radius", r.container_radius_m);
   r.container_height_m = box.positive("height", r.container_height_m);
+  r.wall_friction = box.boolean("friction", true);
   if (!(r.container_radius_m > r.disk_radius_m)) box.fail("radius", "must exceed disk_radius");
   if (!(r.container_height_m > r.cone_height_m)) box.fail("height", "must exceed cone_height");
   box.finish();

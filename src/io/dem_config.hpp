@@ -51,6 +51,7 @@ struct RheometerSpec {
   double cone_height_m = 0.015;      // z of the cone-cylinder junction
   double container_radius_m = 0.045;
   double container_height_m = 0.100;
+  bool wall_friction = true;  // false: the container walls push only along their normal
   // Vane: n_long x n_high spheres (radius = grain radius unless set), centre spacing, centre z.
   int vane_long = 10;
   int vane_high = 4;

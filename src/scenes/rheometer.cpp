@@ -244,13 +244,15 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
 }  // namespace
 
 std::vector<Wall> rheometer_walls(const io::RheometerSpec& r) {
-  return {make_wall(Disk{Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 1.0), r.disk_radius_m},
+  std::vector<Wall> walls{make_wall(Disk{Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 1.0), r.disk_radius_m},
                     "container floor (disk)"),
           make_wall(Cone{r.disk_radius_m, r.container_radius_m, 0.0, r.cone_height_m},
                     "container funnel (cone)"),
           make_wall(Cylinder{r.container_radius_m, 0.0, 0.0, r.cone_height_m,
                              r.container_height_m},
                     "container side (cylinder)")};
+  for (Wall& w : walls) w.tangential = r.wall_friction;
+  return walls;
 }
 
 double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity) {
