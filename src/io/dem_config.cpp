@@ -106,7 +106,7 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
   blade.finish();
 
   YamlMap lid = scene.map("lid");
-  r.lid_model = lid.choice("model", {"spheres", "plate"}, "spheres");
+  r.lid_model = lid.choice("model", {"spheres", "plate", "none"}, "spheres");
   if (r.lid_model == "plate") {
     lid.fail("model", "is 'plate': the flat-plate lid is not implemented yet, use 'spheres'");
   }

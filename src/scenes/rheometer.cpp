@@ -280,7 +280,7 @@ std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
     b.vane->set_locked(false);
     b.vane->set_external_torque(r.torque_n_m);
   }
-  b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
+  if (r.lid_model != "none") b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
   auto sim = make_sim(c, std::move(p), b, threads);
   sim->set_drive(c.drive);
   sim->setup();

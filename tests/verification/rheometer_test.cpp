@@ -233,5 +233,44 @@ TEST_F(Rheometer, CheckpointRestartIsBitwiseWithBodies) {
   EXPECT_EQ(find_lid(*straight)->z(), find_lid(*resumed)->z());
 }
 
+
+// The seed's wall-power variant (its Appendix B, Figure 6): no lid, no vane, walls without
+// tangential forces. The scene then holds free grains only, the walls inject energy, and the
+// lab-frame agitation is that of a driven bed.
+TEST_F(Rheometer, WallPowerVariantWithoutLidVaneAndWallFriction) {
+  std::ostringstream y;
+  y << "scene:\n  kind: rheometer\n  vane: false\n" << kGeometry
+    << "  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, height: 0.07,"
+       " friction: false}\n";
+  std::string yaml = y.str();
+  // kGeometry already has a container line; keep the one with friction (the later key).
+  yaml.erase(yaml.find("  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, "
+                       "height: 0.07}\n"),
+             std::string("  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, "
+                         "height: 0.07}\n")
+                 .size());
+  yaml.replace(yaml.find("  lid: {count: 383}"), 19, "  lid: {count: 383, model: none}");
+  // Its own pour: a packing made around the vane has the vane's hole in it.
+  yaml += std::string(
+              "  prepare: {settle_time: 0.15, compact: {amplitude: 3.0e-4, frequency: 50, "
+              "time: 0.1}, rest_time: 0.05, lid_settle_time: 0.1}\n  amplitude: 2.0e-4\n"
+              "  frequency: 50\n") +
+          "time: {dt: 1.0e-5, transient: 0.02, measure: 0.05}\n" +
+          "output: {every: 100000, observe_every: 50, trajectory: false, energy: true}\n";
+  const io::DemConfig cfg = io::parse_dem_config(yaml, ".");
+  auto sim = build_scene(cfg);
+  EXPECT_TRUE(sim->bodies().empty());
+  for (const auto& w : sim->walls()) EXPECT_FALSE(w.tangential) << w.name;
+  DemRunOptions opt;
+  opt.out_path = (work_dir() / "wall_power.h5").string();
+  auto v = run_dem(cfg, opt).values;
+  std::cout << "no lid, no vane, frictionless walls: K = " << v["K"] << " J, mean wall power "
+            << v["wall_power_mean"] << " W, ledger residual " << v["ledger_max_relative_residual"]
+            << "\n";
+  EXPECT_GT(v["work_walls_injected"], 0.0);  // the shaken walls feed the bed
+  EXPECT_GT(v["K"], 0.0);
+  EXPECT_LT(v["ledger_max_relative_residual"], 1e-12);
+}
+
 }  // namespace
 }  // namespace vibro
