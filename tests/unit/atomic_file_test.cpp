@@ -1,5 +1,6 @@
 // AtomicOutputFile and check_output_path_writable: an output appears whole or not at all, and a
 // path that cannot be written is refused as bad input before anything is created.
+#include "scratch_dir_fixture.hpp"
 #include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
@@ -17,23 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class AtomicFileTest : public ::testing::Test {
+class AtomicFileTest : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("vibro_atomic_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::permissions(dir_ / "locked", fs::perms::owner_all, ignored);
-    fs::remove_all(dir_, ignored);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
+  AtomicFileTest() : ScratchDirTest("vibro_atomic_") {}
 };
 
 std::string contents(const std::string& file) {

@@ -1,5 +1,6 @@
 // H5mdWriter: round trip through the reader, the H5MD 1.1 layout, byte-identical repeats, the
 // atomic-output contract (nothing left behind on failure) and chunked observable appends.
+#include "scratch_dir_fixture.hpp"
 #include "io/h5md_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -22,23 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class H5mdWriterTest : public ::testing::Test {
+class H5mdWriterTest : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("vibro_h5md_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::permissions(dir_ / "locked", fs::perms::owner_all, ignored);
-    fs::remove_all(dir_, ignored);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
+  H5mdWriterTest() : ScratchDirTest("vibro_h5md_") {}
 };
 
 // Distinct, exactly representable values so that equality checks are meaningful.
