@@ -560,7 +560,7 @@ double Simulation::elastic_energy() const {
     }
   }
   const double shift = wall_shift();
-  auto& wl = const_cast<WallList&>(wall_list_);
+  const WallList& wl = wall_list_;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (int k = wl.begin(i); k < wl.end(i); ++k) {
       const Wall& w = walls_[wl.wall(k)];

@@ -20,6 +20,7 @@ class WallList {
   int end(std::size_t i) const { return offsets_[i + 1]; }
   int wall(int k) const { return wall_[k]; }
   Vec3& shear(int k) { return shear_[k]; }
+  const Vec3& shear(int k) const { return shear_[k]; }
   std::size_t candidate_count() const { return wall_.size(); }
 
   const std::vector<int>& offsets() const { return offsets_; }
