@@ -22,7 +22,7 @@ void register_dem_command(CLI::App& root) {
                   "Also write the final state as a particles CSV (a packing for later runs)");
   sub->add_option("--threads", options->threads,
                   "OpenMP threads of the step loop (scene preparation included)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   sub->callback([config_path, options]() {
     const io::DemConfig config = io::load_dem_config(*config_path);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
