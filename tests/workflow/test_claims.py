@@ -1,0 +1,71 @@
+"""The claims evaluator gives verdicts from the data: holds on data built to satisfy a claim,
+fails on data built to contradict it, insufficient data when the table is missing."""
+import os
+import sys
+
+import numpy as np
+import pandas as pd
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+from claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402
+
+CLAIMS = {c["id"]: c for c in yaml.safe_load(open(os.path.join(ROOT, "reference", "claims.yaml")))["claims"]}
+
+
+def write(tmp_path, table, df):
+    path = tmp_path / table
+    path.parent.mkdir(parents=True, exist_ok=True)
+    df.to_csv(path, index=False)
+
+
+def verdict(tmp_path, claim_id):
+    return evaluate([CLAIMS[claim_id]], str(tmp_path))["verdict"].iloc[0]
+
+
+def mu_curve(gamma_min):
+    gamma = np.logspace(-2, 2, 41)
+    return pd.DataFrame(dict(A=0.03, F_P=0.01, Gamma=gamma, mu=1 - 0.5 * np.exp(-np.log(gamma / gamma_min) ** 2)))
+
+
+def test_minimum_beyond_gamma_one(tmp_path):
+    write(tmp_path, "twoblock/fig7.csv", mu_curve(3.0))
+    assert verdict(tmp_path, "twoblock_mu_minimum_beyond_gamma_1") == HOLDS
+    write(tmp_path, "twoblock/fig7.csv", mu_curve(0.3))
+    assert verdict(tmp_path, "twoblock_mu_minimum_beyond_gamma_1") == FAILS
+
+
+def test_threshold_grows_with_pressure(tmp_path):
+    A = np.logspace(-4, 0, 17)
+    def table(shift):
+        rows = [dict(A=a, F_P=fp, mu_min=float(min(1.0, (thr / a) ** 0.5)))
+                for fp, thr in ((0.001, 1e-3), (0.1, 1e-3 * shift)) for a in A]
+        return pd.DataFrame(rows)
+    write(tmp_path, "twoblock/fig8_hertz.csv", table(30.0))
+    assert verdict(tmp_path, "twoblock_threshold_grows_with_pressure") == HOLDS
+    write(tmp_path, "twoblock/fig8_hertz.csv", table(1 / 30.0))
+    assert verdict(tmp_path, "twoblock_threshold_grows_with_pressure") == FAILS
+
+
+def test_collapse_claims(tmp_path):
+    def table(hooke_a, hertz_a2, hertz_a):
+        return pd.DataFrame([dict(model="hooke", variable="A/F_P", spread=hooke_a),
+                             dict(model="hertz", variable="A^2/F_P", spread=hertz_a2),
+                             dict(model="hertz", variable="A/F_P", spread=hertz_a)])
+    write(tmp_path, "twoblock/fig8_collapse.csv", table(0.01, 0.05, 0.3))
+    assert verdict(tmp_path, "twoblock_hooke_collapse_a_over_fp") == HOLDS
+    assert verdict(tmp_path, "twoblock_hertz_collapse_a2_over_fp") == HOLDS
+    write(tmp_path, "twoblock/fig8_collapse.csv", table(0.2, 0.3, 0.1))
+    assert verdict(tmp_path, "twoblock_hooke_collapse_a_over_fp") == FAILS
+    assert verdict(tmp_path, "twoblock_hertz_collapse_a2_over_fp") == FAILS
+
+
+def test_missing_table_is_insufficient(tmp_path):
+    assert verdict(tmp_path, "one_particle_energy_interior_maximum") == INSUFFICIENT
+
+
+def test_every_claim_has_a_known_check():
+    from claims import CHECKS
+    for c in CLAIMS.values():
+        assert c["check"] in CHECKS, c["id"]
