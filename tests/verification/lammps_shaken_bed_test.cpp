@@ -11,6 +11,7 @@
 #include <random>
 
 #include "lammps_reference.hpp"
+#include "two_sample.hpp"
 
 namespace vibro::testing {
 namespace {
@@ -72,19 +73,6 @@ std::array<double, 4> vibro_window_means(double perturb, unsigned seed) {
   return sum;
 }
 
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double var_of(const std::vector<double>& v) {
-  const double m = mean_of(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return s / static_cast<double>(v.size() - 1);
-}
-
 TEST(LammpsShakenBed, StatisticsAgreeWithinRunToRunSpread) {
   // Five vibro runs (one unperturbed, four perturbed by 1e-9 m/s) against LAMMPS' five: the
   // same ensemble of chaotic trajectories, compared by a two-sample test.
@@ -107,14 +95,11 @@ TEST(LammpsShakenBed, StatisticsAgreeWithinRunToRunSpread) {
     lammps[3].push_back(kv.second.as<double>() + side[kv.first.as<std::string>()].as<double>());
   }
   for (int q = 0; q < 4; ++q) {
-    const double n1 = static_cast<double>(vibro[q].size()), n2 = static_cast<double>(lammps[q].size());
-    const double pooled = std::sqrt(((n1 - 1) * var_of(vibro[q]) + (n2 - 1) * var_of(lammps[q])) /
-                                    (n1 + n2 - 2));
-    const double diff = mean_of(vibro[q]) - mean_of(lammps[q]);
-    const double se = pooled * std::sqrt(1 / n1 + 1 / n2);
-    std::cout << keys[q] << ": vibro " << mean_of(vibro[q]) << " +- " << std::sqrt(var_of(vibro[q]))
-              << " (std of 5 runs), LAMMPS " << mean_of(lammps[q]) << " +- "
-              << std::sqrt(var_of(lammps[q])) << "; difference " << diff / se << " standard errors\n";
+    const double diff = sample_mean(vibro[q]) - sample_mean(lammps[q]);
+    const double se = pooled_standard_error(vibro[q], lammps[q]);
+    std::cout << keys[q] << ": vibro " << sample_mean(vibro[q]) << " +- " << std::sqrt(sample_variance(vibro[q]))
+              << " (std of 5 runs), LAMMPS " << sample_mean(lammps[q]) << " +- "
+              << std::sqrt(sample_variance(lammps[q])) << "; difference " << diff / se << " standard errors\n";
     // Student t with 8 degrees of freedom: |t| < 3.5 holds with probability 99.2 % when both
     // codes sample the same distribution.
     EXPECT_LT(std::fabs(diff), 3.5 * se) << keys[q];

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "two_sample.hpp"
+
 namespace {
 
 const std::string kCsv = std::string(VIBRO_SOURCE_DIR) + "/reference/lammps/rheometer/results.csv";
@@ -68,18 +70,8 @@ struct Samples {
   std::vector<double> v, l;  // by seed, same order
 };
 
-double mean(const std::vector<double>& x) {
-  double s = 0;
-  for (double y : x) s += y;
-  return s / static_cast<double>(x.size());
-}
-
-double var(const std::vector<double>& x) {
-  const double m = mean(x);
-  double s = 0;
-  for (double y : x) s += (y - m) * (y - m);
-  return s / static_cast<double>(x.size() - 1);
-}
+using vibro::testing::pooled_standard_error;
+using vibro::testing::sample_mean;
 
 struct Verdict {
   double diff, bound;
@@ -87,9 +79,7 @@ struct Verdict {
 };
 
 Verdict compare(const Samples& s) {
-  const double sp = std::sqrt(0.5 * (var(s.v) + var(s.l)));
-  const double n = static_cast<double>(s.v.size());
-  return {mean(s.v) - mean(s.l), kBound * sp * std::sqrt(2.0 / n)};
+  return {sample_mean(s.v) - sample_mean(s.l), kBound * pooled_standard_error(s.v, s.l)};
 }
 
 // point (A, f) -> observable -> samples
@@ -111,9 +101,9 @@ std::map<std::pair<double, double>, std::map<std::string, Samples>> collect(
 void print(const std::string& what, const Samples& s, const Verdict& d) {
   std::cout << "  " << what << ": vibro";
   for (double x : s.v) std::cout << " " << x;
-  std::cout << " (mean " << mean(s.v) << ")  lammps";
+  std::cout << " (mean " << sample_mean(s.v) << ")  lammps";
   for (double x : s.l) std::cout << " " << x;
-  std::cout << " (mean " << mean(s.l) << ")  |diff| " << std::fabs(d.diff) << " < bound "
+  std::cout << " (mean " << sample_mean(s.l) << ")  |diff| " << std::fabs(d.diff) << " < bound "
             << d.bound << " ? " << (d.ok() ? "yes" : "NO") << "  paired diffs";
   for (std::size_t i = 0; i < s.v.size(); ++i) std::cout << " " << s.v[i] - s.l[i];
   std::cout << "\n";
@@ -139,7 +129,7 @@ TEST(RheometerLammps, KAndOmegaAgreeWithinSeedSpread) {
       print(name, s, d);
       EXPECT_TRUE(d.ok()) << name << " at A " << pt.first << " f " << pt.second;
       // Same sign of the mean, and a positive K.
-      EXPECT_GT(mean(s.v) * mean(s.l), 0.0) << name;
+      EXPECT_GT(sample_mean(s.v) * sample_mean(s.l), 0.0) << name;
     }
   }
 }
