@@ -80,7 +80,6 @@ class Simulation {
   // thread (the default) reproduces the LAMMPS-order sums exactly.
   void set_threads(int threads);
   int threads() const { return threads_; }
-  const VerletList& pair_list() const { return pairs_; }
   const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
   // Index of the body grain i belongs to, or -1 for a free grain.
   int body_of(std::size_t i) const { return body_of_[i]; }

@@ -21,7 +21,6 @@ class WallList {
   int wall(int k) const { return wall_[k]; }
   Vec3& shear(int k) { return shear_[k]; }
   const Vec3& shear(int k) const { return shear_[k]; }
-  std::size_t candidate_count() const { return wall_.size(); }
 
   const std::vector<int>& offsets() const { return offsets_; }
   const std::vector<int>& walls() const { return wall_; }
