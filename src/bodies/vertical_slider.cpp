@@ -23,6 +23,16 @@ VerticalSlider::VerticalSlider(std::vector<int> members, std::vector<Vec3> offse
 
 namespace {
 
+// Whether the node (x, y) lies within max_radius of the axis, decided as std::hypot decides it;
+// hypot is called only in a thin shell around the circle where the cheap squared test could
+// round differently (the lattice search below tests millions of nodes).
+bool within_radius(double x, double y, double max_radius_m) {
+  const double rsq = x * x + y * y, rmax_sq = max_radius_m * max_radius_m;
+  if (rsq < rmax_sq * (1.0 - 1e-9)) return true;
+  if (rsq > rmax_sq * (1.0 + 1e-9)) return false;
+  return std::hypot(x, y) <= max_radius_m;
+}
+
 // Nodes (i + shift, j + shift) s of the square lattice within max_radius of the axis.
 std::vector<Vec3> lattice_nodes(double max_radius_m, double spacing_m, double shift) {
   const int n = static_cast<int>(std::floor(max_radius_m / spacing_m)) + 1;
@@ -30,16 +40,28 @@ std::vector<Vec3> lattice_nodes(double max_radius_m, double spacing_m, double sh
   for (int i = -n; i <= n; ++i) {
     for (int j = -n; j <= n; ++j) {
       const double x = (i + shift) * spacing_m, y = (j + shift) * spacing_m;
-      if (std::hypot(x, y) <= max_radius_m) out.emplace_back(x, y, 0.0);
+      if (within_radius(x, y, max_radius_m)) out.emplace_back(x, y, 0.0);
     }
   }
   return out;
 }
 
+int count_lattice_nodes(double max_radius_m, double spacing_m, double shift) {
+  const int n = static_cast<int>(std::floor(max_radius_m / spacing_m)) + 1;
+  int count = 0;
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const double x = (i + shift) * spacing_m, y = (j + shift) * spacing_m;
+      count += within_radius(x, y, max_radius_m) ? 1 : 0;
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 int VerticalSlider::lattice_count(double max_radius_m, double spacing_m, bool centred) {
-  return static_cast<int>(lattice_nodes(max_radius_m, spacing_m, centred ? 0.0 : 0.5).size());
+  return count_lattice_nodes(max_radius_m, spacing_m, centred ? 0.0 : 0.5);
 }
 
 LidLattice VerticalSlider::square_lattice(double max_radius_m, int target_count) {

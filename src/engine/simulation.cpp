@@ -1,9 +1,9 @@
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "contact/hertz_history.hpp"
@@ -13,10 +13,6 @@
 namespace vibro {
 
 namespace {
-
-void zero(std::vector<Vec3>& a) {
-  for (auto& e : a) e.setZero();
-}
 
 std::string where(std::int64_t step, double t) {
   std::ostringstream s;
@@ -34,6 +30,7 @@ Simulation::Simulation(SimulationSetup s)
       gravity_(s.gravity),
       dt_(s.dt_s),
       skin_(s.skin_m),
+      prune_margin_(std::min(s.prune_margin_m, s.skin_m)),
       track_energy_(s.track_energy),
       max_overlap_ratio_(s.max_overlap_ratio),
       block_(std::make_unique<ContactBlock>()) {
@@ -54,6 +51,16 @@ Simulation::Simulation(SimulationSetup s)
       contact_mass_[i] = bodies_[b]->body_mass();
     }
   }
+  gravity_mass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    gravity_mass_[i] = body_of_[i] < 0 ? p_.mass[i] : 0.0;
+    if (body_of_[i] >= 0) members_.push_back(static_cast<int>(i));
+  }
+  // Scenes put the members after the free grains; then the per-grain passes stop there.
+  // Otherwise they visit everything (members have zero kick factors and are skipped by the
+  // ledger), which gives the same free-grain results.
+  kick_count_ = members_.empty() ? n : static_cast<std::size_t>(members_.front());
+  if (members_.size() != n - kick_count_) kick_count_ = n;
   wall_body_.assign(walls_.size(), -1);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     if (const Wall* w = bodies_[b]->carried_wall()) {
@@ -64,6 +71,7 @@ Simulation::Simulation(SimulationSetup s)
   wall_shift_now_.assign(walls_.size(), 0.0);
   wall_vz_now_.assign(walls_.size(), 0.0);
   wall_reaction_.assign(walls_.size(), 0.0);
+  parts_.assign(1, ThreadPart{});
   for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &v_prev_, &w_prev_, &f_pair_prev_,
                   &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
     a->assign(n, Vec3::Zero());
@@ -79,6 +87,30 @@ void Simulation::build_lists() {
     if (wall_body_[w] >= 0) bodies_[wall_body_[w]]->set_wall_shift_at_build(wall_shift_now_[w]);
   }
   x_at_build_ = p_.x;
+  // Grains may have left the wall list: the next two passes (this one and the one whose
+  // swapped-in buffer still holds the old list's values) clear the wall-force arrays.
+  wall_zero_pending_ = 2;
+  prune_pairs();
+}
+
+void Simulation::prune_pairs() {
+  pruned_.prune(pairs_, p_.x, p_.radius, contact_mass_, prune_margin_, threads_ > 1);
+  x_at_prune_ = p_.x;
+  pruned_valid_ = true;
+  if (threads_ > 1) {
+    entry_force_.resize(pruned_.size());
+    entry_ncft_.resize(pruned_.size());
+    entry_touching_.resize(pruned_.size());
+    // Owner ranges holding about the same number of entries each.
+    const std::size_t n = p_.size();
+    pair_cut_.assign(static_cast<std::size_t>(threads_) + 1, static_cast<int>(n));
+    pair_cut_[0] = 0;
+    int next = 1;
+    for (std::size_t i = 0; i < n && next < threads_; ++i) {
+      const double share = static_cast<double>(pruned_.size()) * next / threads_;
+      if (pruned_.begin(i) >= share) pair_cut_[next++] = static_cast<int>(i);
+    }
+  }
 }
 
 double Simulation::wall_offset(std::size_t w) const {
@@ -142,338 +174,96 @@ void Simulation::precompute_kicks() {
   }
 }
 
-bool Simulation::half_kick() {
-  // Flat loops over the contiguous doubles of the Vec3 arrays, so the compiler vectorises them.
-  const std::size_t n = p_.size();
-  double* __restrict v = p_.v.data()->data();
-  double* __restrict w = p_.omega.data()->data();
-  const double* __restrict f = p_.f.data()->data();
-  const double* __restrict t = p_.torque.data()->data();
-  const double* __restrict kv = kick_v_.data();
-  const double* __restrict kw = kick_w_.data();
-  double probe = 0.0;  // stays finite only if every velocity is finite (NaN and inf propagate)
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      v[3 * i + d] += kv[i] * f[3 * i + d];
-      w[3 * i + d] += kw[i] * t[3 * i + d];
-      probe += v[3 * i + d] * 0.0 + w[3 * i + d] * 0.0;
-    }
-  }
-  return probe == 0.0;
-}
-
-void Simulation::step() {
-  if (!setup_done_) setup();
-  if (track_energy_) {
-    v_prev_ = p_.v;
-    w_prev_ = p_.omega;
-    f_pair_prev_ = f_pair_;
-    t_pair_prev_ = t_pair_;
-    f_wall_prev_ = f_wall_;
-    t_wall_prev_ = t_wall_;
-    wall_power_prev_ = wall_power_;
-    body_prev_.resize(bodies_.size());
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      body_prev_[b] = {bodies_[b]->generalized_velocity(), bodies_[b]->contact_load(),
-                       bodies_[b]->external_power()};
-    }
-  }
-  ++step_;  // as LAMMPS, the step counter advances before initial_integrate
-  // nve/sphere initial_integrate: kick v and omega, drift x.
-  if (!half_kick()) check_finite();
-  double max_sq = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    p_.x[i] += dt_ * p_.v[i];
-    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-  }
-  if (!bodies_.empty()) {
-    for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      if (body_of_[i] >= 0) max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-    }
-  }
-  // A non-finite displacement fails the comparison too; check_finite then names the grain.
-  if (!(max_sq <= 1e300)) check_finite();
-  if (needs_rebuild(max_sq)) build_lists();
-  compute_forces(/*update_history=*/true);
-  for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
-  if (!half_kick()) check_finite();
-  if (track_energy_) accumulate_ledger();
-}
-
-void Simulation::run(std::int64_t n) {
-  for (std::int64_t k = 0; k < n; ++k) step();
-}
-
-void Simulation::compute_forces(bool update_history) {
-  // Pair and wall parts are kept apart (the ledger needs them) and summed in one fixed order,
-  // so a run's bits do not depend on whether the ledger is on.
-  zero(f_pair_);
-  zero(t_pair_);
-  zero(f_wall_);
-  zero(t_wall_);
-  pair_forces(update_history, f_pair_, t_pair_);
-  wall_forces(update_history, f_wall_, t_wall_);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    // Bodies apply their own gravity (their mass need not be the members' sum).
-    const double m_grav = body_of_[i] < 0 ? p_.mass[i] : 0.0;
-    p_.f[i] = f_pair_[i] + f_wall_[i] + m_grav * gravity_;
-    p_.torque[i] = t_pair_[i] + t_wall_[i];
-  }
-}
-
-void Simulation::set_threads(int threads) {
-  if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
-#ifndef _OPENMP
-  threads = 1;  // built without OpenMP
-#endif
-  threads_ = threads;
-  thread_blocks_.clear();
-  thread_f_.clear();
-  thread_t_.clear();
-  if (threads_ > 1) {
-    for (int k = 0; k < threads_; ++k) {
-      thread_blocks_.push_back(std::make_unique<ContactBlock>());
-      thread_f_.emplace_back(p_.size(), Vec3::Zero());
-      thread_t_.emplace_back(p_.size(), Vec3::Zero());
-    }
-  }
-}
-
 namespace {
 
-int thread_id() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-
-// Combines per-thread overlap statistics in thread order (deterministic).
-void merge(const Simulation::OverlapStats& in, Simulation::OverlapStats& out) {
-  out.touching += in.touching;
-  out.power += in.power;
-  if (in.worst_ratio > out.worst_ratio) {
-    out.worst_ratio = in.worst_ratio;
-    out.worst_i = in.worst_i;
-    out.worst_j = in.worst_j;
-    out.worst_wall = in.worst_wall;
-  }
-}
+// Non-zero if s is not finite: inf and NaN survive the product with 0 as NaN, which is unequal
+// to everything. A flag that ORs into an integer keeps the loops branch-free.
+inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 == 0.0)); }
 
 }  // namespace
 
-void Simulation::pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
-  OverlapStats stats;
-  const std::size_t n = p_.size();
-  if (threads_ <= 1) {
-    pair_range(0, n, update_history, f, t, *block_, stats);
-  } else {
-    // Each thread takes a contiguous range of grains holding about the same number of listed
-    // pairs, accumulates into its own buffers, and the buffers are summed in thread order.
-    std::vector<std::size_t> cut(threads_ + 1, n);
-    cut[0] = 0;
-    const double per_thread = static_cast<double>(pairs_.pair_count()) / threads_;
-    int next = 1;
-    for (std::size_t i = 0; i < n && next < threads_; ++i) {
-      if (pairs_.begin(i) >= per_thread * next) cut[next++] = i;
-    }
-    for (; next < threads_; ++next) cut[next] = n;
-    std::vector<OverlapStats> part(threads_);
-#pragma omp parallel num_threads(threads_)
-    {
-      const int tid = thread_id();
-      auto& fb = thread_f_[tid];
-      auto& tb = thread_t_[tid];
-      zero(fb);
-      zero(tb);
-      pair_range(cut[tid], cut[tid + 1], update_history, fb, tb, *thread_blocks_[tid], part[tid]);
-#pragma omp barrier
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        Vec3 fi = thread_f_[0][i], ti = thread_t_[0][i];
-        for (int k = 1; k < threads_; ++k) {
-          fi += thread_f_[k][i];
-          ti += thread_t_[k][i];
-        }
-        f[i] = fi;
-        t[i] = ti;
-      }
-    }
-    for (const auto& s : part) merge(s, stats);
-  }
-  pair_contacts_ = stats.touching;
-  if (stats.worst_ratio > max_overlap_ratio_) {
-    std::ostringstream s;
-    s << "grains " << p_.id[stats.worst_i] << " and " << p_.id[stats.worst_j] << " overlap by "
-      << stats.worst_ratio << " of the smaller radius " << where(step_, time()) << " (limit "
-      << max_overlap_ratio_
-      << "): the time step is too coarse for the impact speeds, or the initial state is bad";
-    throw RuntimeFailure(s.str());
-  }
-}
-
-void Simulation::pair_range(std::size_t i_begin, std::size_t i_end, bool update_history,
-                            std::vector<Vec3>& f, std::vector<Vec3>& t, ContactBlock& b,
-                            OverlapStats& stats) {
-  // Touching pairs are gathered into blocks of arrays, the contact law runs vectorised over a
-  // block, and the forces are scattered back in list order: the same sums in the same order as
-  // a contact-by-contact loop, so the results are identical.
-  int slot_i[ContactBlock::kSize], slot_j[ContactBlock::kSize], slot_k[ContactBlock::kSize];
-  std::size_t n = 0;
-  auto flush = [&]() {
-    hertz_history_block(mat_, dt_, update_history, n, b);
-    for (std::size_t m = 0; m < n; ++m) {
-      const int i = slot_i[m], j = slot_j[m];
-      const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
-      const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
-      f[i] += force;
-      f[j] -= force;
-      t[i] -= p_.radius[i] * g;
-      t[j] -= p_.radius[j] * g;
-      pairs_.shear(slot_k[m]) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
-      const double ratio = b.overlap[m] / std::min(p_.radius[i], p_.radius[j]);
-      if (ratio > stats.worst_ratio) {
-        stats.worst_ratio = ratio;
-        stats.worst_i = i;
-        stats.worst_j = j;
-      }
-    }
-    n = 0;
-  };
+bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_build_sq,
+                            double& max_prune_sq) {
+  // Four running maxima each so that the comparisons do not chain (the order of a maximum does
+  // not matter).
+  double mb[4] = {max_build_sq, 0.0, 0.0, 0.0}, mp[4] = {max_prune_sq, 0.0, 0.0, 0.0};
+  unsigned bad = 0;
+  const bool save = track_energy_;
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    const Vec3 xi = p_.x[i];
-    const double ri = p_.radius[i];
-    const double mi = contact_mass_[i];
-    for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
-      const int j = pairs_.partner(k);
-      const Vec3 del = xi - p_.x[j];
-      const double rsq = del.squaredNorm();
-      const double rj = p_.radius[j];
-      const double radsum = ri + rj;
-      if (rsq >= radsum * radsum) {
-        pairs_.shear(k).setZero();  // contact open: history dropped
-        continue;
-      }
-      ++stats.touching;
-      const Vec3 vr = p_.v[i] - p_.v[j];
-      const Vec3 ws = ri * p_.omega[i] + rj * p_.omega[j];
-      const Vec3& sh = pairs_.shear(k);
-      b.dx[n] = del.x(), b.dy[n] = del.y(), b.dz[n] = del.z();
-      b.vx[n] = vr.x(), b.vy[n] = vr.y(), b.vz[n] = vr.z();
-      b.wx[n] = ws.x(), b.wy[n] = ws.y(), b.wz[n] = ws.z();
-      b.sx[n] = sh.x(), b.sy[n] = sh.y(), b.sz[n] = sh.z();
-      b.radsum[n] = radsum;
-      b.reff[n] = ri * rj / radsum;
-      b.meff[n] = mi * contact_mass_[j] / (mi + contact_mass_[j]);
-      slot_i[n] = static_cast<int>(i);
-      slot_j[n] = j;
-      slot_k[n] = k;
-      if (++n == ContactBlock::kSize) flush();
+    if (save) {
+      v_prev_[i] = p_.v[i];
+      w_prev_[i] = p_.omega[i];
     }
+    p_.v[i] += kick_v_[i] * p_.f[i];
+    p_.omega[i] += kick_w_[i] * p_.torque[i];
+    p_.x[i] += dt_ * p_.v[i];
+    const double db = (p_.x[i] - x_at_build_[i]).squaredNorm();
+    const double dp = (p_.x[i] - x_at_prune_[i]).squaredNorm();
+    const std::size_t l = i & 3;
+    mb[l] = db > mb[l] ? db : mb[l];
+    mp[l] = dp > mp[l] ? dp : mp[l];
+    const Vec3& w = p_.omega[i];
+    bad |= not_finite(db) | not_finite(w.x() + w.y() + w.z());
   }
-  flush();
+  max_build_sq = std::max(std::max(mb[0], mb[1]), std::max(mb[2], mb[3]));
+  max_prune_sq = std::max(std::max(mp[0], mp[1]), std::max(mp[2], mp[3]));
+  return bad == 0;
 }
 
-void Simulation::wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t) {
-  OverlapStats stats;
-  const std::size_t n = p_.size();
-  const std::size_t nw = walls_.size();
-  update_wall_offsets();
-  wall_reaction_.assign(nw * static_cast<std::size_t>(std::max(threads_, 1)), 0.0);
-  if (threads_ <= 1) {
-    wall_range(0, n, update_history, f, t, stats, wall_reaction_.data());
-  } else {
-    // Each grain's wall forces touch only that grain: static chunks, partial sums in order.
-    std::vector<OverlapStats> part(threads_);
-#pragma omp parallel num_threads(threads_)
-    {
-      const int tid = thread_id();
-      const std::size_t chunk = (n + threads_ - 1) / threads_;
-      const std::size_t b = std::min(n, chunk * tid), e = std::min(n, b + chunk);
-      wall_range(b, e, update_history, f, t, part[tid], wall_reaction_.data() + nw * tid);
-    }
-    for (const auto& s : part) merge(s, stats);
-  }
-  // Each carried wall's reaction, partial sums added in thread order (deterministic).
-  for (std::size_t w = 0; w < nw; ++w) {
-    if (wall_body_[w] < 0) continue;
-    double fz = 0.0;
-    for (int k = 0; k < std::max(threads_, 1); ++k) fz += wall_reaction_[nw * k + w];
-    bodies_[wall_body_[w]]->set_wall_reaction_z(fz);
-  }
-  wall_contacts_ = stats.touching;
-  wall_power_ = stats.power;
-  if (stats.worst_ratio > max_overlap_ratio_) {
-    std::ostringstream s;
-    s << "grain " << p_.id[stats.worst_i] << " overlaps wall " << walls_[stats.worst_wall].name
-      << " by " << stats.worst_ratio << " of its radius " << where(step_, time()) << " (limit "
-      << max_overlap_ratio_ << ")";
-    throw RuntimeFailure(s.str());
+void Simulation::member_displacements(double& max_build_sq, double& max_prune_sq) const {
+  for (int i : members_) {
+    max_build_sq = std::max(max_build_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+    max_prune_sq = std::max(max_prune_sq, (p_.x[i] - x_at_prune_[i]).squaredNorm());
   }
 }
 
-void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
-                            std::vector<Vec3>& f, std::vector<Vec3>& t, OverlapStats& stats,
-                            double* reaction_z) {
+bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
+  unsigned bad = 0;
+  if (!track_energy_) {
+    for (std::size_t i = i_begin; i < i_end; ++i) {
+      p_.v[i] += kick_v_[i] * p_.f[i];
+      p_.omega[i] += kick_w_[i] * p_.torque[i];
+      const Vec3& v = p_.v[i];
+      const Vec3& w = p_.omega[i];
+      bad |= not_finite((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z()));
+    }
+    return bad == 0;
+  }
+  // The ledger's sums run in grain order, as they always have (same bits).
+  double w_pair = works[0], w_wall = works[1], w_grav = works[2];
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    const double ri = p_.radius[i];
-    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
-      const int wi = wall_list_.wall(k);
-      const Wall& w = walls_[wi];
-      WallContact wc;
-      if (!w.contact(p_.x[i], wall_shift_now_[wi], wc) || wc.rsq > ri * ri) {
-        wall_list_.shear(k).setZero();
-        continue;
-      }
-      ++stats.touching;
-      const Vec3 vwall(0.0, 0.0, wall_vz_now_[wi]);
-      ContactKinematics c;
-      c.delta = wc.delta;
-      c.rsq = wc.rsq;
-      c.contact_distance = ri;
-      c.reduced_radius = wall_reduced_radius(ri, wc.curvature_radius);
-      c.reduced_mass = contact_mass_[i];
-      c.relative_velocity = p_.v[i] - vwall;
-      c.spin_sum = ri * p_.omega[i];
-      // A frictionless wall: mu = 0 and no tangential damping leave F_t = 0 and the history 0.
-      const ContactForce out = hertz_history(w.tangential ? mat_ : mat_normal_only_, c, dt_,
-                                             update_history, wall_list_.shear(k));
-      f[i] += out.force;
-      t[i] -= ri * out.n_cross_ft;
-      if (wall_body_[wi] < 0) {
-        stats.power += out.force.dot(vwall);  // the drive's input
-      } else {
-        // A carried wall is a degree of freedom, not an input: its work is the body's
-        // contact load in the ledger. Only z matters (the body moves along z only).
-        reaction_z[wi] -= out.force.z();
-      }
-      const double ratio = out.overlap / ri;
-      if (ratio > stats.worst_ratio) {
-        stats.worst_ratio = ratio;
-        stats.worst_i = static_cast<int>(i);
-        stats.worst_wall = wall_list_.wall(k);
-      }
-    }
-  }
-}
-
-void Simulation::accumulate_ledger() {
-  const double q = 0.25 * dt_;
-  double w_pair = 0.0, w_wall = 0.0, w_grav = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    // Body members move with their body; their contact loads are booked through it below.
+    p_.v[i] += kick_v_[i] * p_.f[i];
+    p_.omega[i] += kick_w_[i] * p_.torque[i];
+    const Vec3& v = p_.v[i];
+    const Vec3& w = p_.omega[i];
+    bad |= not_finite((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z()));
+    // Body members move with their body; their contact loads are booked through it.
     if (body_of_[i] >= 0) continue;
-    const Vec3 vsum = v_prev_[i] + p_.v[i];
-    const Vec3 wsum = w_prev_[i] + p_.omega[i];
+    const Vec3 vsum = v_prev_[i] + v;
+    const Vec3 wsum = w_prev_[i] + w;
     w_pair += (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
     w_wall += (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
     w_grav += 2.0 * p_.mass[i] * gravity_.dot(vsum);
   }
-  ledger_.work_pair += q * w_pair;
-  ledger_.work_wall_contact += q * w_wall;
-  ledger_.work_gravity += q * w_grav;
+  works[0] = w_pair;
+  works[1] = w_wall;
+  works[2] = w_grav;
+  return bad == 0;
+}
+
+void Simulation::save_body_ledger_state() {
+  body_prev_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    body_prev_[b] = {bodies_[b]->generalized_velocity(), bodies_[b]->contact_load(),
+                     bodies_[b]->external_power()};
+  }
+}
+
+void Simulation::add_ledger_works(const double works[3]) {
+  const double q = 0.25 * dt_;
+  ledger_.work_pair += q * works[0];
+  ledger_.work_wall_contact += q * works[1];
+  ledger_.work_gravity += q * works[2];
   ledger_.work_walls_injected += 0.5 * dt_ * (wall_power_prev_ + wall_power_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& body = *bodies_[b];
@@ -482,6 +272,45 @@ void Simulation::accumulate_ledger() {
                                   (prev.velocity + body.generalized_velocity());
     ledger_.work_body_external += 0.5 * dt_ * (prev.external_power + body.external_power());
   }
+}
+
+void Simulation::step() {
+  if (threads_ > 1) {
+    step_threaded();
+    return;
+  }
+  if (!setup_done_) setup();
+  if (track_energy_) {
+    // The last step's parts become the previous ones; the force pass overwrites the others.
+    std::swap(f_pair_prev_, f_pair_);
+    std::swap(t_pair_prev_, t_pair_);
+    std::swap(f_wall_prev_, f_wall_);
+    std::swap(t_wall_prev_, t_wall_);
+    wall_power_prev_ = wall_power_;
+    save_body_ledger_state();
+  }
+  ++step_;  // as LAMMPS, the step counter advances before initial_integrate
+  // nve/sphere initial_integrate: kick v and omega, drift x.
+  double max_build_sq = 0.0, max_prune_sq = 0.0;
+  if (!kick_drift(0, kick_count_, max_build_sq, max_prune_sq)) check_finite();
+  for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
+  member_displacements(max_build_sq, max_prune_sq);
+  // A non-finite displacement fails the comparison too; check_finite then names the grain.
+  if (!(max_build_sq <= 1e300)) check_finite();
+  if (needs_rebuild(max_build_sq)) {
+    build_lists();
+  } else if (!pruned_valid_ || max_prune_sq > 0.25 * prune_margin_ * prune_margin_) {
+    prune_pairs();
+  }
+  compute_forces(/*update_history=*/true);
+  for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
+  double works[3] = {0.0, 0.0, 0.0};
+  if (!kick_ledger(0, kick_count_, works)) check_finite();
+  if (track_energy_) add_ledger_works(works);
+}
+
+void Simulation::run(std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) step();
 }
 
 void Simulation::check_finite() const {
@@ -569,6 +398,13 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   wall_contacts_ = c.wall_contacts;
   ledger_ = c.ledger;
   for (std::size_t b = 0; b < bodies_.size(); ++b) bodies_[b]->load_state(c.bodies[b]);
+  // The pruned list and the swapped-out force buffers are derived state, rebuilt or cleared
+  // here: pruning at the last force pass's positions is exact, so this changes no bit.
+  prune_pairs();
+  wall_zero_pending_ = 2;
+  for (auto* a : {&f_pair_prev_, &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
+    a->assign(n, Vec3::Zero());
+  }
   setup_done_ = true;  // no new setup: that would recompute forces without history update
 }
 
@@ -613,12 +449,15 @@ double Simulation::elastic_energy() const {
     const double a = std::sqrt(d * reff);
     e += 0.4 * mat_.kn * a * d * d + 0.5 * mat_.kt * a * s.squaredNorm();
   };
+  // The pruned entries hold every touching pair of the last force pass, in list order.
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    for (int k = pairs_.begin(i); k < pairs_.end(i); ++k) {
-      const int j = pairs_.partner(k);
+    for (int m = pruned_.begin(i); m < pruned_.end(i); ++m) {
+      const int j = pruned_.partner(m);
       const double radsum = p_.radius[i] + p_.radius[j];
       const double r = (p_.x[i] - p_.x[j]).norm();
-      if (r < radsum) add(radsum - r, p_.radius[i] * p_.radius[j] / radsum, pairs_.shear(k));
+      if (r < radsum) {
+        add(radsum - r, p_.radius[i] * p_.radius[j] / radsum, pairs_.shear(pruned_.slot(m)));
+      }
     }
   }
   std::vector<double> offset(walls_.size());

@@ -8,6 +8,7 @@
 // walls(): translated by their body's z, they act like any wall, and their reaction goes to the
 // body.
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,8 +19,10 @@
 #include "engine/checkpoint_state.hpp"
 #include "engine/energy_ledger.hpp"
 #include "engine/particle_state.hpp"
+#include "engine/thread_team.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
+#include "neighbor/pruned_pair_list.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "neighbor/wall_list.hpp"
 
@@ -33,6 +36,9 @@ struct SimulationSetup {
   Vec3 gravity{0.0, 0.0, -9.81};  // [m/s^2]
   double dt_s = 1e-5;
   double skin_m = 1e-3;
+  // Pairs farther apart than this (beyond contact) are left out of the force loop until some
+  // particle has moved half of it; exact (see neighbor/pruned_pair_list.hpp), only a speed knob.
+  double prune_margin_m = 5e-5;
   bool track_energy = true;
   // A contact whose overlap exceeds this fraction of the smaller radius stops the run.
   double max_overlap_ratio = 0.5;
@@ -98,28 +104,52 @@ class Simulation {
 
  private:
   void build_lists();
+  void prune_pairs();
   bool needs_rebuild(double max_displacement_sq) const;
   void compute_forces(bool update_history);
-  void pair_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
-  void pair_range(std::size_t i_begin, std::size_t i_end, bool update_history,
-                  std::vector<Vec3>& f, std::vector<Vec3>& t, ContactBlock& b,
+  void pair_forces(bool update_history);
+  void pair_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                   OverlapStats& stats);
-  void wall_forces(bool update_history, std::vector<Vec3>& f, std::vector<Vec3>& t);
+  void pair_range_to_entries(std::size_t i_begin, std::size_t i_end, bool update_history,
+                             ContactBlock& b, OverlapStats& stats);
+  void pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
+                       ContactBlock& b, OverlapStats& stats, bool to_entries);
+  void gather_pair_forces(std::size_t i_begin, std::size_t i_end);
+  void wall_forces(bool update_history);
   void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
-                  std::vector<Vec3>& f, std::vector<Vec3>& t, OverlapStats& stats,
-                  double* reaction_z);
+                  OverlapStats& stats, double* reaction_z, bool per_entry);
+  void sum_forces(std::size_t i_begin, std::size_t i_end);
+  void check_pair_overlap(const OverlapStats& stats) const;
+  void check_wall_overlap(const OverlapStats& stats) const;
   void update_wall_offsets();  // wall_shift_now_, wall_vz_now_ at the current state
   double wall_offset(std::size_t w) const;
-  bool half_kick();  // false if a velocity became non-finite
   void precompute_kicks();
-  void accumulate_ledger();
+  // First half kick and drift of the particles the kicks visit (v^n saved for the ledger);
+  // returns false if a velocity or position became non-finite.
+  bool kick_drift(std::size_t i_begin, std::size_t i_end, double& max_build_sq,
+                  double& max_prune_sq);
+  // Second half kick, with the ledger's works of [i_begin, i_end) added to `works` (pair,
+  // wall, gravity) when the ledger is on; false if a velocity became non-finite.
+  bool kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]);
+  // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).
+  bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
+  void member_displacements(double& max_build_sq, double& max_prune_sq) const;
+  void add_ledger_works(const double works[3]);
+  void save_body_ledger_state();
   void check_finite() const;
+  void step_threaded();
+  void forces_threaded(int tid, bool update_history);
+  void finish_forces_threaded();
+  std::size_t chunk_begin(std::size_t n, int tid) const;
 
   ParticleState p_;
   std::vector<Wall> walls_;
   std::vector<std::shared_ptr<RigidBody>> bodies_;
   std::vector<int> body_of_;            // -1: free grain
+  std::vector<int> members_;            // every body member, increasing
+  std::size_t kick_count_ = 0;          // the kicks visit [0, kick_count_) (all free grains)
   std::vector<double> contact_mass_;    // m used in m*: the grain's, or its body's
+  std::vector<double> gravity_mass_;    // m for free grains, 0 for members (bodies apply theirs)
   std::vector<int> wall_body_;          // body carrying wall w, or -1 (container walls)
   std::vector<double> wall_shift_now_, wall_vz_now_;  // per wall, for the current force pass
   std::vector<double> wall_reaction_;   // per thread x wall: z force of the grains on the wall
@@ -129,24 +159,43 @@ class Simulation {
   Vec3 gravity_;
   double dt_;
   double skin_;
+  double prune_margin_;
   bool track_energy_;
   double max_overlap_ratio_;
 
   std::int64_t step_ = 0;
   VerletList pairs_;
+  PrunedPairList pruned_;
   WallList wall_list_;
-  std::vector<Vec3> x_at_build_;
+  std::vector<Vec3> x_at_build_, x_at_prune_;
   double shift_at_build_ = 0.0;
   bool setup_done_ = false;
+  bool pruned_valid_ = false;
+  int wall_zero_pending_ = 2;  // force passes that must clear the whole wall-force arrays
 
   std::unique_ptr<ContactBlock> block_;  // scratch for the vectorised contact law
   int threads_ = 1;
+  std::unique_ptr<ThreadTeam> team_;
   std::vector<std::unique_ptr<ContactBlock>> thread_blocks_;
-  std::vector<std::vector<Vec3>> thread_f_, thread_t_;  // per-thread force buffers
+  // Per thread (padded against false sharing): statistics and partial results of a pass.
+  struct alignas(64) ThreadPart {
+    OverlapStats pairs, walls;
+    double max_build_sq = 0.0, max_prune_sq = 0.0;
+    bool finite = true;
+  };
+  std::vector<ThreadPart> parts_;
+  std::vector<int> pair_cut_;  // owner ranges of the threads, balanced by pruned entries
+  // Per wall-list entry, for threaded passes: the drive's power and the carried wall's z
+  // reaction, summed afterwards in list order (the serial pass's order).
+  std::vector<double> wall_entry_power_, wall_entry_reaction_;
+  std::vector<double> ledger_terms_;  // per grain x 3 (pair, wall, gravity), threaded ledger
+  // Per pruned entry, for threaded passes: force on the owner, n x F_t, touching flag.
+  std::vector<Vec3> entry_force_, entry_ncft_;
+  std::vector<unsigned char> entry_touching_;
   std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
-  // Per-grain force parts (the ledger needs them separately).
+  // Per-grain force parts (the ledger needs them separately) and the previous step's (swapped,
+  // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
-  // Previous step's values for the ledger.
   std::vector<Vec3> v_prev_, w_prev_, f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
   double wall_power_prev_ = 0.0;
   struct BodyLedgerState {

@@ -1,6 +1,6 @@
-// OpenMP force loops: for a fixed thread count the run is bitwise reproducible; different
-// thread counts differ only by the order of force sums (round-off), so trajectories agree to
-// round-off amplified over a short chaotic stretch.
+// Threaded steps: every sum is formed in the serial step's order, so a run gives the same bits
+// for any thread count (a chaotic dense bed would amplify any reordering of a force sum to a
+// visible difference within these 1500 steps, so bitwise equality really tests the order).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,21 +42,39 @@ TEST(Threads, FixedThreadCountIsBitwiseReproducible) {
   EXPECT_EQ(a->ledger().work_walls_injected, b->ledger().work_walls_injected);
 }
 
-TEST(Threads, TwoThreadsAgreeWithOneToRoundOff) {
-  auto one = make(1), two = make(2);
-  ASSERT_EQ(two->threads() > 1, true) << "built without OpenMP?";
+TEST(Threads, AnyThreadCountGivesTheSameBits) {
+  auto one = make(1);
   one->run(1500);
-  two->run(1500);
-  double max_dx = 0.0;
-  for (std::size_t i = 0; i < one->particles().size(); ++i) {
-    max_dx = std::max(max_dx, (one->particles().x[i] - two->particles().x[i]).norm());
+  for (int threads : {2, 3}) {
+    auto many = make(threads);
+    ASSERT_EQ(many->threads(), threads);
+    many->run(1500);
+    for (std::size_t i = 0; i < one->particles().size(); ++i) {
+      ASSERT_EQ(one->particles().x[i], many->particles().x[i]) << threads << " threads, grain " << i;
+      ASSERT_EQ(one->particles().v[i], many->particles().v[i]) << threads << " threads, grain " << i;
+      ASSERT_EQ(one->particles().omega[i], many->particles().omega[i])
+          << threads << " threads, grain " << i;
+    }
+    // The ledger's sums too (per-grain terms added in grain order).
+    EXPECT_EQ(one->ledger().work_pair, many->ledger().work_pair);
+    EXPECT_EQ(one->ledger().work_wall_contact, many->ledger().work_wall_contact);
+    EXPECT_EQ(one->ledger().work_walls_injected, many->ledger().work_walls_injected);
+    EXPECT_EQ(one->contact_count(), many->contact_count());
   }
-  std::cout << "1 vs 2 threads after 1500 steps: max |dx| = " << max_dx << " m\n";
-  // Sums in another order differ by ~1e-16 relative per step; over 1500 steps of a dense
-  // bed LAMMPS' own round-off divergence stays below 1e-14 m (reference/lammps/shaken_bed_500).
-  // 1e-11 m allows 1000x that, and is still 1e-8 of a grain radius.
-  EXPECT_LT(max_dx, 1e-11);
-  EXPECT_GT(max_dx, 0.0);  // the threaded path really ran (different summation order)
+}
+
+TEST(Threads, SwitchingThreadCountMidRunChangesNoBit) {
+  auto straight = make(1), switched = make(2);
+  straight->run(900);
+  switched->run(300);
+  switched->set_threads(1);
+  switched->run(300);
+  switched->set_threads(3);
+  switched->run(300);
+  for (std::size_t i = 0; i < straight->particles().size(); ++i) {
+    ASSERT_EQ(straight->particles().x[i], switched->particles().x[i]) << "grain " << i;
+  }
+  EXPECT_EQ(straight->ledger().work_pair, switched->ledger().work_pair);
 }
 
 }  // namespace

@@ -1,0 +1,204 @@
+// The threaded time step. The team runs the whole step with barriers between phases; every
+// per-grain sum and every global sum is formed in the serial step's order (per-entry results,
+// then per-grain gathers and list-order sums), so a run gives the same bits for any thread
+// count: threads change the speed, never the result.
+#include <algorithm>
+#include <exception>
+
+#include "core/errors.hpp"
+#include "engine/simulation.hpp"
+
+namespace vibro {
+
+void Simulation::set_threads(int threads) {
+  if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
+  threads_ = threads;
+  team_.reset();
+  thread_blocks_.clear();
+  parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
+  if (threads_ > 1) {
+    team_ = std::make_unique<ThreadTeam>(threads_);
+    for (int k = 0; k < threads_; ++k) thread_blocks_.push_back(std::make_unique<ContactBlock>());
+  }
+  // The threaded pass needs the per-partner index and the owner cut of a fresh pruning
+  // (pruning is exact at any step, so re-pruning changes nothing).
+  pruned_valid_ = false;
+  if (setup_done_) prune_pairs();
+}
+
+std::size_t Simulation::chunk_begin(std::size_t n, int tid) const {
+  return n * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads_);
+}
+
+bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
+  unsigned bad = 0;
+  double* terms = ledger_terms_.data();
+  for (std::size_t i = i_begin; i < i_end; ++i) {
+    p_.v[i] += kick_v_[i] * p_.f[i];
+    p_.omega[i] += kick_w_[i] * p_.torque[i];
+    const Vec3& v = p_.v[i];
+    const Vec3& w = p_.omega[i];
+    const double probe = ((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z())) * 0.0;
+    bad |= static_cast<unsigned>(!(probe == 0.0));
+    if (!track_energy_ || body_of_[i] >= 0) continue;
+    const Vec3 vsum = v_prev_[i] + v;
+    const Vec3 wsum = w_prev_[i] + w;
+    terms[3 * i] =
+        (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
+    terms[3 * i + 1] =
+        (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
+    terms[3 * i + 2] = 2.0 * p_.mass[i] * gravity_.dot(vsum);
+  }
+  return bad == 0;
+}
+
+void Simulation::forces_threaded(int tid, bool update_history) {
+  ThreadPart& part = parts_[tid];
+  part.pairs = OverlapStats{};
+  part.walls = OverlapStats{};
+  pair_range_to_entries(static_cast<std::size_t>(pair_cut_[tid]),
+                        static_cast<std::size_t>(pair_cut_[tid + 1]), update_history,
+                        *thread_blocks_[tid], part.pairs);
+  const std::size_t n = p_.size();
+  wall_range(chunk_begin(n, tid), chunk_begin(n, tid + 1), update_history, part.walls, nullptr,
+             /*per_entry=*/true);
+}
+
+namespace {
+
+// Thread-order merge: the first strictly worst overlap wins, as in one pass over all grains.
+void merge(const Simulation::OverlapStats& in, Simulation::OverlapStats& out) {
+  out.touching += in.touching;
+  if (in.worst_ratio > out.worst_ratio) {
+    out.worst_ratio = in.worst_ratio;
+    out.worst_i = in.worst_i;
+    out.worst_j = in.worst_j;
+    out.worst_wall = in.worst_wall;
+  }
+}
+
+}  // namespace
+
+void Simulation::finish_forces_threaded() {
+  OverlapStats pairs, walls;
+  for (const ThreadPart& part : parts_) {
+    merge(part.pairs, pairs);
+    merge(part.walls, walls);
+  }
+  pair_contacts_ = pairs.touching;
+  check_pair_overlap(pairs);
+  // The drive's power and the carried walls' reactions, in list order as the serial pass adds
+  // them (entries without a contribution hold +0).
+  double power = 0.0;
+  std::fill(wall_reaction_.begin(), wall_reaction_.end(), 0.0);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
+      const int w = wall_list_.wall(k);
+      if (wall_body_[w] < 0) {
+        power += wall_entry_power_[k];
+      } else {
+        wall_reaction_[w] -= wall_entry_reaction_[k];
+      }
+    }
+  }
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (wall_body_[w] >= 0) bodies_[wall_body_[w]]->set_wall_reaction_z(wall_reaction_[w]);
+  }
+  wall_contacts_ = walls.touching;
+  wall_power_ = power;
+  check_wall_overlap(walls);
+}
+
+void Simulation::step_threaded() {
+  if (!setup_done_) setup();
+  if (track_energy_) {
+    std::swap(f_pair_prev_, f_pair_);
+    std::swap(t_pair_prev_, t_pair_);
+    std::swap(f_wall_prev_, f_wall_);
+    std::swap(t_wall_prev_, t_wall_);
+    wall_power_prev_ = wall_power_;
+    save_body_ledger_state();
+  }
+  ++step_;
+  const std::size_t nk = kick_count_, n = p_.size();
+  if (track_energy_) ledger_terms_.resize(3 * n);
+  std::exception_ptr error;
+  bool stop = false;
+  team_->run([&](int tid) {
+    ThreadPart& part = parts_[tid];
+    part.max_build_sq = part.max_prune_sq = 0.0;
+    part.finite = kick_drift(chunk_begin(nk, tid), chunk_begin(nk, tid + 1), part.max_build_sq,
+                             part.max_prune_sq);
+    team_->barrier();
+    if (tid == 0) {
+      // Serial: bodies, list decisions, wall offsets.
+      try {
+        double max_build_sq = 0.0, max_prune_sq = 0.0;
+        bool finite = true;
+        for (const ThreadPart& q : parts_) {
+          max_build_sq = std::max(max_build_sq, q.max_build_sq);
+          max_prune_sq = std::max(max_prune_sq, q.max_prune_sq);
+          finite = finite && q.finite;
+        }
+        if (!finite) check_finite();
+        for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
+        member_displacements(max_build_sq, max_prune_sq);
+        if (!(max_build_sq <= 1e300)) check_finite();
+        if (needs_rebuild(max_build_sq)) {
+          build_lists();
+        } else if (!pruned_valid_ || max_prune_sq > 0.25 * prune_margin_ * prune_margin_) {
+          prune_pairs();
+        }
+        update_wall_offsets();
+        if (wall_zero_pending_ > 0) {
+          std::fill(f_wall_.begin(), f_wall_.end(), Vec3::Zero());
+          std::fill(t_wall_.begin(), t_wall_.end(), Vec3::Zero());
+          --wall_zero_pending_;
+        }
+        const std::size_t entries = n == 0 ? 0 : static_cast<std::size_t>(wall_list_.end(n - 1));
+        wall_entry_power_.resize(entries);
+        wall_entry_reaction_.resize(entries);
+        wall_reaction_.assign(walls_.size(), 0.0);
+      } catch (...) {
+        error = std::current_exception();
+        stop = true;
+      }
+    }
+    team_->barrier();
+    if (stop) return;
+    forces_threaded(tid, /*update_history=*/true);
+    team_->barrier();
+    gather_pair_forces(chunk_begin(n, tid), chunk_begin(n, tid + 1));
+    sum_forces(chunk_begin(n, tid), chunk_begin(n, tid + 1));
+    team_->barrier();
+    if (tid == 0) {
+      try {
+        finish_forces_threaded();
+        for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
+      } catch (...) {
+        error = std::current_exception();
+        stop = true;
+      }
+    }
+    team_->barrier();
+    if (stop) return;
+    part.finite = kick_ledger_terms(chunk_begin(nk, tid), chunk_begin(nk, tid + 1));
+  });
+  if (error) std::rethrow_exception(error);
+  for (const ThreadPart& q : parts_) {
+    if (!q.finite) check_finite();
+  }
+  if (track_energy_) {
+    // Grain order, as the serial kick adds them.
+    double works[3] = {0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < nk; ++i) {
+      if (body_of_[i] >= 0) continue;
+      works[0] += ledger_terms_[3 * i];
+      works[1] += ledger_terms_[3 * i + 1];
+      works[2] += ledger_terms_[3 * i + 2];
+    }
+    add_ledger_works(works);
+  }
+}
+
+}  // namespace vibro

@@ -1,0 +1,51 @@
+#pragma once
+// The pairs of a Verlet list that can touch before the next pruning: those closer than
+// r_i + r_j + margin when pruned. While no particle has moved more than margin / 2 since, a pair
+// left out cannot touch (its gap shrinks by at most margin), so the force loop visits only these
+// entries and gets exactly the contacts, in the same order, as a loop over the whole list; the
+// Verlet list keeps its larger skin so that it is rebuilt rarely.
+//
+// The history of a dropped pair is zeroed when it is dropped: it is not touching then, which is
+// what a loop over the whole list would have found (and zeroed) at this step.
+//
+// The list also keeps, for each particle j, the entries whose partner is j, in increasing order
+// of their owner i: the order in which a serial loop over the list adds -F to j. A per-particle
+// pass over these gives the serial sums without scattering (threads use it).
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "neighbor/verlet_list.hpp"
+
+namespace vibro {
+
+class PrunedPairList {
+ public:
+  // Keeps the entries of `list` with |x_i - x_j| < r_i + r_j + margin_m; zeroes the history of
+  // the others. `with_incoming`: also build the per-partner index.
+  // `contact_mass` is the m of each particle in m* (its body's mass for a clump member).
+  void prune(VerletList& list, const std::vector<Vec3>& x, const std::vector<double>& radius,
+             const std::vector<double>& contact_mass, double margin_m, bool with_incoming);
+
+  std::size_t size() const { return slot_.size(); }
+  int begin(std::size_t i) const { return offsets_[i]; }
+  int end(std::size_t i) const { return offsets_[i + 1]; }
+  int partner(int m) const { return partner_[m]; }
+  int slot(int m) const { return slot_[m]; }  // the entry's index in the Verlet list
+  // Per-pair constants of the contact law, computed once per pruning with the law's formulas.
+  double radsum(int m) const { return radsum_[m]; }  // r_i + r_j [m]
+  double reff(int m) const { return reff_[m]; }      // R* = r_i r_j / (r_i + r_j) [m]
+  double meff(int m) const { return meff_[m]; }      // m* = m_i m_j / (m_i + m_j) [kg]
+
+  // Entries m whose partner is j, by increasing owner.
+  int incoming_begin(std::size_t j) const { return in_offsets_[j]; }
+  int incoming_end(std::size_t j) const { return in_offsets_[j + 1]; }
+  int incoming(int q) const { return in_entry_[q]; }
+
+ private:
+  std::vector<int> offsets_{0};
+  std::vector<int> partner_, slot_;
+  std::vector<double> radsum_, reff_, meff_;
+  std::vector<int> in_offsets_, in_entry_, in_fill_;
+};
+
+}  // namespace vibro
