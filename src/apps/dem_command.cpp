@@ -25,6 +25,9 @@ void register_dem_command(CLI::App& root) {
   sub->add_option("--threads", options->threads,
                   "OpenMP threads of the step loop (scene preparation included)")
       ->check(CLI::Range(1, 1024));
+  sub->add_flag("--fixed-threads", [options](std::int64_t) { options->adaptive_threads = false; },
+                "Step with --threads throughout (by default the engine times one thread "
+                "against N now and then and uses the faster; results are the same bits)");
   sub->add_option("--checkpoint-every", options->checkpoint_every,
                   "Write a checkpoint (RUN.h5.ckpt, with the output so far in RUN.h5.spool) "
                   "every N steps of the measuring run")

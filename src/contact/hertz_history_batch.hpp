@@ -13,6 +13,7 @@ struct ContactBlock {
   static constexpr std::size_t kSize = 128;
   // Inputs.
   double dx[kSize], dy[kSize], dz[kSize];     // delta = x_i - x_j [m]
+  double rsq[kSize];                          // |delta|^2 as the caller computed it [m^2]
   double vx[kSize], vy[kSize], vz[kSize];     // v_i - v_j [m/s]
   double wx[kSize], wy[kSize], wz[kSize];     // r_i w_i + r_j w_j [m/s]
   double radsum[kSize], reff[kSize], meff[kSize];
@@ -39,7 +40,9 @@ template <bool kUpdateHistory>
 #pragma GCC ivdep
   for (std::size_t m = 0; m < n; ++m) {
     const double dx = b.dx[m], dy = b.dy[m], dz = b.dz[m];
-    const double rsq = dx * dx + dy * dy + dz * dz;
+    // Given, not recomputed: a wall's geometry may form |delta|^2 in another order (a plane's
+    // is its signed distance squared), and the law must use the caller's value.
+    const double rsq = b.rsq[m];
     const double r = std::sqrt(rsq);
     const double rinv = 1.0 / r;
     const double rsqinv = 1.0 / rsq;

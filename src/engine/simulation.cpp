@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -87,6 +88,7 @@ void Simulation::build_lists() {
     if (wall_body_[w] >= 0) bodies_[wall_body_[w]]->set_wall_shift_at_build(wall_shift_now_[w]);
   }
   x_at_build_ = p_.x;
+  moved_since_build_ = 0.0;
   // Grains may have left the wall list: the next two passes (this one and the one whose
   // swapped-in buffer still holds the old list's values) clear the wall-force arrays.
   wall_zero_pending_ = 2;
@@ -95,7 +97,7 @@ void Simulation::build_lists() {
 
 void Simulation::prune_pairs() {
   pruned_.prune(pairs_, p_.x, p_.radius, contact_mass_, prune_margin_, threads_ > 1);
-  x_at_prune_ = p_.x;
+  moved_since_prune_ = 0.0;
   pruned_valid_ = true;
   if (threads_ > 1) {
     entry_force_.resize(pruned_.size());
@@ -137,13 +139,7 @@ bool Simulation::needs_rebuild(double max_sq) const {
   // LAMMPS `check yes`: rebuild when any grain moved more than half the skin. A grain-wall gap
   // also changes by the walls' own displacement, so that counts against the same margin.
   const double half = 0.5 * skin_;
-  double wall_disp = std::fabs(wall_shift() - shift_at_build_);
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    if (wall_body_[w] < 0) continue;
-    const RigidBody& b = *bodies_[wall_body_[w]];
-    wall_disp = std::max(wall_disp, std::fabs(b.wall_shift_z() - b.wall_shift_at_build()));
-  }
-  return max_sq > half * half || std::sqrt(max_sq) + wall_disp > half;
+  return max_sq > half * half || std::sqrt(max_sq) + wall_displacement() > half;
 }
 
 void Simulation::setup() {
@@ -151,6 +147,7 @@ void Simulation::setup() {
   for (const auto& b : bodies_) b->place_members(p_, time());
   build_lists();
   compute_forces(/*update_history=*/false);
+  if (direct_forces()) add_gravity(0, p_.size());
   for (const auto& b : bodies_) b->setup_forces(p_, time());
   check_finite();
   ledger_ = EnergyLedger{};
@@ -182,11 +179,9 @@ inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 ==
 
 }  // namespace
 
-bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_build_sq,
-                            double& max_prune_sq) {
-  // Four running maxima each so that the comparisons do not chain (the order of a maximum does
-  // not matter).
-  double mb[4] = {max_build_sq, 0.0, 0.0, 0.0}, mp[4] = {max_prune_sq, 0.0, 0.0, 0.0};
+bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq) {
+  // Four running maxima so that the comparisons do not chain (a maximum's order is free).
+  double ms[4] = {max_speed_sq, 0.0, 0.0, 0.0};
   unsigned bad = 0;
   const bool save = track_energy_;
   for (std::size_t i = i_begin; i < i_end; ++i) {
@@ -197,30 +192,58 @@ bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_
     p_.v[i] += kick_v_[i] * p_.f[i];
     p_.omega[i] += kick_w_[i] * p_.torque[i];
     p_.x[i] += dt_ * p_.v[i];
-    const double db = (p_.x[i] - x_at_build_[i]).squaredNorm();
-    const double dp = (p_.x[i] - x_at_prune_[i]).squaredNorm();
+    const double speed_sq = p_.v[i].squaredNorm();
     const std::size_t l = i & 3;
-    mb[l] = db > mb[l] ? db : mb[l];
-    mp[l] = dp > mp[l] ? dp : mp[l];
+    ms[l] = speed_sq > ms[l] ? speed_sq : ms[l];
     const Vec3& w = p_.omega[i];
-    bad |= not_finite(db) | not_finite(w.x() + w.y() + w.z());
+    bad |= not_finite(speed_sq) | not_finite(w.x() + w.y() + w.z());
   }
-  max_build_sq = std::max(std::max(mb[0], mb[1]), std::max(mb[2], mb[3]));
-  max_prune_sq = std::max(std::max(mp[0], mp[1]), std::max(mp[2], mp[3]));
+  max_speed_sq = std::max(std::max(ms[0], ms[1]), std::max(ms[2], ms[3]));
   return bad == 0;
 }
 
-void Simulation::member_displacements(double& max_build_sq, double& max_prune_sq) const {
-  for (int i : members_) {
-    max_build_sq = std::max(max_build_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-    max_prune_sq = std::max(max_prune_sq, (p_.x[i] - x_at_prune_[i]).squaredNorm());
+double Simulation::wall_displacement() const {
+  double wall_disp = std::fabs(wall_shift() - shift_at_build_);
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (wall_body_[w] < 0) continue;
+    const RigidBody& b = *bodies_[wall_body_[w]];
+    wall_disp = std::max(wall_disp, std::fabs(b.wall_shift_z() - b.wall_shift_at_build()));
+  }
+  return wall_disp;
+}
+
+void Simulation::update_lists(double max_speed_sq) {
+  // This step moved every particle by at most dt |v|max (members: their body's velocity at
+  // the member, set by initial_integrate); the sum of these bounds since a build or pruning
+  // bounds the displacement since then (with slack for the rounding of x += dt v).
+  for (int i : members_) max_speed_sq = std::max(max_speed_sq, p_.v[i].squaredNorm());
+  const double step_bound = dt_ * std::sqrt(max_speed_sq) * (1.0 + 1e-9) + 1e-15;
+  if (!(step_bound <= 1e300)) check_finite();
+  moved_since_build_ += step_bound;
+  moved_since_prune_ += step_bound;
+  // The exact LAMMPS-style test only when the bound cannot rule a rebuild out: the same
+  // decisions as testing every step.
+  bool rebuild = false;
+  if (moved_since_build_ + wall_displacement() > 0.5 * skin_) {
+    double max_sq = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+    }
+    rebuild = needs_rebuild(max_sq);
+  }
+  if (rebuild) {
+    build_lists();
+  } else if (!pruned_valid_ || moved_since_prune_ > 0.5 * prune_margin_) {
+    prune_pairs();
   }
 }
 
 bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
   unsigned bad = 0;
   if (!track_energy_) {
+    const bool gravity = direct_forces();
     for (std::size_t i = i_begin; i < i_end; ++i) {
+      if (gravity) p_.f[i] += gravity_mass_[i] * gravity_;
       p_.v[i] += kick_v_[i] * p_.f[i];
       p_.omega[i] += kick_w_[i] * p_.torque[i];
       const Vec3& v = p_.v[i];
@@ -275,6 +298,7 @@ void Simulation::add_ledger_works(const double works[3]) {
 }
 
 void Simulation::step() {
+  if (requested_threads_ > 1 && adaptive_threads_) choose_threads();
   if (threads_ > 1) {
     step_threaded();
     return;
@@ -291,17 +315,10 @@ void Simulation::step() {
   }
   ++step_;  // as LAMMPS, the step counter advances before initial_integrate
   // nve/sphere initial_integrate: kick v and omega, drift x.
-  double max_build_sq = 0.0, max_prune_sq = 0.0;
-  if (!kick_drift(0, kick_count_, max_build_sq, max_prune_sq)) check_finite();
+  double max_speed_sq = 0.0;
+  if (!kick_drift(0, kick_count_, max_speed_sq)) check_finite();
   for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
-  member_displacements(max_build_sq, max_prune_sq);
-  // A non-finite displacement fails the comparison too; check_finite then names the grain.
-  if (!(max_build_sq <= 1e300)) check_finite();
-  if (needs_rebuild(max_build_sq)) {
-    build_lists();
-  } else if (!pruned_valid_ || max_prune_sq > 0.25 * prune_margin_ * prune_margin_) {
-    prune_pairs();
-  }
+  update_lists(max_speed_sq);
   compute_forces(/*update_history=*/true);
   for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
   double works[3] = {0.0, 0.0, 0.0};
@@ -401,6 +418,7 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   // The pruned list and the swapped-out force buffers are derived state, rebuilt or cleared
   // here: pruning at the last force pass's positions is exact, so this changes no bit.
   prune_pairs();
+  moved_since_build_ = std::numeric_limits<double>::infinity();  // unknown: test exactly
   wall_zero_pending_ = 2;
   for (auto* a : {&f_pair_prev_, &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
     a->assign(n, Vec3::Zero());

@@ -87,7 +87,12 @@ class Simulation {
   // Threads of the force loops (OpenMP). Results are bitwise identical for a fixed count; one
   // thread (the default) reproduces the LAMMPS-order sums exactly.
   void set_threads(int threads);
-  int threads() const { return threads_; }
+  int threads() const { return requested_threads_; }
+  // Threads actually stepping now: with more than one requested the engine times both counts
+  // now and then and steps with the faster (results do not depend on the count), so a loaded
+  // machine falls back to one thread.
+  int active_threads() const { return threads_; }
+  void set_adaptive_threads(bool on) { adaptive_threads_ = on; }
   const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
   // Index of the body grain i belongs to, or -1 for a free grain.
   int body_of(std::size_t i) const { return body_of_[i]; }
@@ -116,7 +121,7 @@ class Simulation {
                        ContactBlock& b, OverlapStats& stats, bool to_entries);
   void gather_pair_forces(std::size_t i_begin, std::size_t i_end);
   void wall_forces(bool update_history);
-  void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
+  void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                   OverlapStats& stats, double* reaction_z, bool per_entry);
   void sum_forces(std::size_t i_begin, std::size_t i_end);
   void check_pair_overlap(const OverlapStats& stats) const;
@@ -126,14 +131,19 @@ class Simulation {
   void precompute_kicks();
   // First half kick and drift of the particles the kicks visit (v^n saved for the ledger);
   // returns false if a velocity or position became non-finite.
-  bool kick_drift(std::size_t i_begin, std::size_t i_end, double& max_build_sq,
-                  double& max_prune_sq);
+  bool kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq);
+  // Rebuilds or prunes the lists when the particles may have moved too far (exactly the
+  // decisions of LAMMPS' per-step displacement test for the Verlet list).
+  void update_lists(double max_speed_sq);
+  double wall_displacement() const;  // of the walls since the last build [m]
+  // With the ledger off (one thread) the force pass accumulates straight into p_.f and
+  // p_.torque, and gravity is added by the next kick (here at setup).
+  void add_gravity(std::size_t i_begin, std::size_t i_end);
   // Second half kick, with the ledger's works of [i_begin, i_end) added to `works` (pair,
   // wall, gravity) when the ledger is on; false if a velocity became non-finite.
   bool kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]);
   // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).
   bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
-  void member_displacements(double& max_build_sq, double& max_prune_sq) const;
   void add_ledger_works(const double works[3]);
   void save_body_ledger_state();
   void check_finite() const;
@@ -141,6 +151,8 @@ class Simulation {
   void forces_threaded(int tid, bool update_history);
   void finish_forces_threaded();
   std::size_t chunk_begin(std::size_t n, int tid) const;
+  // One thread without the ledger: forces accumulate straight into p_.f / p_.torque.
+  bool direct_forces() const { return !track_energy_ && threads_ == 1; }
 
   ParticleState p_;
   std::vector<Wall> walls_;
@@ -167,20 +179,30 @@ class Simulation {
   VerletList pairs_;
   PrunedPairList pruned_;
   WallList wall_list_;
-  std::vector<Vec3> x_at_build_, x_at_prune_;
+  std::vector<Vec3> x_at_build_;
+  double moved_since_build_ = 0.0, moved_since_prune_ = 0.0;  // bounds on displacements [m]
   double shift_at_build_ = 0.0;
   bool setup_done_ = false;
   bool pruned_valid_ = false;
   int wall_zero_pending_ = 2;  // force passes that must clear the whole wall-force arrays
 
   std::unique_ptr<ContactBlock> block_;  // scratch for the vectorised contact law
-  int threads_ = 1;
+  int threads_ = 1;            // stepping now
+  int requested_threads_ = 1;  // set_threads()
+  bool adaptive_threads_ = true;
+  // Timing of the thread counts: steps left in the current probe window, its start, and the
+  // seconds per step measured with one thread in the last window.
+  std::int64_t probe_left_ = 0, next_probe_step_ = 0;
+  int probe_phase_ = 0;
+  double probe_start_s_ = 0.0, serial_s_per_step_ = 0.0;
+  void activate_threads(int threads);
+  void choose_threads();
   std::unique_ptr<ThreadTeam> team_;
   std::vector<std::unique_ptr<ContactBlock>> thread_blocks_;
   // Per thread (padded against false sharing): statistics and partial results of a pass.
   struct alignas(64) ThreadPart {
     OverlapStats pairs, walls;
-    double max_build_sq = 0.0, max_prune_sq = 0.0;
+    double max_speed_sq = 0.0;
     bool finite = true;
   };
   std::vector<ThreadPart> parts_;

@@ -28,11 +28,17 @@ std::string where(std::int64_t step, double t) {
 }  // namespace
 
 void Simulation::compute_forces(bool update_history) {
-  // Pair and wall parts are kept apart (the ledger needs them) and summed in one fixed order,
-  // so a run's bits do not depend on whether the ledger is on.
+  // Pair and wall parts are kept apart when the ledger needs them, and summed in one fixed
+  // order, (pair + wall) + gravity; without the ledger the same sums are formed in place (the
+  // wall part is one per-grain sum added to the pair part) and the kick adds gravity, so a
+  // run's bits do not depend on whether the ledger is on.
   pair_forces(update_history);
   wall_forces(update_history);
-  sum_forces(0, p_.size());
+  if (!direct_forces()) sum_forces(0, p_.size());
+}
+
+void Simulation::add_gravity(std::size_t i_begin, std::size_t i_end) {
+  for (std::size_t i = i_begin; i < i_end; ++i) p_.f[i] += gravity_mass_[i] * gravity_;
 }
 
 void Simulation::sum_forces(std::size_t i_begin, std::size_t i_end) {
@@ -45,8 +51,8 @@ void Simulation::sum_forces(std::size_t i_begin, std::size_t i_end) {
 
 void Simulation::pair_forces(bool update_history) {
   OverlapStats stats;
-  zero(f_pair_);
-  zero(t_pair_);
+  zero(direct_forces() ? p_.f : f_pair_);
+  zero(direct_forces() ? p_.torque : t_pair_);
   pair_range(0, p_.size(), update_history, *block_, stats);
   pair_contacts_ = stats.touching;
   check_pair_overlap(stats);
@@ -84,8 +90,8 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   int slot_i[ContactBlock::kSize], slot_j[ContactBlock::kSize], slot_k[ContactBlock::kSize];
   int slot_e[ContactBlock::kSize];
   std::size_t n = 0;
-  Vec3* __restrict f = f_pair_.data();
-  Vec3* __restrict t = t_pair_.data();
+  Vec3* __restrict f = direct_forces() ? p_.f.data() : f_pair_.data();
+  Vec3* __restrict t = direct_forces() ? p_.torque.data() : t_pair_.data();
   const double* radius = p_.radius.data();
   auto flush = [&]() {
     hertz_history_block(mat_, dt_, update_history, n, b);
@@ -119,48 +125,60 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   const Vec3* x = p_.x.data();
   const Vec3* v = p_.v.data();
   const Vec3* w = p_.omega.data();
-  // Every candidate is written into the next block slot and the slot is kept only if the pair
-  // touches: no branch on the contact test, which the CPU could not predict (about half of the
-  // candidates touch, in no pattern). A pair that does not touch gets its history zeroed.
+  // Two passes per block: the contact test over the candidates, compacting the touching ones
+  // without a branch (about half touch, in no pattern the CPU could predict), then the gather
+  // of their kinematics into the block. A pair that does not touch gets its history zeroed.
+  int list_e[ContactBlock::kSize], list_i[ContactBlock::kSize];
+  int listed = 0;
+  auto gather_and_flush = [&]() {
+    for (int q = 0; q < listed; ++q) {
+      const int e = list_e[q], i = list_i[q];
+      const int j = pruned_.partner(e);
+      const int k = pruned_.slot(e);
+      const Vec3 del = x[i] - x[j];
+      const Vec3 vr = v[i] - v[j];
+      const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
+      const Vec3& sh = pairs_.shear(k);
+      b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
+      b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
+      b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
+      b.wx[q] = ws.x(), b.wy[q] = ws.y(), b.wz[q] = ws.z();
+      b.sx[q] = sh.x(), b.sy[q] = sh.y(), b.sz[q] = sh.z();
+      b.radsum[q] = pruned_.radsum(e);
+      b.reff[q] = pruned_.reff(e);
+      b.meff[q] = pruned_.meff(e);
+      slot_i[q] = i;
+      slot_j[q] = j;
+      slot_k[q] = k;
+      slot_e[q] = e;
+    }
+    n = static_cast<std::size_t>(listed);
+    listed = 0;
+    flush();
+  };
   int touching = 0;
   for (std::size_t i = i_begin; i < i_end; ++i) {
     const Vec3 xi = x[i];
-    const Vec3 vi = v[i];
-    const Vec3 spin_i = radius[i] * w[i];
     for (int e = pruned_.begin(i); e < pruned_.end(i); ++e) {
       const int j = pruned_.partner(e);
-      const Vec3 del = xi - x[j];
-      const double rsq = del.squaredNorm();
+      const double rsq = (xi - x[j]).squaredNorm();
       const double radsum = pruned_.radsum(e);
       const bool touch = rsq < radsum * radsum;
-      const int k = pruned_.slot(e);
-      Vec3& shear = pairs_.shear(k);
-      const Vec3 sh = shear;
-      const Vec3 vr = vi - v[j];
-      const Vec3 ws = spin_i + radius[j] * w[j];
-      b.dx[n] = del.x(), b.dy[n] = del.y(), b.dz[n] = del.z();
-      b.vx[n] = vr.x(), b.vy[n] = vr.y(), b.vz[n] = vr.z();
-      b.wx[n] = ws.x(), b.wy[n] = ws.y(), b.wz[n] = ws.z();
-      b.sx[n] = sh.x(), b.sy[n] = sh.y(), b.sz[n] = sh.z();
-      b.radsum[n] = radsum;
-      b.reff[n] = pruned_.reff(e);
-      b.meff[n] = pruned_.meff(e);
-      slot_i[n] = static_cast<int>(i);
-      slot_j[n] = j;
-      slot_k[n] = k;
-      slot_e[n] = e;
       if (to_entries) entry_touching_[e] = touch;
+      Vec3& shear = pairs_.shear(pruned_.slot(e));
       // Contact open: history dropped (a touching pair's is rewritten by the flush).
-      shear.x() = touch ? sh.x() : 0.0;
-      shear.y() = touch ? sh.y() : 0.0;
-      shear.z() = touch ? sh.z() : 0.0;
-      n += touch;
+      shear.x() = touch ? shear.x() : 0.0;
+      shear.y() = touch ? shear.y() : 0.0;
+      shear.z() = touch ? shear.z() : 0.0;
+      list_e[listed] = e;
+      list_i[listed] = static_cast<int>(i);
+      listed += touch;
       touching += touch;
-      if (n == ContactBlock::kSize) flush();
+      if (listed == static_cast<int>(ContactBlock::kSize)) gather_and_flush();
     }
   }
   stats.touching += touching;
-  flush();
+  gather_and_flush();
 }
 
 void Simulation::gather_pair_forces(std::size_t i_begin, std::size_t i_end) {
@@ -189,13 +207,14 @@ void Simulation::wall_forces(bool update_history) {
   OverlapStats stats;
   const std::size_t nw = walls_.size();
   update_wall_offsets();
-  if (wall_zero_pending_ > 0) {
+  if (wall_zero_pending_ > 0 && !direct_forces()) {
     zero(f_wall_);
     zero(t_wall_);
     --wall_zero_pending_;
   }
   wall_reaction_.assign(nw, 0.0);
-  wall_range(0, p_.size(), update_history, stats, wall_reaction_.data(), /*per_entry=*/false);
+  wall_range(0, p_.size(), update_history, *block_, stats, wall_reaction_.data(),
+             /*per_entry=*/false);
   for (std::size_t w = 0; w < nw; ++w) {
     if (wall_body_[w] >= 0) bodies_[wall_body_[w]]->set_wall_reaction_z(wall_reaction_[w]);
   }
@@ -215,41 +234,30 @@ void Simulation::check_wall_overlap(const OverlapStats& stats) const {
 }
 
 void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
-                            OverlapStats& stats, double* reaction_z, bool per_entry) {
+                            ContactBlock& b, OverlapStats& stats, double* reaction_z,
+                            bool per_entry) {
   // `per_entry` (threads): the drive's power and the carried walls' reactions are written per
   // list entry (+0 where there is none, which adds nothing) and summed in list order later.
   // Only grains with wall candidates are visited; the others keep the zero they were given
-  // when the list was built (wall_zero_pending_).
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (wall_list_.begin(i) == wall_list_.end(i)) continue;
-    const double ri = p_.radius[i];
-    Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
-    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
-      const int wi = wall_list_.wall(k);
-      const Wall& w = walls_[wi];
-      WallContact wc;
-      if (per_entry) wall_entry_power_[k] = wall_entry_reaction_[k] = 0.0;
-      if (!w.contact(p_.x[i], wall_shift_now_[wi], wc) || wc.rsq > ri * ri) {
-        wall_list_.shear(k).setZero();
-        continue;
-      }
-      ++stats.touching;
-      const Vec3 vwall(0.0, 0.0, wall_vz_now_[wi]);
-      ContactKinematics c;
-      c.delta = wc.delta;
-      c.rsq = wc.rsq;
-      c.contact_distance = ri;
-      c.reduced_radius = wall_reduced_radius(ri, wc.curvature_radius);
-      c.reduced_mass = contact_mass_[i];
-      c.relative_velocity = p_.v[i] - vwall;
-      c.spin_sum = ri * p_.omega[i];
-      // A frictionless wall: mu = 0 and no tangential damping leave F_t = 0 and the history 0.
-      const ContactForce out = hertz_history(w.tangential ? mat_ : mat_normal_only_, c, dt_,
-                                             update_history, wall_list_.shear(k));
-      fw += out.force;
-      tw -= ri * out.n_cross_ft;
+  // when the list was built (wall_zero_pending_), or, forming forces in place, nothing is added.
+  // The touching contacts go through the vectorised law in blocks, in list order, and each
+  // grain's wall force is summed in that order from zero (f_wall_ is the accumulator), so the
+  // sums are those of a contact-by-contact loop.
+  int slot_i[ContactBlock::kSize], slot_k[ContactBlock::kSize], slot_w[ContactBlock::kSize];
+  std::size_t n = 0;
+  const Material* block_material = nullptr;
+  auto flush = [&]() {
+    if (n == 0) return;
+    hertz_history_block(*block_material, dt_, update_history, n, b);
+    for (std::size_t m = 0; m < n; ++m) {
+      const int i = slot_i[m], k = slot_k[m], wi = slot_w[m];
+      const double ri = p_.radius[i];
+      const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
+      f_wall_[i] += force;
+      t_wall_[i] -= ri * Vec3(b.gx[m], b.gy[m], b.gz[m]);
+      wall_list_.shear(k) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       if (wall_body_[wi] < 0) {
-        const double power = out.force.dot(vwall);  // the drive's input
+        const double power = force.dot(Vec3(0.0, 0.0, wall_vz_now_[wi]));  // the drive's input
         if (per_entry) {
           wall_entry_power_[k] = power;
         } else {
@@ -259,20 +267,65 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
         // A carried wall is a degree of freedom, not an input: its work is the body's
         // contact load in the ledger. Only z matters (the body moves along z only).
         if (per_entry) {
-          wall_entry_reaction_[k] = out.force.z();
+          wall_entry_reaction_[k] = force.z();
         } else {
-          reaction_z[wi] -= out.force.z();
+          reaction_z[wi] -= force.z();
         }
       }
-      const double ratio = out.overlap / ri;
-      if (ratio > stats.worst_ratio) {
-        stats.worst_ratio = ratio;
-        stats.worst_i = static_cast<int>(i);
-        stats.worst_wall = wall_list_.wall(k);
+      if (b.overlap[m] > stats.worst_ratio * ri * (1.0 - 1e-9)) {
+        const double ratio = b.overlap[m] / ri;
+        if (ratio > stats.worst_ratio) {
+          stats.worst_ratio = ratio;
+          stats.worst_i = i;
+          stats.worst_wall = wi;
+        }
       }
     }
-    f_wall_[i] = fw;
-    t_wall_[i] = tw;
+    n = 0;
+  };
+  for (std::size_t i = i_begin; i < i_end; ++i) {
+    if (wall_list_.begin(i) == wall_list_.end(i)) continue;
+    const double ri = p_.radius[i];
+    f_wall_[i].setZero();
+    t_wall_[i].setZero();
+    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
+      const int wi = wall_list_.wall(k);
+      const Wall& w = walls_[wi];
+      if (per_entry) wall_entry_power_[k] = wall_entry_reaction_[k] = 0.0;
+      WallContact wc;
+      if (!w.contact(p_.x[i], wall_shift_now_[wi], wc) || wc.rsq > ri * ri) {
+        wall_list_.shear(k).setZero();
+        continue;
+      }
+      ++stats.touching;
+      // A frictionless wall: mu = 0 and no tangential damping leave F_t = 0 and the history 0.
+      const Material* material = w.tangential ? &mat_ : &mat_normal_only_;
+      if (n > 0 && material != block_material) flush();
+      block_material = material;
+      const Vec3 vr = p_.v[i] - Vec3(0.0, 0.0, wall_vz_now_[wi]);
+      const Vec3 ws = ri * p_.omega[i];
+      const Vec3& sh = wall_list_.shear(k);
+      b.dx[n] = wc.delta.x(), b.dy[n] = wc.delta.y(), b.dz[n] = wc.delta.z();
+      b.rsq[n] = wc.rsq;
+      b.vx[n] = vr.x(), b.vy[n] = vr.y(), b.vz[n] = vr.z();
+      b.wx[n] = ws.x(), b.wy[n] = ws.y(), b.wz[n] = ws.z();
+      b.sx[n] = sh.x(), b.sy[n] = sh.y(), b.sz[n] = sh.z();
+      b.radsum[n] = ri;
+      b.reff[n] = wall_reduced_radius(ri, wc.curvature_radius);
+      b.meff[n] = contact_mass_[i];
+      slot_i[n] = static_cast<int>(i);
+      slot_k[n] = k;
+      slot_w[n] = wi;
+      if (++n == ContactBlock::kSize) flush();
+    }
+  }
+  flush();
+  if (direct_forces()) {
+    for (std::size_t i = i_begin; i < i_end; ++i) {
+      if (wall_list_.begin(i) == wall_list_.end(i)) continue;
+      p_.f[i] += f_wall_[i];
+      p_.torque[i] += t_wall_[i];
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // then per-grain gathers and list-order sums), so a run gives the same bits for any thread
 // count: threads change the speed, never the result.
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
 #include "core/errors.hpp"
@@ -12,18 +13,65 @@ namespace vibro {
 
 void Simulation::set_threads(int threads) {
   if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
-  threads_ = threads;
+  requested_threads_ = threads;
   team_.reset();
   thread_blocks_.clear();
-  parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
-  if (threads_ > 1) {
-    team_ = std::make_unique<ThreadTeam>(threads_);
-    for (int k = 0; k < threads_; ++k) thread_blocks_.push_back(std::make_unique<ContactBlock>());
+  if (threads > 1) {
+    team_ = std::make_unique<ThreadTeam>(threads);
+    for (int k = 0; k < threads; ++k) thread_blocks_.push_back(std::make_unique<ContactBlock>());
   }
+  next_probe_step_ = step_;
+  probe_phase_ = 0;
+  activate_threads(threads);
+}
+
+void Simulation::activate_threads(int threads) {
+  threads_ = threads;
+  parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
   // The threaded pass needs the per-partner index and the owner cut of a fresh pruning
   // (pruning is exact at any step, so re-pruning changes nothing).
   pruned_valid_ = false;
+  wall_zero_pending_ = 2;  // the wall-force arrays may be stale after direct passes
   if (setup_done_) prune_pairs();
+}
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// Steps per timing window, and steps between two timings of the thread counts.
+constexpr std::int64_t kProbeSteps = 400;
+constexpr std::int64_t kProbeEvery = 40000;
+
+}  // namespace
+
+void Simulation::choose_threads() {
+  // Phase 0: due for a timing; 1: timing one thread; 2: timing the requested count.
+  if (probe_phase_ == 0) {
+    if (step_ < next_probe_step_) return;
+    activate_threads(1);
+    probe_phase_ = 1;
+    probe_left_ = kProbeSteps;
+    probe_start_s_ = now_s();
+    return;
+  }
+  if (--probe_left_ > 0) return;
+  const double per_step = (now_s() - probe_start_s_) / static_cast<double>(kProbeSteps);
+  if (probe_phase_ == 1) {
+    serial_s_per_step_ = per_step;
+    activate_threads(requested_threads_);
+    probe_phase_ = 2;
+    probe_left_ = kProbeSteps;
+    probe_start_s_ = now_s();
+    return;
+  }
+  // Keep the requested count only if it was faster than one thread.
+  if (per_step >= serial_s_per_step_) activate_threads(1);
+  probe_phase_ = 0;
+  next_probe_step_ = step_ + kProbeEvery;
 }
 
 std::size_t Simulation::chunk_begin(std::size_t n, int tid) const {
@@ -60,8 +108,8 @@ void Simulation::forces_threaded(int tid, bool update_history) {
                         static_cast<std::size_t>(pair_cut_[tid + 1]), update_history,
                         *thread_blocks_[tid], part.pairs);
   const std::size_t n = p_.size();
-  wall_range(chunk_begin(n, tid), chunk_begin(n, tid + 1), update_history, part.walls, nullptr,
-             /*per_entry=*/true);
+  wall_range(chunk_begin(n, tid), chunk_begin(n, tid + 1), update_history,
+             *thread_blocks_[tid], part.walls, nullptr, /*per_entry=*/true);
 }
 
 namespace {
@@ -126,29 +174,21 @@ void Simulation::step_threaded() {
   bool stop = false;
   team_->run([&](int tid) {
     ThreadPart& part = parts_[tid];
-    part.max_build_sq = part.max_prune_sq = 0.0;
-    part.finite = kick_drift(chunk_begin(nk, tid), chunk_begin(nk, tid + 1), part.max_build_sq,
-                             part.max_prune_sq);
+    part.max_speed_sq = 0.0;
+    part.finite = kick_drift(chunk_begin(nk, tid), chunk_begin(nk, tid + 1), part.max_speed_sq);
     team_->barrier();
     if (tid == 0) {
       // Serial: bodies, list decisions, wall offsets.
       try {
-        double max_build_sq = 0.0, max_prune_sq = 0.0;
+        double max_speed_sq = 0.0;
         bool finite = true;
         for (const ThreadPart& q : parts_) {
-          max_build_sq = std::max(max_build_sq, q.max_build_sq);
-          max_prune_sq = std::max(max_prune_sq, q.max_prune_sq);
+          max_speed_sq = std::max(max_speed_sq, q.max_speed_sq);
           finite = finite && q.finite;
         }
         if (!finite) check_finite();
         for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
-        member_displacements(max_build_sq, max_prune_sq);
-        if (!(max_build_sq <= 1e300)) check_finite();
-        if (needs_rebuild(max_build_sq)) {
-          build_lists();
-        } else if (!pruned_valid_ || max_prune_sq > 0.25 * prune_margin_ * prune_margin_) {
-          prune_pairs();
-        }
+        update_lists(max_speed_sq);
         update_wall_offsets();
         if (wall_zero_pending_ > 0) {
           std::fill(f_wall_.begin(), f_wall_.end(), Vec3::Zero());

@@ -469,6 +469,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       },
       options.threads);
   if (options.progress_to_terminal) std::cerr << "\r";
+  sim->set_adaptive_threads(options.adaptive_threads);
   if (restored) sim->restore_checkpoint(restored->state);
   const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
 

@@ -12,6 +12,9 @@ struct DemRunOptions {
   std::string out_path;
   std::string final_state_csv;  // optional: the final state as a particles CSV
   int threads = 1;
+  // With threads > 1: time one thread against `threads` now and then and step with the faster
+  // (the results do not depend on the count); false keeps `threads` throughout.
+  bool adaptive_threads = true;
   bool progress_to_terminal = false;  // live progress line on stderr
   // Every this many steps of the measuring run, a checkpoint `<out>.ckpt` (and the output so
   // far in `<out>.spool`); 0: none. A resumed run keeps the checkpoint's interval unless given.

@@ -39,6 +39,7 @@ TEST(ContactBlock, BitwiseEqualToScalarLawOnRandomContacts) {
       // others with a history large enough to exceed the Coulomb limit now and then.
       shear[m] = (m % 4 == 0) ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(rng), u(rng), u(rng)) * 2e-5);
       b.dx[m] = c.delta.x(), b.dy[m] = c.delta.y(), b.dz[m] = c.delta.z();
+      b.rsq[m] = c.rsq;
       b.vx[m] = c.relative_velocity.x(), b.vy[m] = c.relative_velocity.y(),
       b.vz[m] = c.relative_velocity.z();
       b.wx[m] = c.spin_sum.x(), b.wy[m] = c.spin_sum.y(), b.wz[m] = c.spin_sum.z();

@@ -28,6 +28,7 @@ seed: 3
 std::unique_ptr<Simulation> make(int threads) {
   auto sim = build_scene(io::parse_dem_config(kBox, "."));
   sim->set_threads(threads);
+  sim->set_adaptive_threads(false);  // really step with `threads`
   return sim;
 }
 
@@ -60,6 +61,19 @@ TEST(Threads, AnyThreadCountGivesTheSameBits) {
     EXPECT_EQ(one->ledger().work_wall_contact, many->ledger().work_wall_contact);
     EXPECT_EQ(one->ledger().work_walls_injected, many->ledger().work_walls_injected);
     EXPECT_EQ(one->contact_count(), many->contact_count());
+  }
+}
+
+TEST(Threads, AdaptiveThreadsTimeBothCountsAndChangeNoBit) {
+  auto one = make(1), adaptive = make(2);
+  adaptive->set_adaptive_threads(true);
+  one->run(1500);
+  // 400 steps timed with one thread, 400 with two, then the faster keeps stepping.
+  adaptive->run(1500);
+  EXPECT_EQ(adaptive->threads(), 2);
+  EXPECT_TRUE(adaptive->active_threads() == 1 || adaptive->active_threads() == 2);
+  for (std::size_t i = 0; i < one->particles().size(); ++i) {
+    ASSERT_EQ(one->particles().x[i], adaptive->particles().x[i]) << "grain " << i;
   }
 }
 
