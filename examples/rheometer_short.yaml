@@ -17,5 +17,7 @@ material: {kn: 6.1e7, kt: 7.0e7, gamma_n: 2.9e7, gamma_t: 2.3e5, mu: 0.5, tangen
 time: {dt: 1.0e-5, transient: 0.1, measure: 0.4}
 gravity: [0, 0, -9.81]
 neighbor: {skin: 0.001}
-output: {every: 5000, observe_every: 100}
+# Snapshots (every particle, vane and lid members included) at the end of the transient and of
+# the run, for `vibro dump RUN.h5 --snapshots`; the trajectory holds every particle too.
+output: {every: 5000, observe_every: 100, snapshots: [0.1, 0.5]}
 seed: 1

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <limits>
 
 #include "apps/commands.hpp"
@@ -44,21 +45,26 @@ void register_dem_command(CLI::App& root) {
               << " J; mean contacts " << v.at("contacts_mean") << "; wrote "
               << options->out_path << "\n";
     if (config.kind == "rheometer") {
-      auto get = [&v](const char* k) {
-        const auto it = v.find(k);
-        return it == v.end() ? std::nan("") : it->second;
-      };
-      std::cerr << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
-                << config.rheo.transient_s << ", "
-                << config.rheo.transient_s + config.rheo.measure_s << "] s: <Omega> = "
-                << get("mean_omega_deg_s") << " +- " << get("mean_omega_stderr_deg_s")
-                << " deg/s, eta = " << get("eta") << " +- " << get("eta_stderr")
-                << " N m s/deg, K = " << get("K") << " +- " << get("K_stderr")
-                << " J (container frame " << get("K_container") << " J), Kbar = "
-                << get("Kbar") << ", lid z = " << get("lid_z_mean") << " m, grains carry "
-                << get("lid_contact_force_mean") / get("lid_weight")
-                << " of the lid's weight; scene prepared in "
-                << get("prepare_wall_time_s") << " s\n";
+      // Only what this run measured: a run without vane has no <Omega> and eta, one with the
+      // plate lid or without a lid no lid height.
+      auto has = [&v](const char* k) { return v.count(k) > 0; };
+      std::ostringstream line;
+      line << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
+           << config.rheo.transient_s << ", "
+           << config.rheo.transient_s + config.rheo.measure_s << "] s:";
+      if (has("mean_omega_deg_s")) {
+        line << " <Omega> = " << v.at("mean_omega_deg_s") << " +- "
+             << v.at("mean_omega_stderr_deg_s") << " deg/s, eta = " << v.at("eta") << " +- "
+             << v.at("eta_stderr") << " N m s/deg,";
+      }
+      line << " K = " << v.at("K") << " +- " << v.at("K_stderr") << " J (container frame "
+           << v.at("K_container") << " J), Kbar = " << v.at("Kbar");
+      if (has("lid_z_mean")) {
+        line << ", lid z = " << v.at("lid_z_mean") << " m, grains carry "
+             << v.at("lid_contact_force_mean") / v.at("lid_weight") << " of the lid's weight";
+      }
+      line << "; scene prepared in " << v.at("prepare_wall_time_s") << " s\n";
+      std::cerr << line.str();
     }
   });
 }

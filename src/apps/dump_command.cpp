@@ -22,15 +22,16 @@ void register_dump_command(CLI::App& root) {
   sub->add_option("--from", o->t_min, "First time to include [s]");
   sub->add_option("--to", o->t_max, "Last time to include [s]");
   sub->add_flag("--snapshots", o->snapshots,
-                "Dump the snapshots (every particle, vane and lid members as types 2 and 3) "
-                "instead of the trajectory");
+                "Dump the snapshots (full frames at output.snapshots) instead of the trajectory; "
+                "both hold every particle: type 1 grain, 2 vane member, 3 lid member");
   sub->callback([o]() {
     if (o->dump.empty() && o->xdmf.empty()) {
       throw CLI::ValidationError("--out/--xdmf", "give --out FILE.dump and/or --xdmf FILE.xdmf");
     }
     if (!o->dump.empty()) {
-      const auto n = io::write_lammps_dump(o->h5, o->dump, o->t_min, o->t_max,
-                                           o->snapshots ? "snapshots" : "grains");
+      const auto n = io::write_lammps_dump(
+          o->h5, o->dump, o->t_min, o->t_max,
+          o->snapshots ? io::DumpSource::kSnapshots : io::DumpSource::kTrajectory);
       std::cerr << "vibro dump: " << n << (o->snapshots ? " snapshots" : " frames") << " to "
                 << o->dump << "\n";
     }

@@ -50,6 +50,38 @@ ElementDatasets create_element(hid_t group, hid_t value_type, const std::vector<
   return element;
 }
 
+// The particles of one /particles/<name> group of the trajectory: their indices in a frame.
+struct TrajectoryGroup {
+  std::string name;
+  std::vector<std::size_t> members;
+  bool all = false;  // every particle in frame order (no gathering needed)
+  std::array<Handle, 3> values;  // position, velocity, angular_velocity
+};
+
+// A time-independent int64 dataset [n].
+void write_fixed_integers(hid_t parent, const std::string& name,
+                          const std::vector<std::int64_t>& data, const std::string& file) {
+  const hsize_t n = data.size();
+  const Handle space(check(H5Screate_simple(1, &n, nullptr), file, "dataspace"), H5Sclose);
+  const Handle dcpl = untimed_plist(H5P_DATASET_CREATE, file);
+  const Handle dataset(check(H5Dcreate2(parent, name.c_str(), H5T_STD_I64LE, space.get(),
+                                        H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                             file, "create dataset " + name),
+                       H5Dclose);
+  if (n > 0) {
+    check(H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+          file, "write dataset " + name);
+  }
+}
+
+// Each name's unit as a string attribute of `parent`/units.
+void write_units(hid_t parent, const std::map<std::string, std::string>& units,
+                 const std::string& file) {
+  if (units.empty()) return;
+  const Handle group = open_or_create_group(parent, "units", file);
+  for (const auto& [name, unit] : units) set_string_attribute(group.get(), name, unit, file);
+}
+
 struct ObservableSeries {
   ElementDatasets datasets;
   std::vector<std::int64_t> steps;
@@ -65,11 +97,15 @@ struct H5mdWriter::Impl {
   Handle file;
   std::optional<std::size_t> n_particles;
   bool static_written = false;
-  std::array<Handle, 3> frame_values;  // position, velocity, angular_velocity
-  Handle frame_step, frame_time;       // shared by the three elements through hard links
+  // The trajectory's particle groups: grains, then each body with members. Empty until the
+  // static data or the first frame fixes them.
+  std::vector<TrajectoryGroup> groups;
+  Handle frame_step, frame_time;  // shared by every element of every group through hard links
+  std::vector<Vec3> gather;       // one group's rows of a frame
   hsize_t frames = 0;
   std::int64_t last_frame_step = 0;
   std::map<std::string, ObservableSeries> observables;  // ordered: flush order is deterministic
+  std::map<std::string, std::string> observable_units;
   // Snapshots (all particles at chosen times) and the scalars sampled with them.
   std::optional<std::size_t> snapshot_particles;
   std::array<Handle, 3> snapshot_values;
@@ -122,7 +158,9 @@ struct H5mdWriter::Impl {
       ok = series.datasets.step.close() && ok;
       ok = series.datasets.time.close() && ok;
     }
-    for (auto& value : frame_values) ok = value.close() && ok;
+    for (auto& group : groups) {
+      for (auto& value : group.values) ok = value.close() && ok;
+    }
     for (auto& value : snapshot_values) ok = value.close() && ok;
     for (auto& [name, value] : snapshot_scalars) ok = value.close() && ok;
     ok = snapshot_step.close() && ok;
@@ -143,8 +181,7 @@ struct H5mdWriter::Impl {
     }
   }
 
-  // /particles/grains with the box H5MD requires in every particles subgroup.
-  Handle grains_group() { return particles_group("grains"); }
+  // /particles/<name> with the box H5MD requires in every particles subgroup.
   Handle particles_group(const char* name) {
     const Handle particles = open_or_create_group(file.get(), "particles", final_path);
     const bool existed =
@@ -165,37 +202,56 @@ struct H5mdWriter::Impl {
     return grains;
   }
 
-  void create_trajectory(std::size_t n) {
-    create_trajectory_in("grains", n, frame_values, frame_step, frame_time);
+  // One group holding every particle, when no static data chose the groups.
+  void default_groups(std::size_t n) {
+    TrajectoryGroup all;
+    all.name = "grains";
+    all.all = true;
+    all.members.resize(n);
+    for (std::size_t i = 0; i < n; ++i) all.members[i] = i;
+    groups.push_back(std::move(all));
   }
 
-  // The position/velocity/angular_velocity elements of /particles/<group>, sharing step and time.
+  void create_trajectory() {
+    std::string owner;  // the position element whose step and time the others link to
+    for (auto& group : groups) {
+      create_trajectory_in(group.name.c_str(), group.members.size(), group.values,
+                           owner.empty() ? &frame_step : nullptr,
+                           owner.empty() ? &frame_time : nullptr, owner);
+      if (owner.empty()) owner = "/particles/" + group.name + "/position";
+    }
+  }
+
+  // The position/velocity/angular_velocity elements of /particles/<group>. Their step and time
+  // are those of `owner` (a position element's path) through hard links, or new datasets
+  // returned in step_out/time_out when `owner` is empty.
   void create_trajectory_in(const char* group_name, std::size_t n,
-                            std::array<Handle, 3>& values, Handle& step_out, Handle& time_out) {
+                            std::array<Handle, 3>& values, Handle* step_out, Handle* time_out,
+                            const std::string& owner = "") {
     const Handle grains = particles_group(group_name);
     const hsize_t row_bytes = std::max<hsize_t>(1, n * sizeof(Vec3));
     const hsize_t chunk_rows =
         std::clamp<hsize_t>(kTargetFrameChunkBytes / row_bytes, 1, kMaxFramesPerChunk);
     const std::array<const char*, 3> names = {"position", "velocity", "angular_velocity"};
     const std::array<const char*, 3> units = {"m", "m s-1", "rad s-1"};
-    Handle position_group;
+    std::string link_from = owner;
     for (std::size_t e = 0; e < names.size(); ++e) {
       Handle group = open_or_create_group(grains.get(), names[e], final_path);
-      if (e == 0) {
+      if (link_from.empty()) {
         ElementDatasets element = create_element(group.get(), H5T_IEEE_F64LE, {n, 3}, chunk_rows,
                                                  kStepTimeChunk, final_path);
         values[e] = std::move(element.value);
-        step_out = std::move(element.step);
-        time_out = std::move(element.time);
-        position_group = std::move(group);
+        *step_out = std::move(element.step);
+        *time_out = std::move(element.time);
+        link_from = std::string("/particles/") + group_name + "/" + names[e];
       } else {
         // Sampled at the same times: H5MD lets step and time be hard links to position's.
         values[e] =
             create_extendible(group.get(), "value", H5T_IEEE_F64LE, {n, 3}, chunk_rows, final_path);
         for (const char* axis : {"step", "time"}) {
-          check(H5Lcreate_hard(position_group.get(), axis, group.get(), axis, H5P_DEFAULT,
-                               H5P_DEFAULT),
-                final_path, std::string("link ") + names[e] + "/" + axis);
+          check(H5Lcreate_hard(file.get(), (link_from + "/" + axis).c_str(), group.get(), axis,
+                               H5P_DEFAULT, H5P_DEFAULT),
+                final_path, std::string("link ") + group_name + "/" + names[e] + "/" + axis);
         }
       }
       set_string_attribute(values[e].get(), "unit", units[e], final_path);
@@ -213,6 +269,10 @@ struct H5mdWriter::Impl {
     ObservableSeries series;
     series.datasets = create_element(group.get(), H5T_IEEE_F64LE, {}, kObservableChunk,
                                      kObservableChunk, final_path);
+    const auto unit = observable_units.find(name);
+    if (unit != observable_units.end()) {
+      set_string_attribute(series.datasets.value.get(), "unit", unit->second, final_path);
+    }
     series.steps.reserve(kObservableChunk);
     series.times.reserve(kObservableChunk);
     series.values.reserve(kObservableChunk);
@@ -263,7 +323,8 @@ H5mdWriter::~H5mdWriter() = default;
 void H5mdWriter::write_parameters(const std::string& yaml_text,
                                   const std::map<std::string, std::string>& string_attrs,
                                   const std::map<std::string, double>& number_attrs,
-                                  const std::map<std::string, std::int64_t>& integer_attrs) {
+                                  const std::map<std::string, std::int64_t>& integer_attrs,
+                                  const std::map<std::string, std::string>& units) {
   Impl& m = *impl_;
   m.require_open("write_parameters");
   const std::string& file = m.final_path;
@@ -274,6 +335,7 @@ void H5mdWriter::write_parameters(const std::string& yaml_text,
     set_double_attribute(group.get(), name, value, file);
   for (const auto& [name, value] : integer_attrs)
     set_int64_attribute(group.get(), name, value, file);
+  write_units(group.get(), units, file);
   if (check(H5Lexists(group.get(), "config_yaml", H5P_DEFAULT), file, "look up config_yaml") > 0) {
     check(H5Ldelete(group.get(), "config_yaml", H5P_DEFAULT), file, "replace config_yaml");
   }
@@ -303,11 +365,22 @@ void H5mdWriter::append_frame(std::int64_t step, double time_s, const std::vecto
                          " does not follow step " + std::to_string(m.last_frame_step));
   }
   m.fix_particle_count(n, "frame");
-  if (!m.frame_step.valid()) m.create_trajectory(n);
+  if (m.groups.empty()) m.default_groups(n);
+  if (!m.frame_step.valid()) m.create_trajectory();
   const std::array<const std::vector<Vec3>*, 3> arrays = {&position, &velocity, &angular_velocity};
-  for (std::size_t e = 0; e < arrays.size(); ++e) {
-    h5::append_rows(m.frame_values[e], 1, H5T_NATIVE_DOUBLE, arrays[e]->data(), m.final_path,
-                    "frame value");
+  for (auto& group : m.groups) {
+    for (std::size_t e = 0; e < arrays.size(); ++e) {
+      const Vec3* rows = arrays[e]->data();
+      if (!group.all) {
+        m.gather.resize(group.members.size());
+        for (std::size_t k = 0; k < group.members.size(); ++k) {
+          m.gather[k] = (*arrays[e])[group.members[k]];
+        }
+        rows = m.gather.data();
+      }
+      h5::append_rows(group.values[e], 1, H5T_NATIVE_DOUBLE, rows, m.final_path,
+                      "frame value of " + group.name);
+    }
   }
   h5::append_rows(m.frame_step, 1, H5T_NATIVE_INT64, &step, m.final_path, "frame step");
   h5::append_rows(m.frame_time, 1, H5T_NATIVE_DOUBLE, &time_s, m.final_path, "frame time");
@@ -315,21 +388,77 @@ void H5mdWriter::append_frame(std::int64_t step, double time_s, const std::vecto
   m.last_frame_step = step;
 }
 
+std::int64_t particle_species(std::int64_t body, const std::vector<std::string>& body_names) {
+  if (body < 0) return 1;
+  const std::size_t k = static_cast<std::size_t>(body);
+  if (k < body_names.size() && body_names[k] == "vane") return 2;
+  if (k < body_names.size() && body_names[k] == "lid") return 3;
+  return 4 + body;
+}
+
 void H5mdWriter::write_static_particle_data(const std::vector<double>& radius_m,
-                                            const std::vector<double>& mass_kg) {
+                                            const std::vector<double>& mass_kg,
+                                            const std::vector<std::int64_t>& body,
+                                            const std::vector<std::string>& body_names) {
   Impl& m = *impl_;
   m.require_open("write_static_particle_data");
-  if (m.static_written) {
-    throw RuntimeFailure("HDF5 file '" + m.final_path + "': radius and mass written twice");
+  if (m.static_written || m.frames > 0) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path +
+                         "': radius and mass written twice or after the first frame");
   }
-  if (radius_m.size() != mass_kg.size()) {
-    throw RuntimeFailure("HDF5 file '" + m.final_path + "': " + std::to_string(radius_m.size()) +
-                         " radii but " + std::to_string(mass_kg.size()) + " masses");
+  const std::size_t n = radius_m.size();
+  if (mass_kg.size() != n || (!body.empty() && body.size() != n)) {
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': " + std::to_string(n) +
+                         " radii but " + std::to_string(mass_kg.size()) + " masses and " +
+                         std::to_string(body.size()) + " body indices");
   }
-  m.fix_particle_count(radius_m.size(), "radius/mass");
-  const Handle grains = m.grains_group();
-  h5::write_fixed_doubles(grains.get(), "radius", radius_m, "m", m.final_path);
-  h5::write_fixed_doubles(grains.get(), "mass", mass_kg, "kg", m.final_path);
+  m.fix_particle_count(n, "radius/mass");
+  if (body.empty()) {
+    m.default_groups(n);
+  } else {
+    // Free grains first, then each body that has members, in the order of body_names.
+    std::vector<TrajectoryGroup> by_body(body_names.size() + 1);
+    by_body[0].name = "grains";
+    for (std::size_t k = 0; k < body_names.size(); ++k) {
+      const std::string& name = body_names[k];
+      if (name.empty() || name == "grains" || name == "snapshots" ||
+          name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+        throw RuntimeFailure("HDF5 file '" + m.final_path + "': body name '" + name +
+                             "' cannot name a particles group");
+      }
+      by_body[k + 1].name = name;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (body[i] < -1 || body[i] >= static_cast<std::int64_t>(body_names.size())) {
+        throw RuntimeFailure("HDF5 file '" + m.final_path + "': particle " + std::to_string(i) +
+                             " has body index " + std::to_string(body[i]) + " of " +
+                             std::to_string(body_names.size()) + " bodies");
+      }
+      by_body[static_cast<std::size_t>(body[i] + 1)].members.push_back(i);
+    }
+    for (auto& group : by_body) {
+      if (!group.members.empty()) {
+        group.all = group.members.size() == n;
+        m.groups.push_back(std::move(group));
+      }
+    }
+    if (m.groups.empty()) m.default_groups(0);
+  }
+  for (const auto& group : m.groups) {
+    const Handle h5_group = m.particles_group(group.name.c_str());
+    std::vector<double> r, mass;
+    std::vector<std::int64_t> species, id;
+    for (std::size_t i : group.members) {
+      r.push_back(radius_m[i]);
+      mass.push_back(mass_kg[i]);
+      species.push_back(particle_species(body.empty() ? -1 : body[i], body_names));
+      id.push_back(static_cast<std::int64_t>(i) + 1);
+    }
+    h5::write_fixed_doubles(h5_group.get(), "radius", r, "m", m.final_path);
+    h5::write_fixed_doubles(h5_group.get(), "mass", mass, "kg", m.final_path);
+    write_fixed_integers(h5_group.get(), "species", species, m.final_path);
+    write_fixed_integers(h5_group.get(), "id", id, m.final_path);
+  }
   m.static_written = true;
 }
 
@@ -361,6 +490,13 @@ void H5mdWriter::write_snapshot_static(const std::vector<double>& radius_m,
     check(H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, body.data()),
           m.final_path, "write dataset /particles/snapshots/body");
   }
+  std::vector<std::int64_t> species(n), id(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    species[i] = particle_species(body[i], body_names);
+    id[i] = static_cast<std::int64_t>(i) + 1;
+  }
+  write_fixed_integers(group.get(), "species", species, m.final_path);
+  write_fixed_integers(group.get(), "id", id, m.final_path);
   // The body names as one fixed-length string array attribute `names`.
   std::size_t longest = 1;
   for (const auto& name : body_names) longest = std::max(longest, name.size());
@@ -396,7 +532,7 @@ void H5mdWriter::append_snapshot(std::int64_t step, double time_s,
                          std::to_string(m.last_snapshot_step));
   }
   if (!m.snapshot_step.valid()) {
-    m.create_trajectory_in("snapshots", n, m.snapshot_values, m.snapshot_step, m.snapshot_time);
+    m.create_trajectory_in("snapshots", n, m.snapshot_values, &m.snapshot_step, &m.snapshot_time);
   }
   const std::array<const std::vector<Vec3>*, 3> arrays = {&position, &velocity, &angular_velocity};
   for (std::size_t e = 0; e < arrays.size(); ++e) {
@@ -456,8 +592,21 @@ void H5mdWriter::append_observable(const std::string& name, std::int64_t step, d
   if (series.steps.size() >= kObservableChunk) m.flush_series(name, series);
 }
 
+void H5mdWriter::set_observable_units(const std::map<std::string, std::string>& units) {
+  Impl& m = *impl_;
+  m.require_open("set_observable_units");
+  for (const auto& [name, unit] : units) {
+    m.observable_units[name] = unit;
+    const auto found = m.observables.find(name);
+    if (found != m.observables.end()) {
+      set_string_attribute(found->second.datasets.value.get(), "unit", unit, m.final_path);
+    }
+  }
+}
+
 void H5mdWriter::write_summary(const std::map<std::string, double>& values,
-                               const std::map<std::string, std::string>& strings) {
+                               const std::map<std::string, std::string>& strings,
+                               const std::map<std::string, std::string>& units) {
   Impl& m = *impl_;
   m.require_open("write_summary");
   const Handle group = open_or_create_group(m.file.get(), "summary", m.final_path);
@@ -467,6 +616,7 @@ void H5mdWriter::write_summary(const std::map<std::string, double>& values,
   for (const auto& [name, value] : strings) {
     set_string_attribute(group.get(), name, value, m.final_path);
   }
+  write_units(group.get(), units, m.final_path);
 }
 
 void H5mdWriter::write_provenance(const Provenance& provenance) {

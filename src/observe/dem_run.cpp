@@ -26,6 +26,7 @@
 #include "io/h5md_writer.hpp"
 #include "io/output_spool.hpp"
 #include "io/particles_csv.hpp"
+#include "observe/output_units.hpp"
 #include "observe/time_average.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
@@ -139,7 +140,11 @@ ResolvedParameters resolved_parameters(const io::DemConfig& c) {
 
 void record_parameters(io::H5mdWriter& w, const io::DemConfig& c) {
   const ResolvedParameters r = resolved_parameters(c);
-  w.write_parameters(c.yaml_text, r.s, r.d, r.i);
+  std::map<std::string, std::string> units;
+  for (const auto& [key, value] : r.d) units[key] = parameter_unit(key);
+  for (const auto& [key, value] : r.i) units[key] = parameter_unit(key);
+  std::erase_if(units, [](const auto& entry) { return entry.second.empty(); });
+  w.write_parameters(c.yaml_text, r.s, r.d, r.i, units);
 }
 
 // One flat key -> text map of everything that decides a run's output, for telling a user how
@@ -491,27 +496,20 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     if (sim->body_of(i) < 0) grains.push_back(i);
   }
   const double n = static_cast<double>(grains.size());
-  // /particles/grains holds the free grains only; the bodies' state is in /observables.
-  auto grains_of = [&](const auto& all) {
-    std::remove_cvref_t<decltype(all)> out;
-    out.reserve(grains.size());
-    for (std::size_t i : grains) out.push_back(all[i]);
-    return out;
-  };
-  const bool has_bodies = !sim->bodies().empty();
   const bool snapshots_on = !config.snapshot_steps.empty();
+  // Each particle's body (-1: a free grain) and the bodies' names: the trajectory puts the free
+  // grains in /particles/grains and each body's members (vane, glued lid) in their own group.
+  std::vector<std::int64_t> body_of(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) body_of[i] = sim->body_of(i);
+  std::vector<std::string> body_names;
+  for (const auto& b : sim->bodies()) body_names.push_back(b->name());
 
   // The file's fixed part; written first in both modes so the writer sees the same calls.
   auto write_static = [&](io::H5mdWriter& w) {
     record_parameters(w, config);
-    w.write_static_particle_data(grains_of(p.radius), grains_of(p.mass));
-    if (snapshots_on) {
-      std::vector<std::int64_t> body(p.size());
-      for (std::size_t i = 0; i < p.size(); ++i) body[i] = sim->body_of(i);
-      std::vector<std::string> names;
-      for (const auto& b : sim->bodies()) names.push_back(b->name());
-      w.write_snapshot_static(p.radius, p.mass, body, names);
-    }
+    w.set_observable_units(observable_units());
+    w.write_static_particle_data(p.radius, p.mass, body_of, body_names);
+    if (snapshots_on) w.write_snapshot_static(p.radius, p.mass, body_of, body_names);
   };
   std::optional<io::H5mdWriter> writer;
   if (!spooled) {
@@ -619,19 +617,15 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   };
   auto frame = [&]() {
     if (!config.write_trajectory) return;
-    if (has_bodies) {
-      output.frame(sim->step_count(), sim->time(), grains_of(p.x), grains_of(p.v),
-                   grains_of(p.omega));
-    } else {
-      output.frame(sim->step_count(), sim->time(), p.x, p.v, p.omega);
-    }
+    output.frame(sim->step_count(), sim->time(), p.x, p.v, p.omega);
   };
   // Every particle, bodies' members included, with the bodies' coordinates.
   auto snapshot = [&]() {
     std::vector<io::SnapshotScalar> scalars;
     if (vane) {
-      scalars.push_back({"vane_angle", "rad", vane->angle()});
-      scalars.push_back({"vane_angular_velocity", "rad s-1", vane->angular_velocity()});
+      // In degrees, as the series /observables/vane_angle and vane_omega (the seed's unit).
+      scalars.push_back({"vane_angle", "deg", kDegPerRad * vane->angle()});
+      scalars.push_back({"vane_omega", "deg s-1", kDegPerRad * vane->angular_velocity()});
     }
     if (lid) {
       scalars.push_back({"lid_z", "m", lid->z()});
@@ -740,7 +734,11 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     write_static(*writer);
     io::replay_spool(spool_path, *writer);
   }
-  writer->write_summary(v, {{"scene", config.kind}});
+  std::map<std::string, std::string> summary_units;
+  for (const auto& [key, value] : v) {
+    if (const std::string unit = summary_unit(key); !unit.empty()) summary_units[key] = unit;
+  }
+  writer->write_summary(v, {{"scene", config.kind}}, summary_units);
   io::Provenance prov;
   prov.git_describe = kGitDescribe;
   prov.dirty = std::string(kGitDescribe).find("dirty") != std::string::npos;

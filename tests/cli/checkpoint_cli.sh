@@ -191,11 +191,10 @@ with h5py.File(f"{d}/rheo.h5", "r") as f:
     pos = s["position/value"][()]
     snaps = f["observables/snapshots"]
     for k, step in enumerate(s["position/step"][()]):
-        # The scalars agree with the observables sampled at the same step (deg there, rad here).
+        # The scalars agree with the observables sampled at the same step (deg in both).
         obs = f["observables/vane_angle"]
         j = list(obs["step"][()]).index(step)
-        assert math.isclose(math.degrees(snaps["vane_angle/value"][k]), obs["value"][j],
-                            rel_tol=1e-14, abs_tol=1e-300)
+        assert snaps["vane_angle/value"][k] == obs["value"][j]
         lz = f["observables/lid_z"]
         assert snaps["lid_z/value"][k] == lz["value"][list(lz["step"][()]).index(step)]
         # Lid members sit at the lid's height (same z to round-off: z_member = z_lid exactly
@@ -220,7 +219,7 @@ for k, start in enumerate(starts):
     assert np.array_equal(np.array([float(r[2]) for r in rows]), radius)
 root = ET.parse(f"{d}/rheo.xdmf").getroot()
 collections = {g.get("Name"): g for g in root.find("Domain").findall("Grid")}
-assert set(collections) == {"grains", "snapshots"}, set(collections)
+assert set(collections) == {"grains", "vane", "lid", "snapshots"}, set(collections)
 assert len(collections["snapshots"].findall("Grid")) == 2
 with h5py.File(f"{d}/rheo.h5", "r") as f:
     for item in root.iter("DataItem"):

@@ -1,0 +1,20 @@
+#pragma once
+// The unit of every number a DEM run writes: the scalar series (/observables/<name>/value@unit),
+// the /summary values and the /parameters values (/summary/units, /parameters/units). SI, in
+// UDUNITS-style text ("m s-1", "1" for a count or a ratio), except the vane's angle and angular
+// velocity, which are in degrees as the seed reports Omega (deg, deg s-1, and eta in
+// N m s deg-1).
+#include <map>
+#include <string>
+
+namespace vibro {
+
+// Every series run_dem may write, with its unit.
+const std::map<std::string, std::string>& observable_units();
+
+// The unit of a /summary value or a /parameters value; empty for a key this file does not know
+// (a finished run is never lost for a missing unit; tests/unit/output_units_test.cpp fails).
+std::string summary_unit(const std::string& key);
+std::string parameter_unit(const std::string& key);
+
+}  // namespace vibro
