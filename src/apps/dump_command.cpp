@@ -1,9 +1,11 @@
-// `vibro dump RUN.h5 --out RUN.dump [--xdmf RUN.xdmf] [--from T] [--to T] [--snapshots]`:
+// `vibro dump RUN.h5 [--out RUN.dump] [--xdmf RUN.xdmf] [--container C.vtk|C.stl] [--from T]
+// [--to T] [--snapshots]`:
 // trajectories (or snapshots) for OVITO (LAMMPS text dump) and ParaView (XDMF sidecar to the
-// HDF5 file; it covers the trajectory and the snapshots).
+// HDF5 file; it covers the trajectory and the snapshots), and the container's surface.
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "io/container_surface.hpp"
 #include "io/lammps_dump.hpp"
 
 namespace vibro::apps {
@@ -11,7 +13,8 @@ namespace vibro::apps {
 void register_dump_command(CLI::App& root) {
   auto* sub = root.add_subcommand("dump", "Convert a run's trajectory to a LAMMPS dump / XDMF");
   struct Options {
-    std::string h5, dump, xdmf;
+    std::string h5, dump, xdmf, container;
+    int segments = 96;
     double t_min = -1e300, t_max = 1e300;
     bool snapshots = false;
   };
@@ -19,14 +22,21 @@ void register_dump_command(CLI::App& root) {
   sub->add_option("run", o->h5, "H5MD file written by `vibro dem`")->required();
   sub->add_option("--out", o->dump, "LAMMPS text dump to write (OVITO reads it)");
   sub->add_option("--xdmf", o->xdmf, "XDMF sidecar to write (ParaView opens it)");
+  sub->add_option("--container", o->container,
+                  "Container surface of a rheometer run to write (.vtk legacy polydata or .stl)");
+  sub->add_option("--container-segments", o->segments,
+                  "Facets around the axis of the container surface")
+      ->check(CLI::Range(3, 100000));
   sub->add_option("--from", o->t_min, "First time to include [s]");
   sub->add_option("--to", o->t_max, "Last time to include [s]");
   sub->add_flag("--snapshots", o->snapshots,
                 "Dump the snapshots (full frames at output.snapshots) instead of the trajectory; "
                 "both hold every particle: type 1 grain, 2 vane member, 3 lid member");
   sub->callback([o]() {
-    if (o->dump.empty() && o->xdmf.empty()) {
-      throw CLI::ValidationError("--out/--xdmf", "give --out FILE.dump and/or --xdmf FILE.xdmf");
+    if (o->dump.empty() && o->xdmf.empty() && o->container.empty()) {
+      throw CLI::ValidationError("--out/--xdmf/--container",
+                                 "give --out FILE.dump, --xdmf FILE.xdmf and/or --container "
+                                 "FILE.vtk|FILE.stl");
     }
     if (!o->dump.empty()) {
       const auto n = io::write_lammps_dump(
@@ -38,6 +48,12 @@ void register_dump_command(CLI::App& root) {
     if (!o->xdmf.empty()) {
       io::write_xdmf_sidecar(o->h5, o->xdmf);
       std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
+    }
+    if (!o->container.empty()) {
+      const io::SurfaceMesh mesh = io::container_mesh(io::container_of_run(o->h5), o->segments);
+      io::write_surface(mesh, o->container);
+      std::cerr << "vibro dump: container surface (" << mesh.triangles.size() << " triangles) "
+                << o->container << "\n";
     }
   });
 }

@@ -7,8 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>  // cross products
+
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,6 +23,7 @@
 
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
+#include "io/container_surface.hpp"
 #include "io/h5md_writer.hpp"
 #include "io/lammps_dump.hpp"
 
@@ -331,6 +336,104 @@ TEST_F(ViewingOutputTest, RheometerWithoutVanePrintsNoNan) {
   EXPECT_EQ(trajectory_groups(file), (std::vector<std::string>{"grains"}));
   EXPECT_EQ(read_string_attributes(file, "/observables/lid_z/value").at("unit"), "m");
   EXPECT_FALSE(read_observable(file, "lid_z").empty());
+}
+
+// --- The container surface -------------------------------------------------------------------
+
+// The seed's apparatus (SPEC section 2): disk 10 mm, cone to 45 mm at 15 mm, wall to 100 mm.
+const ContainerDimensions kSeed{0.010, 0.015, 0.045, 0.100};
+
+// Which analytic wall a point lies on (0 disk, 1 cone, 2 cylinder), or -1. 1e-15 m: the
+// vertices are r (cos, sin) at 45 mm, a few ulps of error.
+int surface_of(const Vec3& x, const ContainerDimensions& c) {
+  const double r = std::hypot(x.x(), x.y());
+  constexpr double tol = 1e-15;
+  if (std::abs(x.z()) < tol && r <= c.disk_radius_m + tol) return 0;
+  const double cone_r = c.disk_radius_m + (c.radius_m - c.disk_radius_m) * x.z() / c.cone_height_m;
+  if (x.z() >= -tol && x.z() <= c.cone_height_m + tol && std::abs(r - cone_r) < 1e-12) return 1;
+  if (std::abs(r - c.radius_m) < 1e-12 && x.z() >= c.cone_height_m - tol &&
+      x.z() <= c.height_m + tol) {
+    return 2;
+  }
+  return -1;
+}
+
+double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+TEST(ContainerSurface, VerticesLieOnTheWallsAndTheAreaIsTheAnalyticOne) {
+  const int segments = 360;
+  const SurfaceMesh mesh = container_mesh(kSeed, segments);
+  ASSERT_EQ(mesh.triangles.size(), 5u * segments);  // fan + two triangles per facet, two bands
+  for (const Vec3& x : mesh.points) EXPECT_GE(surface_of(x, kSeed), 0) << x.transpose();
+  std::array<double, 3> area{};
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& [a, b, c] = mesh.triangles[t];
+    area[mesh.part[t]] += triangle_area(mesh.points[a], mesh.points[b], mesh.points[c]);
+    for (auto v : mesh.triangles[t]) {
+      const int on = surface_of(mesh.points[v], kSeed);
+      // A triangle's vertices lie on its own part (the rims belong to both neighbours).
+      EXPECT_TRUE(on == mesh.part[t] || (v > 0 && v <= 2u * segments)) << t;
+    }
+  }
+  const double pi = std::numbers::pi;
+  const double slant = std::hypot(kSeed.radius_m - kSeed.disk_radius_m, kSeed.cone_height_m);
+  const std::array<double, 3> exact = {
+      pi * kSeed.disk_radius_m * kSeed.disk_radius_m,
+      pi * (kSeed.disk_radius_m + kSeed.radius_m) * slant,
+      2 * pi * kSeed.radius_m * (kSeed.height_m - kSeed.cone_height_m)};
+  // Inscribed chords: the area falls short by the factor sin(h)/h, h = 2 pi / segments, for
+  // the disk, and by about h^2/24 for the bands; the deficit must be that small and no larger.
+  const double h = 2 * pi / segments;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(area[k], exact[k]) << k;
+    EXPECT_GT(area[k], exact[k] * (1 - h * h / 6)) << k;
+  }
+  EXPECT_NEAR(area[0], exact[0] * std::sin(h) / h, 1e-12 * exact[0]);
+}
+
+TEST_F(ViewingOutputTest, ContainerSurfaceFilesHoldTheMesh) {
+  const SurfaceMesh mesh = container_mesh(kSeed, 12);
+  write_surface(mesh, path("c.vtk"));
+  write_surface(mesh, path("c.stl"));
+  EXPECT_THROW(write_surface(mesh, path("c.obj")), InputError);
+  // VTK: the points as written, then 3-vertex polygons and the part of each.
+  std::ifstream vtk(path("c.vtk"));
+  std::string word;
+  std::size_t n = 0;
+  while (vtk >> word && word != "POINTS") {}
+  vtk >> n >> word;
+  ASSERT_EQ(n, mesh.points.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 x;
+    vtk >> x.x() >> x.y() >> x.z();
+    EXPECT_EQ(x, mesh.points[i]);
+  }
+  std::size_t polygons = 0, size = 0;
+  vtk >> word >> polygons >> size;
+  EXPECT_EQ(word, "POLYGONS");
+  EXPECT_EQ(polygons, mesh.triangles.size());
+  EXPECT_EQ(size, 4 * polygons);
+  // STL: one facet per triangle, each vertex one of the mesh's points.
+  std::ifstream stl(path("c.stl"));
+  std::size_t facets = 0, vertices = 0;
+  std::string line;
+  while (std::getline(stl, line)) {
+    if (line.find("facet normal") != std::string::npos) ++facets;
+    if (line.find("vertex") != std::string::npos) {
+      std::istringstream in(line);
+      Vec3 x;
+      in >> word >> x.x() >> x.y() >> x.z();
+      EXPECT_GE(surface_of(x, kSeed), 0);
+      ++vertices;
+    }
+  }
+  EXPECT_EQ(facets, mesh.triangles.size());
+  EXPECT_EQ(vertices, 3 * facets);
+  // A run that is not a rheometer has no container to draw.
+  write_split_run(path("run.h5"));
+  EXPECT_THROW(container_of_run(path("run.h5")), InputError);
 }
 
 }  // namespace
