@@ -1,0 +1,98 @@
+# Viewing the scene (docs/viewing.md): the snapshot point of Figure 2 rerun with a trajectory of
+# VIEW_FRAMES frames (same config, packing and seed, so the same run as Figure 2's, only
+# written more often), an OVITO/ParaView bundle of it (LAMMPS dump, XDMF, container surface,
+# README) and a GIF movie beside Figure 2. Target: `viewing`.
+VIEW = f"{RES}/viewing"
+VIEW_FRAMES = 40
+
+
+def viewing_every():
+    """Trajectory interval [steps] that gives VIEW_FRAMES frames after the first one."""
+    t = DEM["time"]
+    steps = round((t["transient"] + t["measure"]) / t["dt"])
+    return max(1, steps // VIEW_FRAMES)
+
+
+localrules: viewing_run_config, viewing_bundle, fig2_movie, viewing
+
+
+rule viewing_run_config:
+    input:
+        base=DEM["base"],
+        packing=lambda w: (f"{RES}/dem/packings/{dem_packing_kind(dem_snapshot_point()['variant'])}"
+                           f"_p{dem_snapshot_point()['p']}_s1.csv"),
+        script="workflow/scripts/dem_config.py",
+    output:
+        f"{VIEW}/run.yaml",
+    params:
+        pt=dem_snapshot_point(),
+        t0=DEM["time"]["transient"],
+        T=DEM["time"]["measure"],
+        overrides=" ".join(f"--set {k}={json_arg(v)}" for k, v in
+                           {"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {}),
+                            "output.every": viewing_every()}.items()),
+    shell:
+        "{PY} {input.script} run {input.base} --variant {params.pt[variant]}"
+        " --amplitude-um {params.pt[A]} --frequency {params.pt[f]} --pressure {params.pt[p]}"
+        " --seed {params.pt[seed]} --packing {input.packing} --transient {params.t0}"
+        " --measure {params.T} {params.overrides} --out {output}"
+
+
+rule viewing_run:
+    """The snapshot point with VIEW_FRAMES trajectory frames (vane and lid members included)."""
+    input:
+        config=f"{VIEW}/run.yaml",
+        packing=rules.viewing_run_config.input.packing,
+        vibro=ancient(VIBRO),
+    output:
+        f"{VIEW}/run.h5",
+    log:
+        f"{RES}/logs/viewing_run.log",
+    params:
+        vibro_sha256=file_digest(VIBRO),
+    threads: DEM["threads"]
+    resources:
+        runtime=dem_runtime_min(),
+        mem_mb=1000,
+    shell:
+        "{input.vibro} dem {input.config} --out {output} --threads {threads} 2> {log}"
+
+
+rule viewing_bundle:
+    """OVITO / ParaView bundle: the trajectory dump, the XDMF view, the container, a README."""
+    input:
+        run=f"{VIEW}/run.h5",
+        vibro=ancient(VIBRO),
+        script="workflow/scripts/viewing_bundle.py",
+    output:
+        dump=f"{VIEW}/run.dump",
+        xdmf=f"{VIEW}/run.xdmf",
+        vtk=f"{VIEW}/container.vtk",
+        stl=f"{VIEW}/container.stl",
+        readme=f"{VIEW}/README.txt",
+    shell:
+        "{input.vibro} dump {input.run} --out {output.dump} --xdmf {output.xdmf}"
+        " --container {output.vtk} && {input.vibro} dump {input.run} --container {output.stl} &&"
+        " {PY} {input.script} --bundle {VIEW} --scale {SCALE}"
+
+
+rule fig2_movie:
+    """GIF of the viewing run beside Figure 2 (side view and the section through the vane)."""
+    input:
+        run=f"{VIEW}/run.h5",
+        script="workflow/scripts/render_movie.py",
+        lib=FIGLIB,
+    output:
+        gif=f"{FIG}/fig2_movie.gif",
+        png=f"{FIG}/fig2_movie.png",
+        sidecar=f"{FIG}/fig2_movie.json",
+    params:
+        args=figure_args("fig2_movie", "fig2_movie", DEM["snapshot"]),
+    shell:
+        "{PY} {input.script} --run {input.run} {params.args}"
+
+
+rule viewing:
+    input:
+        rules.viewing_bundle.output,
+        rules.fig2_movie.output,
