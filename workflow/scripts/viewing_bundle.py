@@ -44,8 +44,9 @@ Files
                  polydata in m, cell data `part` (0 disk, 1 cone, 2 cylinder)
   container.stl  the same surface as ASCII STL (m)
 
-OVITO (3.x): File > Load File > run.dump (the columns map to Particle Identifier, Particle Type,
-  Radius, Position, Velocity, Angular Velocity by their names); then Add modification >
+OVITO (3.x): File > Load File > run.dump (id, type, radius, x y z, vx vy vz map to Particle
+  Identifier, Type, Radius, Position, Velocity by name; check the column mapping for omegax..z,
+  Angular Velocity); then Add modification >
   Slice (normal 0 1 0, slab width 0) to cut the bed open; File > Load File > container.stl,
   "Add to scene", for the walls (set the mesh's transparency in its visual element).
 ParaView (5.x): File > Open > run.xdmf (reader "Xdmf3ReaderS" or "XDMF Reader"), Apply; filter
