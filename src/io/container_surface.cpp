@@ -13,8 +13,9 @@
 namespace vibro::io {
 
 SurfaceMesh container_mesh(const ContainerDimensions& c, int segments) {
-  if (segments < 3) throw InputError("container surface: " + std::to_string(segments) +
-                                     " segments, expected at least 3");
+  if (segments < 3)
+    throw InputError("container surface: " + std::to_string(segments) +
+                     " segments, expected at least 3");
   // The profile (r, z) from the axis up the wall; each ring after the centre has `segments`
   // points.
   const std::array<std::array<double, 2>, 3> rings = {

@@ -46,11 +46,20 @@ std::string xml_escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -86,7 +95,8 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
   std::vector<std::string> groups;
   if (source == DumpSource::kSnapshots) {
     if (!has_object(h5_path, "/particles/snapshots/position/value")) {
-      throw InputError("HDF5 file '" + h5_path + "' has no snapshots (/particles/snapshots): its "
+      throw InputError("HDF5 file '" + h5_path +
+                       "' has no snapshots (/particles/snapshots): its "
                        "run's config sets no output.snapshots; dump its trajectory (every "
                        "particle, vane and lid included) without --snapshots");
     }
@@ -94,7 +104,8 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
   } else {
     groups = trajectory_groups(h5_path);
     if (groups.empty()) {
-      throw InputError("HDF5 file '" + h5_path + "' has no trajectory (/particles/<group>/"
+      throw InputError("HDF5 file '" + h5_path +
+                       "' has no trajectory (/particles/<group>/"
                        "position): its run's config sets output.trajectory: false");
     }
   }
@@ -108,8 +119,8 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
     total += statics.back().radius.size();
     if (frame_count(h5_path, "position", g) != static_cast<std::int64_t>(steps.size())) {
       throw InputError("HDF5 file '" + h5_path + "': /particles/" + g + " has " +
-                       std::to_string(frame_count(h5_path, "position", g)) + " frames, /particles/" +
-                       groups[0] + " " + std::to_string(steps.size()));
+                       std::to_string(frame_count(h5_path, "position", g)) +
+                       " frames, /particles/" + groups[0] + " " + std::to_string(steps.size()));
     }
   }
   // Rows in id order: the order of the engine's particles, the same in every frame and file.
@@ -143,14 +154,19 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
     Vec3 lo = Vec3::Constant(0.0), hi = lo;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const Vec3& p = x[rows[r].group][rows[r].index];
-      const Vec3 lo_r = p - Vec3::Constant(rows[r].radius), hi_r = p + Vec3::Constant(rows[r].radius);
+      const Vec3 lo_r = p - Vec3::Constant(rows[r].radius),
+                 hi_r = p + Vec3::Constant(rows[r].radius);
       lo = r == 0 ? lo_r : lo.cwiseMin(lo_r);
       hi = r == 0 ? hi_r : hi.cwiseMax(hi_r);
     }
-    s << "ITEM: TIMESTEP\n" << steps[k] << "\nITEM: TIME\n" << times[k]
-      << "\nITEM: NUMBER OF ATOMS\n" << rows.size() << "\nITEM: BOX BOUNDS ff ff ff\n"
-      << lo.x() << ' ' << hi.x() << '\n' << lo.y() << ' ' << hi.y() << '\n' << lo.z() << ' '
-      << hi.z() << "\nITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz\n";
+    s << "ITEM: TIMESTEP\n"
+      << steps[k] << "\nITEM: TIME\n"
+      << times[k] << "\nITEM: NUMBER OF ATOMS\n"
+      << rows.size() << "\nITEM: BOX BOUNDS ff ff ff\n"
+      << lo.x() << ' ' << hi.x() << '\n'
+      << lo.y() << ' ' << hi.y() << '\n'
+      << lo.z() << ' ' << hi.z()
+      << "\nITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz\n";
     for (const Row& row : rows) {
       const Vec3& p = x[row.group][row.index];
       const Vec3& u = v[row.group][row.index];
@@ -177,7 +193,8 @@ void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path
   std::vector<std::string> groups = trajectory_groups(h5_path);
   if (has_object(h5_path, "/particles/snapshots/position/value")) groups.push_back("snapshots");
   if (groups.empty()) {
-    throw InputError("HDF5 file '" + h5_path + "' has no trajectory (/particles/<group>/position) "
+    throw InputError("HDF5 file '" + h5_path +
+                     "' has no trajectory (/particles/<group>/position) "
                      "and no snapshots (/particles/snapshots) to describe");
   }
   const std::string h5_name = xml_escaped(xdmf_reference(h5_path, xdmf_path));
@@ -195,8 +212,8 @@ void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path
       std::ostringstream o;
       o << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << ' ' << components
         << "\" Type=\"HyperSlab\">\n"
-        << "      <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << n
-        << ' ' << components << "</DataItem>\n"
+        << "      <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << n << ' '
+        << components << "</DataItem>\n"
         << "      <DataItem Dimensions=\"" << frames << ' ' << n << ' ' << components
         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << element
         << "/value</DataItem>\n     </DataItem>\n";
@@ -210,8 +227,7 @@ void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path
         << "    </Attribute>\n";
       return o.str();
     };
-    s << "  <Grid Name=\"" << group
-      << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    s << "  <Grid Name=\"" << group << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::int64_t k = 0; k < frames; ++k) {
       s << "   <Grid Name=\"" << group << ' ' << k << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << times[static_cast<std::size_t>(k)] << "\"/>\n"

@@ -3,29 +3,27 @@
 // XDMF references that resolve from wherever the .xdmf lies, and a unit on every number of the
 // file (observables, /summary, /parameters), with the vane angle in degrees in the series and in
 // the snapshots alike. The last tests run two small rheometers (600 grains, ~1 s each).
-#include "scratch_dir_fixture.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>  // cross products
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/errors.hpp"
-#include "io/h5_reader.hpp"
 #include "io/container_surface.hpp"
+#include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
 #include "io/lammps_dump.hpp"
+#include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {
@@ -182,8 +180,8 @@ void expect_references_resolve(const fs::path& xdmf, const fs::path& h5) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::regex item(R"(Format="HDF">([^<:]+):([^<]+)</DataItem>)");
   int references = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), item);
-       it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), item); it != std::sregex_iterator();
+       ++it) {
     const fs::path named((*it)[1].str());
     const fs::path resolved = named.is_absolute() ? named : xdmf.parent_path() / named;
     ASSERT_TRUE(fs::exists(resolved)) << xdmf << " names " << named;
@@ -265,11 +263,11 @@ void expect_every_number_has_a_unit(const std::string& file) {
 }
 
 TEST_F(ViewingOutputTest, RheometerWithVaneAndGluedLid) {
-  const std::string err = run_vibro(
-      dir_, "vane",
-      std::string(kSmallApparatus) +
-          "  lid: {count: 383}\ntime: {dt: 1.0e-5, transient: 0.001, measure: 0.002}\n"
-          "output: {every: 100, observe_every: 50, snapshots: [0.002, 0.003]}\n");
+  const std::string err =
+      run_vibro(dir_, "vane",
+                std::string(kSmallApparatus) +
+                    "  lid: {count: 383}\ntime: {dt: 1.0e-5, transient: 0.001, measure: 0.002}\n"
+                    "output: {every: 100, observe_every: 50, snapshots: [0.002, 0.003]}\n");
   EXPECT_NE(err.find("<Omega> = "), std::string::npos) << err;
   EXPECT_EQ(err.find("nan"), std::string::npos) << err;
   const std::string file = (dir_ / "vane.h5").string();
@@ -321,11 +319,11 @@ TEST_F(ViewingOutputTest, RheometerWithVaneAndGluedLid) {
 }
 
 TEST_F(ViewingOutputTest, RheometerWithoutVanePrintsNoNan) {
-  const std::string err = run_vibro(
-      dir_, "plain",
-      std::string(kSmallApparatus) +
-          "  vane: false\n  lid: {model: plate}\ntime: {dt: 1.0e-5, transient: 0.001, "
-          "measure: 0.002}\noutput: {every: 100, observe_every: 50}\n");
+  const std::string err =
+      run_vibro(dir_, "plain",
+                std::string(kSmallApparatus) +
+                    "  vane: false\n  lid: {model: plate}\ntime: {dt: 1.0e-5, transient: 0.001, "
+                    "measure: 0.002}\noutput: {every: 100, observe_every: 50}\n");
   EXPECT_EQ(err.find("nan"), std::string::npos) << err;
   EXPECT_EQ(err.find("Omega"), std::string::npos) << err;
   EXPECT_NE(err.find("K = "), std::string::npos) << err;
@@ -402,7 +400,8 @@ TEST_F(ViewingOutputTest, ContainerSurfaceFilesHoldTheMesh) {
   std::ifstream vtk(path("c.vtk"));
   std::string word;
   std::size_t n = 0;
-  while (vtk >> word && word != "POINTS") {}
+  while (vtk >> word && word != "POINTS") {
+  }
   vtk >> n >> word;
   ASSERT_EQ(n, mesh.points.size());
   for (std::size_t i = 0; i < n; ++i) {
