@@ -118,10 +118,12 @@ def draw(fig, axes, run, k, cmap, vmax):
     above.set_ylim(-rc * MM * 1.05, rc * MM * 1.05)
     above.set_xlabel("x [mm]")
     above.set_ylabel("y [mm]")
-    above.set_title(f"section at the vane's centre, z = {zc * MM:.3g} mm", fontsize=9)
+    where = "the vane's centre" if (species == 2).any() else "the vane's height (no vane)"
+    above.set_title(f"section at {where}, z = {zc * MM:.3g} mm", fontsize=9)
     fig.suptitle(f"t = {run['times'][k]:.4f} s (step {run['steps'][k]}); A = "
                  f"{par['scene.amplitude'] * 1e6:.3g} um, f = {par['scene.frequency']:g} Hz, "
-                 f"p = {par['scene.pressure']:g} Pa; grains coloured by speed, vane red, lid grey",
+                 f"p = {par['scene.pressure']:g} Pa; grains coloured by speed, vane red, "
+                 f"lid {'grey line (plate)' if lid_plate else 'grey'}",
                  fontsize=9)
 
 
