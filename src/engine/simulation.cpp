@@ -10,6 +10,7 @@
 #include "contact/hertz_history.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
+#include "engine/kick_kernels.hpp"
 
 namespace vibro {
 
@@ -169,6 +170,17 @@ void Simulation::precompute_kicks() {
     kick_v_[i] = free ? dtf / p_.mass[i] : 0.0;
     kick_w_[i] = free ? dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]) : 0.0;
   }
+  // Per component for the flat loops; m g is the product the per-particle form forms.
+  kick_v3_.resize(3 * p_.size());
+  kick_w3_.resize(3 * p_.size());
+  gravity3_.resize(3 * p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      kick_v3_[3 * i + d] = kick_v_[i];
+      kick_w3_[3 * i + d] = kick_w_[i];
+      gravity3_[3 * i + d] = gravity_mass_[i] * gravity_[d];
+    }
+  }
 }
 
 namespace {
@@ -180,23 +192,19 @@ inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 ==
 }  // namespace
 
 bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq) {
+  const std::size_t c = 3 * i_begin, count = 3 * (i_end - i_begin);
+  const bool save = track_energy_;
+  const unsigned bad = kick_drift_flat(
+      count, p_.v.data()->data() + c, p_.omega.data()->data() + c, p_.f.data()->data() + c,
+      p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
+      p_.x.data()->data() + c, dt_, save ? v_prev_.data()->data() + c : nullptr,
+      save ? w_prev_.data()->data() + c : nullptr);
   // Four running maxima so that the comparisons do not chain (a maximum's order is free).
   double ms[4] = {max_speed_sq, 0.0, 0.0, 0.0};
-  unsigned bad = 0;
-  const bool save = track_energy_;
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (save) {
-      v_prev_[i] = p_.v[i];
-      w_prev_[i] = p_.omega[i];
-    }
-    p_.v[i] += kick_v_[i] * p_.f[i];
-    p_.omega[i] += kick_w_[i] * p_.torque[i];
-    p_.x[i] += dt_ * p_.v[i];
     const double speed_sq = p_.v[i].squaredNorm();
     const std::size_t l = i & 3;
     ms[l] = speed_sq > ms[l] ? speed_sq : ms[l];
-    const Vec3& w = p_.omega[i];
-    bad |= not_finite(speed_sq) | not_finite(w.x() + w.y() + w.z());
   }
   max_speed_sq = std::max(std::max(ms[0], ms[1]), std::max(ms[2], ms[3]));
   return bad == 0;
@@ -241,15 +249,11 @@ void Simulation::update_lists(double max_speed_sq) {
 bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
   unsigned bad = 0;
   if (!track_energy_) {
-    const bool gravity = direct_forces();
-    for (std::size_t i = i_begin; i < i_end; ++i) {
-      if (gravity) p_.f[i] += gravity_mass_[i] * gravity_;
-      p_.v[i] += kick_v_[i] * p_.f[i];
-      p_.omega[i] += kick_w_[i] * p_.torque[i];
-      const Vec3& v = p_.v[i];
-      const Vec3& w = p_.omega[i];
-      bad |= not_finite((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z()));
-    }
+    const std::size_t c = 3 * i_begin;
+    bad = half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c,
+                         p_.omega.data()->data() + c, p_.f.data()->data() + c,
+                         p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
+                         direct_forces() ? gravity3_.data() + c : nullptr);
     return bad == 0;
   }
   // The ledger's sums run in grain order, as they always have (same bits).

@@ -215,6 +215,7 @@ class Simulation {
   std::vector<Vec3> entry_force_, entry_ncft_;
   std::vector<unsigned char> entry_touching_;
   std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
+  std::vector<double> kick_v3_, kick_w3_, gravity3_;  // the same per component, and m g
   // Per-grain force parts (the ledger needs them separately) and the previous step's (swapped,
   // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;

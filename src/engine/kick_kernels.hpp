@@ -1,0 +1,21 @@
+#pragma once
+// The half kicks and the drift of nve/sphere as flat loops over the components of the
+// particles' Vec3 arrays (3 doubles each, contiguous), so that they run as vector code. The
+// per-component factors repeat each particle's factor three times; every component gets the
+// same operations as the per-particle form, so the results are the same bits.
+#include <cstddef>
+
+namespace vibro {
+
+// For k < count: f[k] += gravity[k] (if gravity is not null), v[k] += kv[k] f[k],
+// w[k] += kw[k] t[k]. Returns non-zero if a velocity became non-finite.
+unsigned half_kick_flat(std::size_t count, double* v, double* w, double* f, const double* t,
+                        const double* kv, const double* kw, const double* gravity);
+
+// v_prev, w_prev (if not null) get v, w; then v += kv f, w += kw t, x += dt v.
+// Returns non-zero if a velocity became non-finite.
+unsigned kick_drift_flat(std::size_t count, double* v, double* w, const double* f,
+                         const double* t, const double* kv, const double* kw, double* x,
+                         double dt, double* v_prev, double* w_prev);
+
+}  // namespace vibro
