@@ -12,6 +12,20 @@ claims:
     group: [A, F_P]
     threshold: 1.0
     min_fraction: 1.0        # every curve must have its minimum beyond the threshold
+  # The same minima read with the angular frequency, Gamma_omega = A (2 pi f)^2 / F_P = (2 pi)^2
+  # Gamma: the seed prints Gamma = A f^2 / F_P for the two-block model but (2 pi f)^2 A / g for
+  # the DEM, so both readings are checked; the explanations give the minima under each.
+  - id: twoblock_mu_minimum_beyond_gamma_1_angular
+    text: "<mu>(Gamma) has its minimum at Gamma > 1, read as Gamma = A (2 pi f)^2 / F_P (two-block, Hertz)"
+    table: twoblock/fig7.csv
+    check: min_location_above
+    x: Gamma
+    x_factor: 39.47841760435743   # (2 pi)^2
+    x_label: "A (2 pi f)^2 / F_P"
+    y: mu
+    group: [A, F_P]
+    threshold: 1.0
+    min_fraction: 1.0
   - id: twoblock_mu_min_one_at_small_A
     text: "mu_min -> 1 at small A (two-block, Hertz)"
     table: twoblock/fig8_hertz.csv
@@ -109,8 +123,10 @@ claims:
     weak: p_Pa
     strong: A_m
     tolerance: 0.5           # "much less": under half the decades that A spans
+  # Figure 3(d): the decreasing trend over every (A, f) point of Figure 3, eta from the vane
+  # runs and K from the runs without the vane (dem_eta_analysis.py, row variable K).
   - id: dem_eta_power_law_in_K
-    text: "eta ~ K^alpha with alpha in [-2, -1.5] (branch Gamma >= Gamma_m)"
+    text: "eta ~ K^alpha with alpha in [-2, -1.5] (Figure 3: every (A, f); eta with vane, K without)"
     table: tables/eta_K_fit.csv
     check: value_in_range
     select: {variable: K}
@@ -120,8 +136,9 @@ claims:
     hi: -1.5
     n_sigma: 2.0
     min_points: 4
+  # Figure 4(d): the branch Gamma >= Gamma_m of every (A, p) curve (row variable Kbar).
   - id: dem_eta_power_law_in_Kbar
-    text: "eta ~ Kbar^alpha with alpha in [-2, -1.5] (branch Gamma >= Gamma_m)"
+    text: "eta ~ Kbar^alpha with alpha in [-2, -1.5] (Figure 4: branch Gamma >= Gamma_m)"
     table: tables/eta_K_fit.csv
     check: value_in_range
     select: {variable: Kbar}

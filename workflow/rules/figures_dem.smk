@@ -15,6 +15,8 @@ rule dem_eta_analysis:
     """eta_min and Gamma_m per (A, p), the eta_min collapse metric, the eta ~ K^alpha fits."""
     input:
         table=f"{TAB}/fig4_eta_pressure.csv",
+        fig3_eta=f"{TAB}/fig3_eta_gamma.csv",
+        fig3_K=f"{TAB}/fig3_K_gamma.csv",
         script="workflow/scripts/dem_eta_analysis.py",
         lib=["workflow/scripts/dem_analysis.py", "workflow/scripts/twoblock_analysis.py"],
     output:
@@ -24,6 +26,7 @@ rule dem_eta_analysis:
     shell:
         "{PY} {input.script} --table {input.table} --eta-min {output.eta_min}"
         " --collapse {output.collapse} --fit {output.fit}"
+        " --fig3-eta {input.fig3_eta} --fig3-K {input.fig3_K}"
 
 
 rule fig1_K_map:
@@ -56,6 +59,7 @@ rule fig3_eta_gamma:
     input:
         eta=f"{TAB}/fig3_eta_gamma.csv",
         K=f"{TAB}/fig3_K_gamma.csv",
+        fit=f"{TAB}/eta_K_fit.csv",
         # The experimental file is optional: an input when it exists, so adding it (a changed
         # set of inputs) reruns the figure.
         experiment=lambda w: [p for p in [config["experiment"]["fig3a"]] if os.path.isfile(p)],
@@ -68,7 +72,8 @@ rule fig3_eta_gamma:
         args=figure_args("fig3_eta_gamma", "fig3_eta_gamma",
                          {k: DEM["studies"][k] for k in ("fig3_eta_gamma", "fig3_K_gamma")}),
     shell:
-        "{PY} {input.script} --eta {input.eta} --K {input.K} --experiment {params.experiment}"
+        "{PY} {input.script} --eta {input.eta} --K {input.K} --fit {input.fit}"
+        " --experiment {params.experiment}"
         " {params.args}"
 
 
@@ -77,6 +82,7 @@ rule fig4_eta_min:
         table=f"{TAB}/fig4_eta_pressure.csv",
         eta_min=f"{TAB}/fig4_eta_min.csv",
         collapse=f"{TAB}/fig4_collapse.csv",
+        fit=f"{TAB}/eta_K_fit.csv",
         script="workflow/scripts/fig4_eta_min.py",
         lib=FIGLIB,
     output:
@@ -85,7 +91,7 @@ rule fig4_eta_min:
         args=figure_args("fig4_eta_min", "fig4_eta_min", DEM["studies"]["fig4_eta_pressure"]),
     shell:
         "{PY} {input.script} --table {input.table} --eta-min {input.eta_min}"
-        " --collapse {input.collapse} {params.args}"
+        " --collapse {input.collapse} --fit {input.fit} {params.args}"
 
 
 rule fig5_K_pressure:

@@ -1,7 +1,9 @@
 """Figure 3: (a) the experiment's eta(Gamma) when reference data is supplied, (b) eta against
 Gamma for each A (mean over seeds; bars: the seeds' min-max spread, or the run's standard error
-for one seed), (c) K against Gamma for each A (no vane), (d) eta against K (K measured in the
-same vane runs) with the guides K^-2 and K^-1.5.
+for one seed), (c) K against Gamma for each A (no vane), (d) eta of the vane runs against K of
+the runs without the vane at the same (A, f) (as the seed measures it), with the guides K^-2 and
+K^-1.5 and, given --fit (eta_K_fit.csv, dem_eta_analysis.py), the fitted eta ~ K^alpha.
+Lower error bars that run off a log axis end in a triangle on the panel's bottom edge.
 
 Panel (a): the seed's experimental data (Gnoli et al. 2018) is not distributed with vibro and
 cannot be fetched offline. A user who has it adds a CSV with columns Gamma, eta [, eta_err]
@@ -16,6 +18,8 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
+from dem_eta_analysis import fig3_pairs  # noqa: E402
+from errorbar_marks import draw_fit, mark_clipped  # noqa: E402
 
 
 def spread_bars(g, col):
@@ -30,6 +34,7 @@ def main():
     p.add_argument("--eta", required=True, help="fig3_eta_gamma.csv (vane runs)")
     p.add_argument("--K", required=True, help="fig3_K_gamma.csv (no-vane runs)")
     p.add_argument("--experiment", required=True, help="optional experimental CSV (may be absent)")
+    p.add_argument("--fit", help="eta_K_fit.csv: draws its K row on panel (d)")
     args = p.parse_args()
     figlib.use_style()
     eta = pd.read_csv(args.eta)
@@ -66,27 +71,39 @@ def main():
 
     amps = sorted(set(eta["A_um"]) | set(kk["A_um"]))
     colors = dict(zip(amps, plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))))
+    drawn = {ax_b: [], ax_c: [], ax_d: []}
     for a, g in eta.groupby("A_um"):
         g = g.sort_values("Gamma")
-        ax_b.errorbar(g["Gamma"], g["eta"], yerr=spread_bars(g, "eta"), fmt="o-", ms=4,
+        bars = spread_bars(g, "eta")
+        ax_b.errorbar(g["Gamma"], g["eta"], yerr=bars, fmt="o-", ms=4,
                       capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
+        drawn[ax_b].append((g["Gamma"], g["eta"], bars, colors[a]))
+    pairs = fig3_pairs(eta, kk)
+    for a, g in pairs.groupby(pairs["A_m"] * 1e6):
+        a = min(amps, key=lambda v: abs(v - a))
         ax_d.errorbar(g["K"], g["eta"], xerr=g["K_err"], yerr=g["eta_err"], fmt="o", ms=4,
                       capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
+        drawn[ax_d].append((g["K"], g["eta"], g["eta_err"], colors[a]))
     for a, g in kk.groupby("A_um"):
         g = g.sort_values("Gamma")
-        ax_c.errorbar(g["Gamma"], g["K"], yerr=spread_bars(g, "K"), fmt="o-", ms=4, capsize=2,
+        bars = spread_bars(g, "K")
+        ax_c.errorbar(g["Gamma"], g["K"], yerr=bars, fmt="o-", ms=4, capsize=2,
                       color=colors[a], label=rf"A = {a:g} $\mu$m")
+        drawn[ax_c].append((g["Gamma"], g["K"], bars, colors[a]))
     ns = int(eta["n_seeds"].max())
     ax_b.set_title(f"(b) vane runs, mean of {ns} seed(s)")
     ax_c.set_title("(c) no vane")
-    ax_d.set_title(r"(d) $\eta$ vs K")
-    ok = (eta["K"] > 0) & (eta["eta"] > 0)
+    ax_d.set_title(r"(d) $\eta$ (vane) vs K (no vane)")
+    ok = (pairs["K"] > 0) & (pairs["eta"] > 0)
     if ok.sum() >= 1:
-        k0 = float(np.exp(np.log(eta["K"][ok]).median()))
-        e0 = float(np.exp(np.log(eta["eta"][ok]).median()))
-        kg = np.geomspace(eta["K"][ok].min(), eta["K"][ok].max(), 20)
+        k0 = float(np.exp(np.log(pairs["K"][ok]).median()))
+        e0 = float(np.exp(np.log(pairs["eta"][ok]).median()))
+        kg = np.geomspace(pairs["K"][ok].min(), pairs["K"][ok].max(), 20)
         ax_d.plot(kg, e0 * (kg / k0) ** -2.0, "k--", lw=0.8, label=r"$K^{-2}$")
         ax_d.plot(kg, e0 * (kg / k0) ** -1.5, "k:", lw=0.8, label=r"$K^{-1.5}$")
+    if args.fit:
+        draw_fit(ax_d, pd.read_csv(args.fit), "K", "K")
+        inputs.append(args.fit)
     for ax in (ax_b, ax_c, ax_d):
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -97,6 +114,8 @@ def main():
     ax_c.set_ylabel("K [J]")
     ax_d.set_xlabel("K [J]")
     ax_d.set_ylabel(r"$\eta$ [N m s/deg]")
+    for ax, series in drawn.items():
+        mark_clipped(ax, series)
     fig.text(0.99, 0.005, f"scale {args.scale}", fontsize=8, ha="right", va="bottom")
     figlib.finish(fig, args, inputs)
 

@@ -1,6 +1,9 @@
 """Figure 4: (a) eta against Gamma for two (A, p) pairs with eta_min marked, (b) eta_min against
 A^2/p for every p, (c) eta on the branch Gamma >= Gamma_m against A^2/p, (d) the same against
-Kbar = K / (p pi r^3). Inputs: the Figure 4 table and its analysis (dem_eta_analysis.py)."""
+Kbar = K / (p pi r^3), with the fitted eta ~ Kbar^alpha (--fit, eta_K_fit.csv). Inputs: the
+Figure 4 table and its analysis (dem_eta_analysis.py). Colours are pressures and markers
+amplitudes, keyed in (c) and (d); lower error bars of (a) that run off the log axis end in a
+triangle on the bottom edge."""
 import sys
 from pathlib import Path
 
@@ -10,6 +13,7 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
+from errorbar_marks import draw_fit, mark_clipped  # noqa: E402
 
 
 def main():
@@ -17,6 +21,7 @@ def main():
     p.add_argument("--table", required=True)
     p.add_argument("--eta-min", required=True)
     p.add_argument("--collapse", required=True)
+    p.add_argument("--fit", help="eta_K_fit.csv: draws its Kbar row on panel (d)")
     args = p.parse_args()
     figlib.use_style()
     df = pd.read_csv(args.table)
@@ -31,10 +36,12 @@ def main():
     marks = dict(zip(amps, "osD^v<>"))
 
     # (a): the smallest A at the largest p and the largest A at the smallest p.
+    drawn_a = []
     for a, pp in [(amps[0], ps[-1]), (amps[-1], ps[0])]:
         g = df[(df["A_um"] == a) & (df["p_Pa"] == pp)].sort_values("Gamma")
         line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=g["eta_err"], fmt="o-", ms=4, capsize=2,
                              label=rf"A = {a:g} $\mu$m, p = {pp:g} Pa")
+        drawn_a.append((g["Gamma"], g["eta"], g["eta_err"], line[0].get_color()))
         m = mins[(np.isclose(mins["A_m"], a * 1e-6)) & (mins["p_Pa"] == pp)]
         if not m.empty:
             ax_a.plot(m["Gamma_m"], m["eta_min"], "*", ms=13, mec="k", mew=0.6,
@@ -63,6 +70,13 @@ def main():
                       color=pcol[pp], ms=4, capsize=1.5)
     for a in amps:
         ax_c.plot([], [], marks[a], color="0.4", label=rf"A = {a:g} $\mu$m")
+    for pp in ps:
+        for ax in (ax_c, ax_d):
+            ax.plot([], [], "s", color=pcol[pp], label=f"p = {pp:g} Pa")
+    inputs = [args.table, args.eta_min, args.collapse]
+    if args.fit:
+        draw_fit(ax_d, pd.read_csv(args.fit), "Kbar", "Kbar")
+        inputs.append(args.fit)
     ax_c.set_title(r"(c) $\eta(\Gamma \geq \Gamma_m)$")
     ax_c.set_xlabel(r"$A^2/p$ [m$^2$/Pa]")
     ax_d.set_title(r"(d) $\eta(\Gamma \geq \Gamma_m)$ vs $\bar K$")
@@ -73,9 +87,11 @@ def main():
         ax.set_ylabel(r"$\eta$ [N m s/deg]")
     ax_a.legend(fontsize=7.5)
     ax_b.legend(fontsize=7.5)
-    ax_c.legend(fontsize=7.5)
+    ax_c.legend(fontsize=7, ncol=2)
+    ax_d.legend(fontsize=7, ncol=1)
+    mark_clipped(ax_a, drawn_a)
     fig.text(0.99, 0.005, f"scale {args.scale}; open circles: minimum on the grid's edge", fontsize=8, ha="right", va="bottom")
-    figlib.finish(fig, args, [args.table, args.eta_min, args.collapse])
+    figlib.finish(fig, args, inputs)
 
 
 if __name__ == "__main__":

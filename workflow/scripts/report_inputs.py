@@ -147,11 +147,14 @@ def parameter_macros(rows):
 
 def claims_tex(df):
     verdict = {"holds": r"\textbf{holds}", "fails": r"\textbf{fails}"}
-    rows = [[escape(r.text), escape(r.measured), escape(r.tolerance),
-             verdict.get(r.verdict, escape(r.verdict))] for r in df.itertuples()]
-    return longtable(f"{RAGGED}p{{0.36\\linewidth}}{RAGGED}p{{0.30\\linewidth}}"
-                     f"{RAGGED}p{{0.16\\linewidth}}{RAGGED}p{{0.08\\linewidth}}",
-                     ["claim", "measured", "criterion", "verdict"], rows,
+    # The explanation column (claims.py) says from the data why each verdict is what it is.
+    why = df["explanation"] if "explanation" in df else [""] * len(df)
+    rows = [[escape(r.text), escape(r.measured), escape(w), escape(r.tolerance),
+             verdict.get(r.verdict, escape(r.verdict))] for r, w in zip(df.itertuples(), why)]
+    return longtable(f"{RAGGED}p{{0.22\\linewidth}}{RAGGED}p{{0.22\\linewidth}}"
+                     f"{RAGGED}p{{0.27\\linewidth}}{RAGGED}p{{0.11\\linewidth}}"
+                     f"{RAGGED}p{{0.08\\linewidth}}",
+                     ["claim", "measured", "why (from the data)", "criterion", "verdict"], rows,
                      r"\vbcaptionclaims", "tab:claims")
 
 
@@ -326,7 +329,8 @@ def main(argv=None):
         values.append(("cost:measured_at", escape(str(cost["measured_at"].iloc[0]))))
         for r in cost.itertuples():
             values.append((f"cost:{r.scale}:core_hours", number(float(r.core_hours))))
-    switches = {"dem": bool(dem.get("enabled")), "speed": speed is not None, "cost": cost is not None}
+    switches = {"dem": bool(dem.get("enabled")), "speed": speed is not None, "cost": cost is not None,
+                "smoke": scale == "smoke"}
 
     out = Path(a.outdir)
     files = {
