@@ -173,6 +173,12 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
 
   YamlMap prep = scene.map("prepare");
   r.settle_time_s = prep.non_negative("settle_time", r.settle_time_s);
+  YamlMap pour = prep.map("pour_shake");
+  r.pour_shake_amplitude_m = pour.non_negative("amplitude", r.pour_shake_amplitude_m);
+  r.pour_shake_frequency_hz = pour.positive("frequency", r.pour_shake_frequency_hz);
+  r.pour_shake_duration_s = pour.non_negative("duration", r.pour_shake_duration_s);
+  r.pour_shake_taper_s = pour.non_negative("taper", r.pour_shake_taper_s);
+  pour.finish();
   YamlMap compact = prep.map("compact");
   r.compact_amplitude_m = compact.non_negative("amplitude", r.compact_amplitude_m);
   r.compact_frequency_hz = compact.positive("frequency", r.compact_frequency_hz);

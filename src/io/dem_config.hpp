@@ -66,7 +66,15 @@ struct RheometerSpec {
   int lid_count = 1773;
   double lid_radius_m = 0.002;
   double lid_gap_m = 0.0002;  // clearance between the highest grain and the lid at the drop
-  // Preparation: settle (walls at rest), compact by strong shaking, settle, lid drop and settle.
+  // Preparation: pour (shaken: the container shakes with pour_shake_* from the pour's start,
+  // for a whole number of periods >= pour_shake_duration at full amplitude, then over
+  // pour_shake_taper the amplitude steps down linearly to zero, one step a period), settle
+  // (walls at rest), compact by strong shaking, rest, lid drop and settle.
+  // pour_shake_duration = 0 and pour_shake_taper = 0 skip the shaken pour.
+  double pour_shake_amplitude_m = 0.0;
+  double pour_shake_frequency_hz = 50.0;
+  double pour_shake_duration_s = 0.0;
+  double pour_shake_taper_s = 0.0;
   double settle_time_s = 0.3;
   double compact_amplitude_m = 3.0e-4;
   double compact_frequency_hz = 50.0;

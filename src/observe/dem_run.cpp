@@ -115,6 +115,10 @@ ResolvedParameters resolved_parameters(const io::DemConfig& c) {
     d["scene.lid.gap"] = r.lid_gap_m;
     d["scene.lid.mass"] = rheometer_lid_mass(r, c.gravity);
     d["scene.prepare.settle_time"] = r.settle_time_s;
+    d["scene.prepare.pour_shake.amplitude"] = r.pour_shake_amplitude_m;
+    d["scene.prepare.pour_shake.frequency"] = r.pour_shake_frequency_hz;
+    d["scene.prepare.pour_shake.duration"] = r.pour_shake_duration_s;
+    d["scene.prepare.pour_shake.taper"] = r.pour_shake_taper_s;
     d["scene.prepare.compact.amplitude"] = r.compact_amplitude_m;
     d["scene.prepare.compact.frequency"] = r.compact_frequency_hz;
     d["scene.prepare.compact.time"] = r.compact_time_s;
@@ -469,6 +473,10 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       },
       options.threads);
   if (options.progress_to_terminal) std::cerr << "\r";
+  // The packing's density and preparation, read before a resume overwrites the state.
+  const std::map<std::string, double> packing_record =
+      config.kind == "rheometer" ? rheometer_packing_summary(config, *sim)
+                                 : std::map<std::string, double>{};
   if (restored) sim->restore_checkpoint(restored->state);
   const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -715,6 +723,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     v["Kp"] = kp;
     v["Kbar"] = v["K"] / kp;
     v["Kbar_stderr"] = v["K_stderr"] / kp;
+    for (const auto& [key, value] : packing_record) v[key] = value;
     if (lid) {
       v["lid_z_mean"] = lid_z.mean();
       v["lid_z_stderr"] = lid_z.standard_error();

@@ -195,6 +195,46 @@ void check_immersion(const io::RheometerSpec& r, const AxisRotor& vane, double t
   }
 }
 
+// Shakes the container with dz = A sin(2 pi f t) for a whole number of periods >= `seconds`
+// from t = 0, so the walls end (up to the step's rounding) where they started and switching the
+// drive off moves them by ~nothing; nothing happens when A or the duration is zero.
+void shake_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, double frequency_hz,
+               double seconds, const std::string& phase, const PrepareProgress& progress) {
+  if (!(seconds > 0.0 && amplitude_m > 0.0)) return;
+  Drive shake;
+  shake.amplitude_m = amplitude_m;
+  shake.frequency_hz = frequency_hz;
+  const double periods = std::ceil(seconds * frequency_hz);
+  sim.reset_clock();
+  sim.set_drive(shake);
+  run_for(sim, steps_for(periods / frequency_hz, c.dt_s), phase, progress);
+  sim.set_drive(Drive{});
+  sim.reset_clock();
+}
+
+// The amplitude stepped down linearly from A to zero over a whole number n >= seconds f of
+// periods: period k (1..n) shakes at A (n - k + 1) / (n + 1). Each period starts at a
+// displacement of zero, so the walls stay continuous; a slowly decreasing agitation lets the
+// grains settle into a denser state than an abrupt stop (annealing).
+void taper_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, double frequency_hz,
+               double seconds, const std::string& phase, const PrepareProgress& progress) {
+  if (!(seconds > 0.0 && amplitude_m > 0.0)) return;
+  const auto n = static_cast<std::int64_t>(std::ceil(seconds * frequency_hz));
+  const std::int64_t period_steps = steps_for(1.0 / frequency_hz, c.dt_s);
+  for (std::int64_t k = 1; k <= n; ++k) {
+    Drive shake;
+    shake.amplitude_m = amplitude_m * static_cast<double>(n - k + 1) / static_cast<double>(n + 1);
+    shake.frequency_hz = frequency_hz;
+    sim.reset_clock();
+    sim.set_drive(shake);
+    sim.setup();
+    sim.run(period_steps);
+    if (progress) progress(phase, static_cast<double>(k) / static_cast<double>(n));
+  }
+  sim.set_drive(Drive{});
+  sim.reset_clock();
+}
+
 RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& progress,
                                  int threads) {
   const io::RheometerSpec& r = c.rheo;
@@ -213,20 +253,15 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
   ParticleState p1 = grains;
   if (r.vane) b1.vane = add_vane(r, p1, 0.0);
   auto sim = make_sim(c, std::move(p1), b1, threads);
+  // The seed shakes "during the pouring": the container shakes from the moment the grains are
+  // released, so they land on, and settle into, an agitated bed.
+  shake_for(*sim, c, r.pour_shake_amplitude_m, r.pour_shake_frequency_hz,
+            r.pour_shake_duration_s, "pouring (shaken)", progress);
+  taper_for(*sim, c, r.pour_shake_amplitude_m, r.pour_shake_frequency_hz, r.pour_shake_taper_s,
+            "pouring (shaking tapered off)", progress);
   run_for(*sim, steps_for(r.settle_time_s, c.dt_s), "pouring", progress);
-  if (r.compact_time_s > 0.0 && r.compact_amplitude_m > 0.0) {
-    // A whole number of drive periods from t = 0, so the walls end (up to the step's
-    // rounding) where they started and switching the drive off moves them by ~nothing.
-    Drive shake;
-    shake.amplitude_m = r.compact_amplitude_m;
-    shake.frequency_hz = r.compact_frequency_hz;
-    const double periods = std::ceil(r.compact_time_s * r.compact_frequency_hz);
-    sim->reset_clock();
-    sim->set_drive(shake);
-    run_for(*sim, steps_for(periods / r.compact_frequency_hz, c.dt_s), "compacting", progress);
-    sim->set_drive(Drive{});
-    sim->reset_clock();
-  }
+  shake_for(*sim, c, r.compact_amplitude_m, r.compact_frequency_hz, r.compact_time_s,
+            "compacting", progress);
   run_for(*sim, steps_for(r.rest_time_s, c.dt_s), "resting", progress);
   ParticleState settled = free_grains(*sim, r.count);
   const double top = bed_top(settled);
@@ -248,6 +283,9 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
   out.lid_z_m = b2.lid->z();
   out.lid_vz_m_s = b2.lid->vz();
   out.vane_angle_rad = b2.vane ? b2.vane->angle() : 0.0;
+  out.metrics = measure_packing(r, out.grains, out.lid_z_m, r.lid_model == "plate");
+  out.metrics_recorded = true;
+  out.preparation = preparation_of(r);
   return out;
 }
 
@@ -295,6 +333,35 @@ std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
   sim->set_drive(c.drive);
   sim->setup();
   return sim;
+}
+
+std::map<std::string, double> rheometer_packing_summary(const io::DemConfig& c,
+                                                        const Simulation& sim) {
+  const io::RheometerSpec& r = c.rheo;
+  RheometerPacking pk;
+  if (!r.packing_path.empty()) {
+    pk = read_rheometer_packing(r.packing_path, r);
+  } else {
+    // Prepared in this process: the simulation starts from the packing itself.
+    pk.grains = free_grains(sim, r.count);
+    const auto lid = find_lid(sim);
+    pk.metrics = measure_packing(r, pk.grains, lid ? lid->z() : PackingMetrics::kUnknown,
+                                 r.lid_model == "plate");
+    pk.metrics_recorded = true;
+    pk.preparation = preparation_of(r);
+  }
+  const PackingMetrics& m = pk.metrics;
+  const PreparationRecord& p = pk.preparation;
+  return {{"packing_solid_fraction", m.solid_fraction},
+          {"packing_bed_height_m", m.bed_height_m},
+          {"packing_lid_z_m", m.lid_z_m},
+          {"packing_bed_top_m", m.bed_top_m},
+          {"packing_metrics_recorded", pk.metrics_recorded ? 1.0 : 0.0},
+          {"packing_preparation_known", p.known ? 1.0 : 0.0},
+          {"packing_pour_shake_amplitude_m", p.pour_shake_amplitude_m},
+          {"packing_pour_shake_frequency_hz", p.pour_shake_frequency_hz},
+          {"packing_pour_shake_duration_s", p.pour_shake_duration_s},
+          {"packing_pour_shake_taper_s", p.pour_shake_taper_s}};
 }
 
 std::shared_ptr<AxisRotor> find_vane(const Simulation& sim) {

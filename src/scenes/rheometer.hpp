@@ -9,10 +9,13 @@
 //   VerticalSlider, bodies/vertical_slider.hpp) or a flat frictional plate (plate, a PlateLid,
 //   bodies/plate_lid.hpp: an analytic plane facing down).
 // Preparation (without scene.packing): grains inserted at random above the funnel (outside the
-// vane), settled with the walls at rest, compacted by strong shaking (a whole number of
-// periods, so the walls end where they started), rested, the lid placed just above the highest
-// grain and settled. The packing can be saved (scene.save_packing) and reused (scene.packing).
+// vane), poured while the container shakes (scene.prepare.pour_shake; the seed's "high-amplitude
+// shaking during the pouring"), settled with the walls at rest, compacted by strong shaking
+// (scene.prepare.compact), rested, the lid placed just above the highest grain and settled.
+// Each shaking lasts a whole number of periods, so the walls end where they started. The packing can be saved (scene.save_packing) and reused (scene.packing).
+#include <map>
 #include <memory>
+#include <string>
 
 #include "bodies/axis_rotor.hpp"
 #include "bodies/lid.hpp"
@@ -32,6 +35,14 @@ double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity);
 std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
                                             const PrepareProgress& progress = {},
                                             int threads = 1);
+
+// The packing a run starts from, as /summary attributes: solid fraction, bed height (the lid's
+// underside), lid z, top of the highest grain (packing_*; scenes/rheometer_packing_metrics.hpp),
+// whether they were recorded at preparation (1) or computed on load from an older packing (0),
+// and the shaken pour it was prepared with (NaN and packing_preparation_known = 0 when the
+// packing predates that record). `sim` must be the freshly built simulation.
+std::map<std::string, double> rheometer_packing_summary(const io::DemConfig& c,
+                                                        const Simulation& sim);
 
 // The bodies of a rheometer simulation, or null where the scene has none.
 std::shared_ptr<AxisRotor> find_vane(const Simulation& sim);

@@ -61,7 +61,23 @@ void write_rheometer_packing(const std::string& csv_path, const io::RheometerSpe
   s << "geometry:\n";
   for (const auto& [k, v] : geometry_of(spec)) s << "  " << k << ": " << v << "\n";
   s << "  lid.model: " << settled_under(spec) << "\n";
+  const PreparationRecord& pr = packing.preparation;
   s << "prepared_with:\n  pressure: " << spec.pressure_pa << "\n";
+  if (pr.known) {
+    s << "  settle_time: " << pr.settle_time_s << "\n  pour_shake: {amplitude: "
+      << pr.pour_shake_amplitude_m << ", frequency: " << pr.pour_shake_frequency_hz
+      << ", duration: " << pr.pour_shake_duration_s << ", taper: " << pr.pour_shake_taper_s
+      << "}\n  compact: {amplitude: "
+      << pr.compact_amplitude_m << ", frequency: " << pr.compact_frequency_hz
+      << ", time: " << pr.compact_time_s << "}\n  rest_time: " << pr.rest_time_s
+      << "\n  lid_settle_time: " << pr.lid_settle_time_s << "\n";
+  }
+  const PackingMetrics& m = packing.metrics;
+  s << "# solid_fraction = grain volume / container volume (funnel included) below bed_height,\n"
+    << "# the lid's underside; bed_top = top of the highest grain (docs/packing.md)\n"
+    << "packing:\n  solid_fraction: " << m.solid_fraction << "\n  bed_height: "
+    << m.bed_height_m << "\n  lid_z: " << m.lid_z_m << "\n  bed_top: " << m.bed_top_m
+    << "\n  grain_volume: " << m.grain_volume_m3 << "\n";
   s << "state:\n  lid_z: " << packing.lid_z_m << "\n  lid_vz: " << packing.lid_vz_m_s
     << "\n  vane_angle: " << packing.vane_angle_rad << "\n";
   out.commit();
@@ -130,6 +146,33 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     const double m = p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m *
                      p.radius_m;
     out.grains.add(p.id, p.x, p.v, p.omega, p.radius_m, m);
+  }
+  const bool plate = have_lid == "plate";
+  const YAML::Node rec = root["packing"];
+  if (rec) {
+    out.metrics.solid_fraction = number(rec, "solid_fraction");
+    out.metrics.bed_height_m = number(rec, "bed_height");
+    out.metrics.lid_z_m = number(rec, "lid_z");
+    out.metrics.bed_top_m = number(rec, "bed_top");
+    out.metrics.grain_volume_m3 = number(rec, "grain_volume");
+    out.metrics_recorded = true;
+  } else {
+    out.metrics = measure_packing(spec, out.grains, out.lid_z_m, plate);
+  }
+  const YAML::Node prep = root["prepared_with"];
+  if (prep && prep["pour_shake"]) {
+    PreparationRecord& pr = out.preparation;
+    pr.known = true;
+    pr.settle_time_s = number(prep, "settle_time");
+    pr.pour_shake_amplitude_m = number(prep["pour_shake"], "amplitude");
+    pr.pour_shake_frequency_hz = number(prep["pour_shake"], "frequency");
+    pr.pour_shake_duration_s = number(prep["pour_shake"], "duration");
+    pr.pour_shake_taper_s = number(prep["pour_shake"], "taper");
+    pr.compact_amplitude_m = number(prep["compact"], "amplitude");
+    pr.compact_frequency_hz = number(prep["compact"], "frequency");
+    pr.compact_time_s = number(prep["compact"], "time");
+    pr.rest_time_s = number(prep, "rest_time");
+    pr.lid_settle_time_s = number(prep, "lid_settle_time");
   }
   return out;
 }

@@ -25,6 +25,10 @@ SUMMARY = [("K", "K", "K_stderr"), ("K_container", "K_container", "K_container_s
            ("Kbar", "Kbar", "Kbar_stderr"), ("omega_deg_s", "mean_omega_deg_s",
                                               "mean_omega_stderr_deg_s"),
            ("eta", "eta", "eta_stderr"), ("lid_z", "lid_z_mean", "lid_z_stderr")]
+# The packing a run started from (vibro's /summary packing_*; nan for runs of older vibro):
+# solid fraction, bed height (the lid's underside) and lid height at the end of preparation.
+PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
+           ("packing_bed_height_m", "packing_bed_height_m"), ("packing_lid_z_m", "packing_lid_z_m")]
 
 
 def read_run(path):
@@ -37,6 +41,8 @@ def read_run(path):
         for col, key, err in SUMMARY:
             row[col] = float(s.get(key, math.nan))
             row[col + "_err"] = float(s.get(err, math.nan))
+        for col, key in PACKING:
+            row[col] = float(s.get(key, math.nan))
         # w_d = (N dt)^-1 sum_i F_i^wall . dS_i: the wall power per grain over the window.
         obs = f["observables/wall_power"]
         t = obs["time"][:]
@@ -81,6 +87,8 @@ def main():
             m, e = mean_over_seeds(g[col], g[col + "_err"])
             r[col], r[col + "_err"] = m, e
             r[col + "_seed_min"], r[col + "_seed_max"] = float(g[col].min()), float(g[col].max())
+        for col, _ in PACKING:
+            r[col] = float(g[col].mean())
         r["w_d_over_K"] = r["w_d"] / r["K"]
         r["w_d_over_K_err"] = abs(r["w_d_over_K"]) * math.hypot(
             r["w_d_err"] / r["w_d"] if r["w_d"] else math.nan, r["K_err"] / r["K"])
