@@ -68,3 +68,23 @@ speed:
   skin_m: [5.0e-4, 1.0e-3, 2.0e-3]
   lid: [spheres, plate]
   impact_speeds_m_s: [0.1, 1.0]
+
+# Convergence of the windows (rules/convergence.smk, target `convergence`; issue 10): one run
+# per (preparation, variant, point) over the seed's full window, t = 0 to t0 + T; the quick
+# scale's 0.5 + 1.5 s is the compared window. The same study at every scale but smoke.
+convergence:
+  base: workflow/config/dem/rheometer.yaml
+  threads: 1
+  seed: 1
+  checkpoint_every: 500000
+  pressure_Pa: 92
+  points: [[26.0e-6, 1000], [26.0e-6, 300], [58.0e-6, 100]]
+  variants: [vane, novane]
+  time: {dt: 1.0e-5, transient: 13.0, measure: 33.0}
+  compare_window: {transient: 0.5, measure: 1.5}
+  window_s: 1.0
+  grid_points: 66
+  targets: {K: 0.05, omega: 0.10}
+  preparations:
+    loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0}}
+    compacted: {}   # the defaults of scene.prepare.pour_shake (docs/rheometer.md)

@@ -1,6 +1,8 @@
-# Quick scale: the default main job, sized for one workstation (77 minutes on 2 cores, measured
-# on the development machine). Two-block model: the example configs in workflow/config/twoblock/
-# as they are. DEM (Figures 1-6): shortened windows, one seed, thinned grids.
+# Quick scale: the default main job, sized for one workstation (77 minutes on 2 cores measured
+# on the development machine with six frequencies up to 700 Hz; the seventh, 1000 Hz, raises
+# the DEM estimate of scale_cost.py from 1.65 to 1.90 core-hours, so about 89 minutes by
+# proportion). Two-block model: the example configs in workflow/config/twoblock/ as they are.
+# DEM (Figures 1-6): shortened windows, one seed, thinned grids.
 scale: quick
 vibro: build/vibro
 results: results
@@ -37,16 +39,17 @@ dem:
   base: workflow/config/dem/rheometer.yaml
   threads: 1
   checkpoint_every: 50000   # steps; a killed run resumes from its last checkpoint
-  # Shortened windows (the seed: 13 + 33 s), one seed, six frequencies; 138 runs.
+  # Shortened windows (the seed: 13 + 33 s), one seed, seven frequencies up to 1000 Hz (so that
+  # K(f) can turn over at A = 6 um, as the paper grid lets it); 159 runs.
   time: {dt: 1.0e-5, transient: 0.5, measure: 1.5}
   snapshot: {variant: vane, amplitude_m: 58.0e-6, frequency_Hz: 100, pressure_Pa: 92}
   studies:
-    fig1_K_map: {variant: novane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700], pressures_Pa: [92]}
-    fig3_eta_gamma: {variant: vane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700], pressures_Pa: [92], seeds: 1}
-    fig3_K_gamma: {variant: novane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700], pressures_Pa: [92]}
-    fig4_eta_pressure: {variant: vane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700], pressures_Pa: [31, 92, 308, 924]}
+    fig1_K_map: {variant: novane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700, 1000], pressures_Pa: [92]}
+    fig3_eta_gamma: {variant: vane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700, 1000], pressures_Pa: [92], seeds: 1}
+    fig3_K_gamma: {variant: novane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700, 1000], pressures_Pa: [92]}
+    fig4_eta_pressure: {variant: vane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700, 1000], pressures_Pa: [31, 92, 308, 924]}
     fig5_K_pressure: {variant: novane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [400], pressures_Pa: [31, 92, 308, 924]}
-    fig6_wall_power: {variant: wallpower, amplitudes_m: [26.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700], pressures_Pa: [92]}
+    fig6_wall_power: {variant: wallpower, amplitudes_m: [26.0e-6], frequencies_Hz: [30, 50, 100, 200, 400, 700, 1000], pressures_Pa: [92]}
 
 report:
   speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
@@ -60,3 +63,23 @@ speed:
   skin_m: [5.0e-4, 1.0e-3, 2.0e-3]
   lid: [spheres, plate]
   impact_speeds_m_s: [0.1, 1.0]
+
+# Convergence of the windows (rules/convergence.smk, target `convergence`; issue 10): one run
+# per (preparation, variant, point) over the seed's full window, t = 0 to t0 + T; the quick
+# scale's 0.5 + 1.5 s is the compared window. The same study at every scale but smoke.
+convergence:
+  base: workflow/config/dem/rheometer.yaml
+  threads: 1
+  seed: 1
+  checkpoint_every: 500000
+  pressure_Pa: 92
+  points: [[26.0e-6, 1000], [26.0e-6, 300], [58.0e-6, 100]]
+  variants: [vane, novane]
+  time: {dt: 1.0e-5, transient: 13.0, measure: 33.0}
+  compare_window: {transient: 0.5, measure: 1.5}
+  window_s: 1.0
+  grid_points: 66
+  targets: {K: 0.05, omega: 0.10}
+  preparations:
+    loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0}}
+    compacted: {}   # the defaults of scene.prepare.pour_shake (docs/rheometer.md)

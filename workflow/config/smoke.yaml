@@ -70,3 +70,39 @@ speed:
   skin_m: [5.0e-4, 1.0e-3, 2.0e-3]
   lid: [spheres, plate]
   impact_speeds_m_s: [0.1, 1.0]
+
+# Convergence of the windows, CI-sized (rules/convergence.smk): the reduced apparatus of the
+# rheometer tests (600 grains, R = 22 mm), short preparations and windows; it checks the chain,
+# not the physics.
+convergence:
+  base: workflow/config/dem/rheometer.yaml
+  threads: 1
+  seed: 1
+  checkpoint_every: 0
+  observe_every: 20
+  pressure_Pa: 92
+  points: [[58.0e-6, 100]]
+  variants: [vane, novane]
+  time: {dt: 1.0e-5, transient: 0.03, measure: 0.06}
+  compare_window: {transient: 0.01, measure: 0.02}
+  window_s: 0.01
+  grid_points: 6
+  targets: {K: 0.05, omega: 0.10}
+  scene:
+    count: 600
+    container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, height: 0.07}
+    blade: {center_z: 0.014}
+    lid: {count: 383}
+  preparations:
+    loose:
+      settle_time: 0.12
+      pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0}
+      compact: {time: 0.0}
+      rest_time: 0.02
+      lid_settle_time: 0.06
+    compacted:
+      settle_time: 0.12
+      pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.1}
+      compact: {time: 0.0}
+      rest_time: 0.02
+      lid_settle_time: 0.06

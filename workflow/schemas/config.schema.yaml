@@ -199,6 +199,61 @@ properties:
           fig5_K_pressure: {$ref: "#/definitions/dem_study"}
           fig6_wall_power: {$ref: "#/definitions/dem_study"}
 
+  convergence:
+    description: >-
+      Convergence of K, <Omega> and the lid height with the window, from two preparations
+      (rules/convergence.smk, target `convergence`; reference/convergence/README.md).
+    type: object
+    additionalProperties: false
+    required: [base, threads, pressure_Pa, points, time, compare_window, window_s, preparations,
+               targets]
+    properties:
+      base: {type: string, description: "base vibro config of every job"}
+      threads: {type: integer, minimum: 1}
+      seed: {type: integer, minimum: 0, default: 1}
+      checkpoint_every: {type: integer, minimum: 0, default: 0}
+      observe_every: {type: integer, minimum: 1, description: "steps between series samples"}
+      pressure_Pa: {$ref: "#/definitions/positive_number"}
+      points:
+        description: "drive points [A in m, f in Hz]"
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 2, maxItems: 2, items: {$ref: "#/definitions/positive_number"}}
+      variants:
+        type: array
+        items: {enum: [vane, novane]}
+        default: [vane, novane]
+      time:
+        type: object
+        additionalProperties: false
+        required: [dt, transient, measure]
+        properties:
+          dt: {$ref: "#/definitions/positive_number"}
+          transient: {$ref: "#/definitions/positive_number", description: "t0 [s]"}
+          measure: {$ref: "#/definitions/positive_number", description: "T [s]"}
+      compare_window:
+        description: "the window whose bias is measured (the quick scale's t0 and T)"
+        type: object
+        additionalProperties: false
+        required: [transient, measure]
+        properties:
+          transient: {$ref: "#/definitions/positive_number"}
+          measure: {$ref: "#/definitions/positive_number"}
+      window_s: {$ref: "#/definitions/positive_number", description: "sliding window width [s]"}
+      grid_points: {type: integer, minimum: 2, default: 60}
+      preparations:
+        description: "name -> scene.prepare keys (two names: the first two are compared)"
+        type: object
+        minProperties: 2
+      scene: {type: object, description: "overrides of the base config's scene (e.g. a reduced apparatus)"}
+      targets:
+        type: object
+        additionalProperties: false
+        properties:
+          K: {$ref: "#/definitions/positive_number"}
+          omega: {$ref: "#/definitions/positive_number"}
+          lid_z: {$ref: "#/definitions/positive_number"}
+
   speed:
     description: speed against error (rules/speed.smk; SPEC section 7)
     type: object

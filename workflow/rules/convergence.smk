@@ -1,0 +1,158 @@
+# Convergence of the windows (target `convergence`; reference/convergence/README.md): at a few
+# drive points, with and without the vane, from two preparations (config convergence), one long
+# run each from t = 0 to t0 + T; the running means of K, <Omega> and the lid height with block
+# standard errors, and the answers (agreement time of the preparations, T for a target error,
+# the compared window's bias) computed from the series by convergence_analysis.py.
+CONV = config.get("convergence", {})
+CONV_DIR = f"{RES}/convergence"
+
+
+def conv_points():
+    return [dict(A=dem_num(a * 1e6), f=dem_num(f)) for a, f in CONV.get("points", [])]
+
+
+def conv_run_file(prep, variant, pt, ext="h5"):
+    return f"{CONV_DIR}/runs/{prep}/{variant}/A{pt['A']}um_f{pt['f']}Hz.{ext}"
+
+
+def conv_runs():
+    return [(prep, v, pt) for prep in CONV.get("preparations", {})
+            for v in CONV.get("variants", ["vane", "novane"]) for pt in conv_points()]
+
+
+CONV_SECTION = json_arg(CONV)
+CONV_LIB = ["workflow/scripts/convergence_config.py", "workflow/scripts/dem_config.py",
+            "workflow/scripts/wfio.py"]
+
+
+localrules: conv_pack_config, conv_run_config, conv_analysis, conv_figure, convergence
+
+
+rule conv_pack_config:
+    input:
+        base=CONV.get("base", "workflow/config/dem/rheometer.yaml"),
+        lib=CONV_LIB,
+    output:
+        f"{CONV_DIR}/packings/{{prep}}_{{ckind}}.yaml",
+    wildcard_constraints:
+        ckind="vane|novane",
+        prep="[A-Za-z0-9]+",
+    params:
+        packing=lambda w: f"{CONV_DIR}/packings/{w.prep}_{w.ckind}.csv",
+    shell:
+        "{PY} workflow/scripts/convergence_config.py pack {input.base} --section {CONV_SECTION}"
+        " --prep {wildcards.prep} --kind {wildcards.ckind} --packing {params.packing} --out {output}"
+
+
+rule conv_pack:
+    """The preparation's packing (pour, shaking, lid drop), with its solid fraction recorded."""
+    input:
+        config=f"{CONV_DIR}/packings/{{prep}}_{{ckind}}.yaml",
+        vibro=ancient(VIBRO),
+    output:
+        csv=f"{CONV_DIR}/packings/{{prep}}_{{ckind}}.csv",
+        geometry=f"{CONV_DIR}/packings/{{prep}}_{{ckind}}.csv.geometry.yaml",
+    wildcard_constraints:
+        ckind="vane|novane",
+        prep="[A-Za-z0-9]+",
+    log:
+        f"{RES}/logs/convergence/pack_{{prep}}_{{ckind}}.log",
+    benchmark:
+        f"{CONV_DIR}/packings/{{prep}}_{{ckind}}.benchmark.tsv"
+    params:
+        vibro_sha256=file_digest(VIBRO),
+        scratch=lambda w: f"{CONV_DIR}/packings/.{w.prep}_{w.ckind}.h5",
+    threads: CONV.get("threads", 1)
+    resources:
+        runtime=30,
+        mem_mb=1000,
+    shell:
+        "{input.vibro} dem {input.config} --out {params.scratch} --threads {threads} 2> {log} && "
+        "rm -f {params.scratch}"
+
+
+rule conv_run_config:
+    input:
+        base=CONV.get("base", "workflow/config/dem/rheometer.yaml"),
+        packing=f"{CONV_DIR}/packings/{{prep}}_{{cvariant}}.csv",
+        lib=CONV_LIB,
+    output:
+        f"{CONV_DIR}/runs/{{prep}}/{{cvariant}}/A{{A}}um_f{{f}}Hz.yaml",
+    wildcard_constraints:
+        cvariant="vane|novane",
+        prep="[A-Za-z0-9]+",
+    shell:
+        "{PY} workflow/scripts/convergence_config.py run {input.base} --section {CONV_SECTION}"
+        " --prep {wildcards.prep} --variant {wildcards.cvariant} --amplitude-um {wildcards.A}"
+        " --frequency {wildcards.f} --packing {input.packing} --out {output}"
+
+
+rule conv_run:
+    """One long run from t = 0 to t0 + T (checkpointed: a killed job resumes bit for bit)."""
+    input:
+        config=f"{CONV_DIR}/runs/{{prep}}/{{cvariant}}/A{{A}}um_f{{f}}Hz.yaml",
+        packing=f"{CONV_DIR}/packings/{{prep}}_{{cvariant}}.csv",
+        vibro=ancient(VIBRO),
+    output:
+        f"{CONV_DIR}/runs/{{prep}}/{{cvariant}}/A{{A}}um_f{{f}}Hz.h5",
+    wildcard_constraints:
+        cvariant="vane|novane",
+        prep="[A-Za-z0-9]+",
+    log:
+        f"{RES}/logs/convergence/{{prep}}_{{cvariant}}_A{{A}}um_f{{f}}Hz.log",
+    benchmark:
+        f"{CONV_DIR}/runs/{{prep}}/{{cvariant}}/A{{A}}um_f{{f}}Hz.benchmark.tsv"
+    params:
+        vibro_sha256=file_digest(VIBRO),
+        checkpoint=(f"--checkpoint-every {CONV['checkpoint_every']} --resume"
+                    if CONV.get("checkpoint_every", 0) > 0 else ""),
+    threads: CONV.get("threads", 1)
+    resources:
+        # 46 s of simulated time at a conservative 2000 steps/s, plus the load.
+        runtime=int(10 + 2 * (CONV.get("time", {}).get("transient", 0)
+                              + CONV.get("time", {}).get("measure", 0))
+                    / CONV.get("time", {}).get("dt", 1.0) / 2000.0 / 60),
+        mem_mb=2000,
+    shell:
+        "if [ -e {output}.ckpt ] && [ {output}.ckpt -ot {input.config} ]; then"
+        " rm -f {output}.ckpt {output}.spool; fi && "
+        "{input.vibro} dem {input.config} --out {output} --threads {threads} {params.checkpoint}"
+        " 2> {log}"
+
+
+rule conv_analysis:
+    input:
+        runs=[conv_run_file(p, v, pt) for p, v, pt in conv_runs()],
+        script="workflow/scripts/convergence_analysis.py",
+        lib=["workflow/scripts/convergence.py", "workflow/scripts/dem_analysis.py",
+             "workflow/scripts/wfio.py"],
+    output:
+        series=f"{CONV_DIR}/running_means.csv",
+        table=f"{CONV_DIR}/table.csv",
+        answers=f"{CONV_DIR}/answers.csv",
+    params:
+        runs=" ".join(f"{p}:{v}:{pt['A']}:{pt['f']}:{conv_run_file(p, v, pt)}"
+                      for p, v, pt in conv_runs()),
+    shell:
+        "{PY} {input.script} --section {CONV_SECTION} --series-out {output.series}"
+        " --table-out {output.table} --answers-out {output.answers} {params.runs}"
+
+
+rule conv_figure:
+    input:
+        series=f"{CONV_DIR}/running_means.csv",
+        script="workflow/scripts/convergence_figure.py",
+        lib=FIGLIB,
+    output:
+        **figure_files("convergence"),
+    params:
+        args=figure_args("convergence", "conv_figure", CONV),
+    shell:
+        "{PY} {input.script} --series {input.series} {params.args}"
+
+
+rule convergence:
+    """The whole study: runs, tables and the figure."""
+    input:
+        rules.conv_analysis.output,
+        rules.conv_figure.output,

@@ -1,0 +1,60 @@
+"""Convergence figure: for each drive point (rows) and quantity (columns: K without the vane,
+<Omega> with it, the lid height with it), the sliding-window means of both preparations against
+time with bands of +-1 block standard error, the running mean from t0 as a thicker line with
+its band, and the seed's t0 and the compared (quick-scale) window marked."""
+import json
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import figlib  # noqa: E402
+
+COLUMNS = [("K", "novane", "K [J] (no vane)"), ("omega_deg_s", "vane", r"$\Omega$ [deg/s] (vane)"),
+           ("lid_z", "vane", "lid z [m] (vane)")]
+
+
+def main():
+    p = figlib.figure_parser(__doc__)
+    p.add_argument("--series", required=True)
+    args = p.parse_args()
+    figlib.use_style()
+    sec = json.loads(args.section)
+    df = pd.read_csv(args.series)
+    points = sorted({(a, f) for a, f in zip(df["A_um"], df["f_Hz"])}, key=lambda af: (af[0], -af[1]))
+    preps = list(sec.get("preparations", sorted(df["prep"].unique())))
+    colors = dict(zip(preps, ["tab:orange", "tab:blue", "tab:green", "tab:red"]))
+    t0 = float(sec["time"]["transient"])
+    q0, qT = float(sec["compare_window"]["transient"]), float(sec["compare_window"]["measure"])
+    fig, axes = plt.subplots(len(points), 3, figsize=(11, 2.6 * len(points) + 0.6), squeeze=False)
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08, top=0.93, wspace=0.32, hspace=0.45)
+    for i, (a, f) in enumerate(points):
+        for j, (q, variant, label) in enumerate(COLUMNS):
+            ax = axes[i][j]
+            g = df[(df["A_um"] == a) & (df["f_Hz"] == f) & (df["quantity"] == q)
+                   & (df["variant"] == variant)]
+            for prep in preps:
+                for kind, lw, alpha in (("window", 0.8, 0.15), ("running", 1.8, 0.3)):
+                    h = g[(g["prep"] == prep) & (g["kind"] == kind)].sort_values("t_s")
+                    if h.empty:
+                        continue
+                    ax.plot(h["t_s"], h["mean"], "-", lw=lw, color=colors[prep],
+                            label=f"{prep}, {'running mean from t0' if kind == 'running' else 'window'}")
+                    ax.fill_between(h["t_s"], h["mean"] - h["se"], h["mean"] + h["se"],
+                                    color=colors[prep], alpha=alpha, lw=0)
+            ax.axvline(t0, color="k", ls="--", lw=0.7)
+            ax.axvspan(q0, q0 + qT, color="0.85", zorder=0)
+            ax.set_title(rf"A = {a:g} $\mu$m, f = {f:g} Hz", fontsize=9)
+            ax.set_ylabel(label, fontsize=8)
+            if i == len(points) - 1:
+                ax.set_xlabel("t [s]")
+    axes[0][0].legend(fontsize=6.5, loc="best")
+    fig.text(0.01, 0.005, f"scale {args.scale}; dashed: t0 = {t0:g} s; grey: the compared window "
+             f"({q0:g} + {qT:g} s); bands: +-1 block s.e.", fontsize=8, va="bottom")
+    figlib.finish(fig, args, [args.series])
+
+
+if __name__ == "__main__":
+    main()
