@@ -81,5 +81,8 @@ convergence:
   grid_points: 66
   targets: {K: 0.05, omega: 0.10}
   preparations:
-    loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0}}
-    compacted: {}   # the defaults of scene.prepare.pour_shake (docs/rheometer.md)
+    # loose: today's protocol (vibro's defaults, no shaken pour; solid fraction 0.541 measured).
+    # compacted: the densest shaken pour measured (docs/packing.md: 1 mm at 50 Hz, Gamma = 10,
+    # for 0.5 s, then tapered off over 8 s; solid fraction 0.570, still rising with the taper).
+    loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0, taper: 0.0}}
+    compacted: {pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}}

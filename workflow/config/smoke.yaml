@@ -102,7 +102,7 @@ convergence:
       lid_settle_time: 0.06
     compacted:
       settle_time: 0.12
-      pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.1}
+      pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.05, taper: 0.05}
       compact: {time: 0.0}
       rest_time: 0.02
       lid_settle_time: 0.06
