@@ -88,6 +88,7 @@ convergence:
   preparations:
     # loose: today's protocol (vibro's defaults, no shaken pour; solid fraction 0.541 measured).
     # compacted: the densest shaken pour measured (docs/packing.md: 1 mm at 50 Hz, Gamma = 10,
-    # for 0.5 s, then tapered off over 8 s; solid fraction 0.570, still rising with the taper).
+    # for 0.5 s, then tapered off over 8 s; solid fraction 0.570; a 4 s taper gave 0.562 and
+    # 0.569 for two seeds, so beyond 4 s the gain is within the seed-to-seed spread).
     loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0, taper: 0.0}}
     compacted: {pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}}
