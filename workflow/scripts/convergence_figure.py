@@ -12,8 +12,10 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
 
-COLUMNS = [("K", "novane", "K [J] (no vane)"), ("omega_deg_s", "vane", r"$\Omega$ [deg/s] (vane)"),
-           ("lid_z", "vane", "lid z [m] (vane)")]
+# (quantity, variant, label); K from the runs without the vane, as the seed measures it, or
+# from the vane runs where a study ran only those.
+COLUMNS = [("K", ("novane", "vane"), "K [J]"), ("omega_deg_s", ("vane",), r"$\Omega$ [deg/s] (vane)"),
+           ("lid_z", ("vane", "novane"), "lid z [m]")]
 
 
 def main():
@@ -29,12 +31,16 @@ def main():
     t0 = float(sec["time"]["transient"])
     q0, qT = float(sec["compare_window"]["transient"]), float(sec["compare_window"]["measure"])
     fig, axes = plt.subplots(len(points), 3, figsize=(11, 2.6 * len(points) + 0.6), squeeze=False)
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08, top=0.93, wspace=0.32, hspace=0.45)
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08 + 0.12 / len(points), top=0.93,
+                        wspace=0.32, hspace=0.45)
     for i, (a, f) in enumerate(points):
-        for j, (q, variant, label) in enumerate(COLUMNS):
+        for j, (q, variants, label) in enumerate(COLUMNS):
             ax = axes[i][j]
-            g = df[(df["A_um"] == a) & (df["f_Hz"] == f) & (df["quantity"] == q)
-                   & (df["variant"] == variant)]
+            g = df[(df["A_um"] == a) & (df["f_Hz"] == f) & (df["quantity"] == q)]
+            variant = next((v for v in variants if (g["variant"] == v).any()), variants[0])
+            g = g[g["variant"] == variant]
+            if len(variants) > 1:
+                label += f" ({'no vane' if variant == 'novane' else 'vane'})"
             for prep in preps:
                 for kind, lw, alpha in (("window", 0.8, 0.15), ("running", 1.8, 0.3)):
                     h = g[(g["prep"] == prep) & (g["kind"] == kind)].sort_values("t_s")
@@ -50,7 +56,9 @@ def main():
             ax.set_ylabel(label, fontsize=8)
             if i == len(points) - 1:
                 ax.set_xlabel("t [s]")
-    axes[0][0].legend(fontsize=6.5, loc="best")
+    with_lines = [ax for row in axes for ax in row if ax.get_legend_handles_labels()[0]]
+    if with_lines:
+        with_lines[0].legend(fontsize=6.5, loc="best")
     fig.text(0.01, 0.005, f"scale {args.scale}; dashed: t0 = {t0:g} s; grey: the compared window "
              f"({q0:g} + {qT:g} s); bands: +-1 block s.e.", fontsize=8, va="bottom")
     figlib.finish(fig, args, [args.series])
