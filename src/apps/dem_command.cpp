@@ -6,9 +6,11 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/dem_config.hpp"
 #include "observe/dem_run.hpp"
 
@@ -33,20 +35,48 @@ void register_dem_command(CLI::App& root) {
                 "Continue from RUN.h5.ckpt if it exists (else start from scratch); refused if "
                 "it is corrupt or was written for another config");
   sub->callback([config_path, options]() {
+    // Before anything is read or built: no output may overwrite an input or another output.
+    io::check_output_is_not_input(options->out_path, "--out", *config_path, "config file");
+    io::check_output_is_not_input(options->final_state_csv, "--final-state", *config_path,
+                                  "config file");
+    io::check_output_is_not_input(options->final_state_csv, "--final-state", options->out_path,
+                                  "--out file");
+    io::check_output_is_not_input(options->out_path, "--out", options->final_state_csv,
+                                  "--final-state file");
     const io::DemConfig config = io::load_dem_config(*config_path);
+    for (const std::string& input : {config.rheo.packing_path, config.rheo.save_packing_path}) {
+      io::check_output_is_not_input(options->out_path, "--out", input, "packing");
+      io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
+    }
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
     const DemRunSummary s = run_dem(config, *options);
     const auto& v = s.values;
+    // A value the run could not measure (too few samples) is absent from the summary: say so
+    // instead of printing "nan".
+    auto get = [&v](const char* k) {
+      const auto it = v.find(k);
+      std::ostringstream text;
+      text << std::setprecision(static_cast<int>(std::cerr.precision()));
+      if (it == v.end()) {
+        text << "n/a";
+      } else {
+        text << it->second;
+      }
+      return text.str();
+    };
     std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "
-              << v.at("particles") << " grains, " << v.at("steps") << " steps to t = "
-              << v.at("time_s") << " s in " << v.at("loop_wall_time_s") << " s ("
-              << v.at("particle_steps_per_s") << " particle-steps/s); K = " << v.at("K")
-              << " J; mean contacts " << v.at("contacts_mean") << "; wrote "
+              << get("particles") << " grains, " << get("steps") << " steps to t = "
+              << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
+              << get("particle_steps_per_s") << " particle-steps/s); K = " << get("K")
+              << " J; mean contacts " << get("contacts_mean") << "; wrote "
               << options->out_path << "\n";
     if (config.kind == "rheometer") {
-      auto get = [&v](const char* k) {
-        const auto it = v.find(k);
-        return it == v.end() ? std::nan("") : it->second;
+      auto load_fraction = [&v]() -> std::string {
+        const auto f = v.find("lid_contact_force_mean"), w = v.find("lid_weight");
+        if (f == v.end() || w == v.end() || !(w->second != 0.0)) return "n/a";
+        std::ostringstream text;
+        text << std::setprecision(4) << f->second / w->second;
+        return text.str();
       };
       std::cerr << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
                 << config.rheo.transient_s << ", "
@@ -56,8 +86,7 @@ void register_dem_command(CLI::App& root) {
                 << " N m s/deg, K = " << get("K") << " +- " << get("K_stderr")
                 << " J (container frame " << get("K_container") << " J), Kbar = "
                 << get("Kbar") << ", lid z = " << get("lid_z_mean") << " m, grains carry "
-                << get("lid_contact_force_mean") / get("lid_weight")
-                << " of the lid's weight; scene prepared in "
+                << load_fraction() << " of the lid's weight; scene prepared in "
                 << get("prepare_wall_time_s") << " s\n";
     }
   });

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "apps/dump_checks.hpp"
 #include "io/lammps_dump.hpp"
 
 namespace vibro::apps {
@@ -28,6 +29,8 @@ void register_dump_command(CLI::App& root) {
     if (o->dump.empty() && o->xdmf.empty()) {
       throw CLI::ValidationError("--out/--xdmf", "give --out FILE.dump and/or --xdmf FILE.xdmf");
     }
+    check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
+                       o->snapshots ? "snapshots" : "grains");
     if (!o->dump.empty()) {
       const auto n = io::write_lammps_dump(o->h5, o->dump, o->t_min, o->t_max,
                                            o->snapshots ? "snapshots" : "grains");

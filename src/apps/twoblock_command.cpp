@@ -5,14 +5,19 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/h5_handle.hpp"
+#include "io/h5_write.hpp"
 #include "twoblock/twoblock_config.hpp"
 #include "twoblock/twoblock_job.hpp"
 #include "vibro/version.hpp"
@@ -22,79 +27,83 @@ namespace {
 
 using twoblock::ResultTable;
 
-void h5_check(bool ok, const std::string& what) {
-  if (!ok) throw RuntimeFailure("HDF5: " + what + " failed");
-}
-
-void h5_string_attribute(hid_t loc, const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  h5_check(attr >= 0, "creating attribute " + name);
-  h5_check(H5Awrite(attr, type, value.empty() ? "" : value.data()) >= 0, "writing " + name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
-// One 1-D dataset per column under /twoblock, without time stamps (byte-reproducible files).
+// One 1-D dataset per column under /twoblock, without time stamps (byte-reproducible files),
+// written to PATH.partial and renamed when complete; every HDF5 call is checked and every
+// identifier owned, so a write failure (disk full) ends in RuntimeFailure with nothing left.
 void write_table_h5(const ResultTable& table, const std::string& path, const std::string& config,
                     const std::string& mode) {
-  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  h5_check(file >= 0, "creating " + path);
-  const hid_t group = H5Gcreate2(file, "/twoblock", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_obj_track_times(dcpl, 0);
-  const hsize_t rows = table.rows();
-  const hid_t space = H5Screate_simple(1, &rows, nullptr);
-  for (const auto& col : table.columns()) {
-    if (col.is_text) {
-      std::size_t width = 1;
-      for (const auto& s : col.texts) width = std::max(width, s.size());
-      std::string packed(width * rows, '\0');
-      for (std::size_t i = 0; i < rows; ++i)
-        packed.replace(i * width, col.texts[i].size(), col.texts[i]);
-      const hid_t type = H5Tcopy(H5T_C_S1);
-      H5Tset_size(type, width);
-      const hid_t ds =
-          H5Dcreate2(group, col.name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-      h5_check(ds >= 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()) >= 0,
-               "writing " + col.name);
-      H5Dclose(ds);
-      H5Tclose(type);
-    } else {
-      const hid_t ds = H5Dcreate2(group, col.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, dcpl,
-                                  H5P_DEFAULT);
-      h5_check(ds >= 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                                   col.numbers.data()) >= 0,
-               "writing " + col.name);
-      H5Dclose(ds);
+  using io::h5::check;
+  using io::h5::Handle;
+  io::h5::silence_error_printing();
+  io::PartialFileGuard partial(io::partial_path_for(path));
+  {
+    Handle file(check(H5Fcreate(partial.path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                      path, "create '" + partial.path() + "'"),
+                H5Fclose);
+    {
+      const Handle gcpl = io::h5::untimed_plist(H5P_GROUP_CREATE, path);
+      const Handle group(check(H5Gcreate2(file.get(), "/twoblock", H5P_DEFAULT, gcpl.get(),
+                                          H5P_DEFAULT),
+                               path, "create group /twoblock"),
+                         H5Gclose);
+      const Handle dcpl = io::h5::untimed_plist(H5P_DATASET_CREATE, path);
+      const hsize_t rows = table.rows();
+      const Handle space(check(H5Screate_simple(1, &rows, nullptr), path, "create dataspace"),
+                         H5Sclose);
+      for (const auto& col : table.columns()) {
+        const std::string what = "dataset /twoblock/" + col.name;
+        if (col.is_text) {
+          std::size_t width = 1;
+          for (const auto& t : col.texts) width = std::max(width, t.size());
+          std::string packed(width * rows, '\0');
+          for (std::size_t i = 0; i < rows; ++i) packed.replace(i * width, col.texts[i].size(), col.texts[i]);
+          const Handle type(check(H5Tcopy(H5T_C_S1), path, "create string type"), H5Tclose);
+          check(H5Tset_size(type.get(), width), path, "size string type");
+          const Handle ds(check(H5Dcreate2(group.get(), col.name.c_str(), type.get(), space.get(),
+                                           H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                                path, "create " + what),
+                          H5Dclose);
+          if (rows > 0) {
+            check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()),
+                  path, "write " + what);
+          }
+        } else {
+          const Handle ds(check(H5Dcreate2(group.get(), col.name.c_str(), H5T_IEEE_F64LE,
+                                           space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                                path, "create " + what),
+                          H5Dclose);
+          if (rows > 0) {
+            check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                           col.numbers.data()),
+                  path, "write " + what);
+          }
+        }
+      }
+      io::h5::set_string_attribute(group.get(), "mode", mode, path);
+      io::h5::set_string_attribute(group.get(), "config", config, path);
+      io::h5::set_string_attribute(group.get(), "vibro_version", std::string(kGitDescribe), path);
     }
+    // Closing flushes: its failure is a failed write.
+    if (!file.close()) throw RuntimeFailure(io::h5::failure_message(path, "close"));
   }
-  h5_string_attribute(group, "mode", mode);
-  h5_string_attribute(group, "config", config);
-  h5_string_attribute(group, "vibro_version", std::string(kGitDescribe));
-  H5Sclose(space);
-  H5Pclose(dcpl);
-  H5Gclose(group);
-  h5_check(H5Fclose(file) >= 0, "closing " + path);
+  io::commit_partial(partial.path(), path);
+  partial.release();
 }
 
-void write_h5_atomically(const ResultTable& table, const std::string& path,
-                         const std::string& config, const std::string& mode) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    write_table_h5(table, tmp, config, mode);
-  } catch (...) {
-    std::filesystem::remove(tmp);
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw RuntimeFailure("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+// A result the models could not compute (an overflow: gamma0 = 1e300 gave energy = nan) is a
+// runtime failure, not a table to plot.
+void require_finite(const ResultTable& table) {
+  for (const auto& col : table.columns()) {
+    if (col.is_text) continue;
+    for (std::size_t i = 0; i < col.numbers.size(); ++i) {
+      if (!std::isfinite(col.numbers[i])) {
+        std::ostringstream s;
+        s << "twoblock: row " << i + 1 << " has " << col.name << " = " << col.numbers[i]
+          << " (the model's numbers overflowed); no output written. Check the drive and model "
+             "values of that row for extreme magnitudes";
+        throw RuntimeFailure(s.str());
+      }
+    }
   }
 }
 
@@ -151,11 +160,9 @@ void register_twoblock_command(CLI::App& root) {
       } else {
         throw InputError("--out '" + out_path + "': expected a file name ending in .csv or .h5");
       }
-      const auto dir = std::filesystem::absolute(out_path).parent_path();
-      if (!std::filesystem::is_directory(dir)) {
-        throw InputError("--out '" + out_path + "': directory '" + dir.string() +
-                         "' does not exist");
-      }
+      // Before computing: a missing or read-only directory is bad input, found at once.
+      io::check_output_path_writable(out_path);
+      io::check_output_is_not_input(out_path, "--out", config_path, "config file");
     }
     const bool one_particle = config.kind == twoblock::ModelKind::kOneParticle;
     if (mu_min && one_particle) {
@@ -165,16 +172,20 @@ void register_twoblock_command(CLI::App& root) {
     const ResultTable table = one_particle ? twoblock::run_one_particle(config)
                               : mu_min     ? twoblock::run_mu_min(config)
                                            : twoblock::run_mu_sweep(config);
+    require_finite(table);
     switch (format) {
       case Format::kStdout:
         twoblock::write_csv(table, std::cout);
         print_summary(table, std::cerr);
         return;
-      case Format::kCsv:
-        twoblock::write_csv_atomically(table, out_path);
+      case Format::kCsv: {
+        io::AtomicOutputFile out(out_path);
+        twoblock::write_csv(table, out.stream());
+        out.commit();
         break;
+      }
       case Format::kH5:
-        write_h5_atomically(table, out_path, read_text(config_path), mode);
+        write_table_h5(table, out_path, read_text(config_path), mode);
         break;
     }
     print_summary(table, std::cout);

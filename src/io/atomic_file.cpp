@@ -35,6 +35,32 @@ void check_output_path_writable(const std::string& path) {
   }
 }
 
+namespace {
+// The same file, or (not yet existing) the same normalised path.
+bool same_path(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool eq = fs::equivalent(a, b, ec);
+    if (!ec) return eq;
+  }
+  const fs::path na = fs::weakly_canonical(fs::absolute(a, ec), ec);
+  const fs::path nb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return na == nb;
+}
+}  // namespace
+
+void check_output_is_not_input(const std::string& output, const std::string& output_what,
+                               const std::string& input, const std::string& input_what) {
+  if (output.empty() || input.empty()) return;
+  for (const std::string& written : {output, partial_path_for(output)}) {
+    if (same_path(written, input)) {
+      throw InputError(output_what + " '" + output + "' is the " + input_what + " '" + input +
+                       "' (or its temporary name), expected a different file so that nothing is "
+                       "overwritten (nothing was written)");
+    }
+  }
+}
+
 std::string partial_path_for(const std::string& final_path) { return final_path + ".partial"; }
 
 void commit_partial(const std::string& partial_path, const std::string& final_path) {
@@ -71,14 +97,20 @@ AtomicOutputFile::~AtomicOutputFile() {
   if (stream_.is_open()) stream_.close();
 }
 
-void AtomicOutputFile::commit() {
-  if (committed_) throw RuntimeFailure("output '" + path_ + "' committed twice");
+void AtomicOutputFile::finish_writing() {
+  if (finished_) return;
   stream_.flush();
   const bool written = static_cast<bool>(stream_);
   stream_.close();
+  finished_ = true;
   if (!written || stream_.fail()) {
-    throw RuntimeFailure("writing '" + guard_.path() + "' failed");
+    throw RuntimeFailure("writing '" + guard_.path() + "' failed (disk full or file too large?)");
   }
+}
+
+void AtomicOutputFile::commit() {
+  if (committed_) throw RuntimeFailure("output '" + path_ + "' committed twice");
+  finish_writing();
   commit_partial(guard_.path(), path_);
   guard_.release();
   committed_ = true;

@@ -12,6 +12,11 @@ namespace vibro::io {
 // missing, is not a directory or is not writable, or `path` itself is a directory.
 void check_output_path_writable(const std::string& path);
 
+// Throws InputError (naming both) if writing `output` (or its .partial) would overwrite `input`:
+// the same file by inode, or the same normalised path. Empty names are never equal.
+void check_output_is_not_input(const std::string& output, const std::string& output_what,
+                               const std::string& input, const std::string& input_what);
+
 // The temporary name an output is written under until it is complete.
 std::string partial_path_for(const std::string& final_path);
 
@@ -52,14 +57,18 @@ class AtomicOutputFile {
   const std::string& path() const { return path_; }
   const std::string& partial_path() const { return guard_.path(); }
 
-  // Flushes and closes the stream, throws RuntimeFailure if any write failed, then renames the
-  // partial file onto path(). Calling it twice is an error.
+  // Flushes and closes the stream; throws RuntimeFailure if any write failed (a full disk, a
+  // file-size limit). The partial file stays until commit() or destruction.
+  void finish_writing();
+  // finish_writing() (if not done yet), then renames the partial file onto path(). Calling it
+  // twice is an error.
   void commit();
 
  private:
   std::string path_;
   PartialFileGuard guard_;
   std::ofstream stream_;
+  bool finished_ = false;
   bool committed_ = false;
 };
 

@@ -8,12 +8,37 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "io/input_text.hpp"
 #include "io/particles_csv.hpp"
 #include "io/yaml_access.hpp"
 
 namespace vibro::io {
 
 namespace {
+
+// The number of steps `seconds` lasts at `dt_s`, refused (naming `key`) above kMaxRunSteps: a
+// huge duration would otherwise overflow the int64 step counter (llround of 1e20 is undefined
+// and gave -9.2e18 steps) or start a run that could never end.
+std::int64_t bounded_steps(const std::string& key_path, double seconds, double dt_s) {
+  const double steps = seconds / dt_s;
+  if (!(steps <= static_cast<double>(kMaxRunSteps))) {
+    std::ostringstream s;
+    s << "config key '" << key_path << "' is " << seconds << " s, which at time.dt = " << dt_s
+      << " s is " << steps << " steps; expected at most " << static_cast<double>(kMaxRunSteps)
+      << " steps";
+    throw InputError(s.str());
+  }
+  return static_cast<std::int64_t>(std::llround(steps));
+}
+
+// Refuses a grain count above kMaxGrains (the insertion and neighbour grids are O(count)).
+std::int64_t bounded_count(YamlMap& m, const std::string& key, std::int64_t count) {
+  if (count <= 0 || count > kMaxGrains) {
+    m.fail(key, "is " + std::to_string(count) + ", expected an integer in [1, " +
+                    std::to_string(kMaxGrains) + "]");
+  }
+  return count;
+}
 
 // output.snapshots: a list of times of the measuring run, each at the nearest step.
 void parse_snapshots(YamlMap& out, DemConfig& c) {
@@ -122,8 +147,7 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
   r.torque_n_m = scene.number("torque", r.torque_n_m);
   if (scene.has("packing")) r.packing_path = resolve(scene.text("packing"), base_dir);
   if (scene.has("save_packing")) r.save_packing_path = resolve(scene.text("save_packing"), base_dir);
-  r.count = scene.integer("count", r.count);
-  if (r.count <= 0) scene.fail("count", "is " + std::to_string(r.count) + ", expected > 0");
+  r.count = bounded_count(scene, "count", scene.integer("count", r.count));
   r.radius_m = scene.positive("radius", r.radius_m);
   r.density_kg_m3 = scene.positive("density", r.density_kg_m3);
 
@@ -239,11 +263,17 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
         throw InputError("config key '" + name + ".density' is " +
                          std::to_string(p.density_kg_m3) + ", expected a positive number");
       }
+      // A particles file is read by io/particles_csv (finite values); inline lists by YamlMap.
+      if (!(p.x.cwiseAbs().maxCoeff() <= kMaxCoordinate_m)) {
+        std::ostringstream s;
+        s << "config key '" << name << ".x' is [" << p.x.transpose()
+          << "] m, expected coordinates within +-" << kMaxCoordinate_m << " m";
+        throw InputError(s.str());
+      }
     }
   } else {
     ShakenBoxSpec& b = c.box;
-    b.count = scene.integer("count");
-    if (b.count <= 0) scene.fail("count", "is " + std::to_string(b.count) + ", expected > 0");
+    b.count = bounded_count(scene, "count", scene.integer("count"));
     b.radius_m = scene.positive("radius", 0.002);
     b.density_kg_m3 = scene.positive("density", 8057.0);
     YamlMap ins = scene.map("insert");
@@ -264,12 +294,7 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
 }  // namespace
 
 DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(std::string("config is not valid YAML: ") + e.what());
-  }
+  const YAML::Node root = load_one_yaml_document(yaml_text, "config");
   DemConfig c;
   c.yaml_text = yaml_text;
   YamlMap top(root, "");
@@ -294,22 +319,50 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
     }
     c.rheo.transient_s = time.positive("transient", c.rheo.transient_s);
     c.rheo.measure_s = time.positive("measure", c.rheo.measure_s);
-    c.steps = static_cast<std::int64_t>(
-        std::llround((c.rheo.transient_s + c.rheo.measure_s) / c.dt_s));
+    bounded_steps("time.transient", c.rheo.transient_s, c.dt_s);
+    bounded_steps("time.measure", c.rheo.measure_s, c.dt_s);
+    c.steps = bounded_steps("time.transient + time.measure",
+                            c.rheo.transient_s + c.rheo.measure_s, c.dt_s);
+    // The preparation phases run at the same dt (scenes/rheometer.cpp); the compaction lasts a
+    // whole number of drive periods, at most one period more than its time.
+    const RheometerSpec& r = c.rheo;
+    bounded_steps("scene.prepare.settle_time", r.settle_time_s, c.dt_s);
+    bounded_steps("scene.prepare.compact.time", r.compact_time_s + 1.0 / r.compact_frequency_hz,
+                  c.dt_s);
+    bounded_steps("scene.prepare.rest_time", r.rest_time_s, c.dt_s);
+    bounded_steps("scene.prepare.lid_settle_time", r.lid_settle_time_s, c.dt_s);
   }
+  if (c.kind == "shaken_box") bounded_steps("scene.settle_time", c.box.settle_time_s, c.dt_s);
   if (c.kind != "rheometer") {
     const bool has_steps = time.has("steps"), has_duration = time.has("duration");
     if (has_steps == has_duration) {
       time.fail("steps", "give exactly one of 'steps' or 'duration'");
     } else if (has_steps) {
       c.steps = time.integer("steps");
-      if (c.steps < 0) time.fail("steps", "is negative, expected >= 0");
+      if (c.steps < 0 || c.steps > kMaxRunSteps) {
+        time.fail("steps", "is " + std::to_string(c.steps) + ", expected an integer in [0, " +
+                               std::to_string(kMaxRunSteps) + "]");
+      }
     } else {
-      c.steps = static_cast<std::int64_t>(std::llround(time.positive("duration") / c.dt_s));
+      c.steps = bounded_steps("time.duration", time.positive("duration"), c.dt_s);
     }
   }
   c.max_impact_velocity_m_s = time.positive("max_impact_velocity", 1.0);
   time.finish();
+  // dt is checked against impacts at max_impact_velocity (scenes/scene_builder.cpp), so a grain
+  // that starts faster would meet contacts the check never resolved (and tunnel through them).
+  for (std::size_t i = 0; i < c.particles.size(); ++i) {
+    const ParticleSpec& p = c.particles[i];
+    const double speed = p.v.norm() + p.omega.norm() * p.radius_m;
+    if (!(speed <= c.max_impact_velocity_m_s)) {
+      std::ostringstream s;
+      s << "config key 'scene.particles[" << i << "].v' (grain id " << p.id << "): speed |v| + |omega| r = "
+        << speed << " m/s, expected at most time.max_impact_velocity = "
+        << c.max_impact_velocity_m_s << " m/s (raise it to allow faster grains; dt is checked "
+        << "against it)";
+      throw InputError(s.str());
+    }
+  }
 
   c.gravity = top.vec3("gravity", Vec3(0.0, 0.0, -9.81));
 
@@ -334,6 +387,29 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
     }
     c.drive.amplitude_m = c.rheo.amplitude_m;
     c.drive.frequency_hz = c.rheo.frequency_hz;
+  }
+  // The walls hit grains at up to their peak speed 2 pi f A; dt is checked for impacts up to
+  // time.max_impact_velocity only, so a faster drive is not resolved (an amplitude of 1e6 m
+  // gave K = 1e9 J with exit 0).
+  auto check_wall_speed = [&](const std::string& keys, double amplitude_m, double frequency_hz) {
+    const double speed = 2.0 * std::numbers::pi * frequency_hz * amplitude_m;
+    if (!(speed <= c.max_impact_velocity_m_s)) {
+      std::ostringstream s;
+      s << "config keys '" << keys << "' (A = " << amplitude_m << " m, f = " << frequency_hz
+        << " Hz) move the walls at up to 2 pi f A = " << speed
+        << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
+        << " m/s (the speed dt is checked for; raise it to allow a faster drive)";
+      throw InputError(s.str());
+    }
+  };
+  if (c.kind == "rheometer") {
+    check_wall_speed("scene.amplitude, scene.frequency", c.drive.amplitude_m,
+                     c.drive.frequency_hz);
+    check_wall_speed("scene.prepare.compact.amplitude, scene.prepare.compact.frequency",
+                     c.rheo.compact_amplitude_m, c.rheo.compact_frequency_hz);
+  } else {
+    check_wall_speed("drive.amplitude, drive.frequency", c.drive.amplitude_m,
+                     c.drive.frequency_hz);
   }
 
   YamlMap nb = top.map("neighbor");
@@ -362,12 +438,9 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
 }
 
 DemConfig load_dem_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("config file '" + path + "' cannot be opened");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_input_text(path, "config file");
   const auto dir = std::filesystem::path(path).parent_path().string();
-  return parse_dem_config(ss.str(), dir.empty() ? "." : dir);
+  return parse_dem_config(text, dir.empty() ? "." : dir);
 }
 
 }  // namespace vibro::io

@@ -2,6 +2,18 @@
 
 namespace vibro::io::h5 {
 
+namespace {
+// HDF5 1.10 (Debian 12 ships 1.10.8) frees a file's structure when H5Fclose fails half-way (a
+// write error: disk full, file-size limit) but leaves its identifier registered; the library's
+// own atexit handler then closes it again and segfaults (HDFFV-11052, fixed in 1.14). vibro
+// closes every file itself and reports failures, so that handler has nothing left to do:
+// switch it off before the library initialises (this runs before main()).
+const bool kNoAtexitClose = [] {
+  H5dont_atexit();
+  return true;
+}();
+}  // namespace
+
 void silence_error_printing() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 namespace {

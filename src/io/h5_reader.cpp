@@ -287,4 +287,39 @@ bool has_object(const std::string& path, const std::string& object) {
   return true;
 }
 
+void check_trajectory_shapes(const std::string& path, const std::string& group) {
+  const Handle file = open_file(path);
+  const std::string where = "HDF5 file '" + path + "': ";
+  auto dims_of = [&](const std::string& name) {
+    const Handle dataset = open_dataset(file.get(), path, name);
+    return extent(dataset.get(), path, name);
+  };
+  const std::string position = element_dataset(group, "position", "value");
+  const std::vector<hsize_t> shape = dims_of(position);
+  if (shape.size() != 3 || shape[2] != 3) {
+    throw InputError(where + "dataset '" + position + "' is not [frames][N][3]");
+  }
+  for (const char* element : {"velocity", "angular_velocity"}) {
+    const std::string name = element_dataset(group, element, "value");
+    if (dims_of(name) != shape) {
+      throw InputError(where + "dataset '" + name + "' does not have the shape of '" + position +
+                       "' ([" + std::to_string(shape[0]) + "][" + std::to_string(shape[1]) +
+                       "][3]); the file is inconsistent");
+    }
+  }
+  auto require_length = [&](const std::string& name, hsize_t want, const char* of) {
+    const std::vector<hsize_t> d = dims_of(name);
+    if (d.size() != 1 || d[0] != want) {
+      throw InputError(where + "dataset '" + name + "' has " +
+                       (d.size() == 1 ? std::to_string(d[0]) : std::string("a non-1-D shape of")) +
+                       " entries, expected " + std::to_string(want) + " (" + of + " of '" +
+                       position + "'); the file is inconsistent");
+    }
+  };
+  require_length(element_dataset(group, "position", "step"), shape[0], "the frames");
+  require_length(element_dataset(group, "position", "time"), shape[0], "the frames");
+  require_length("/particles/" + group + "/radius", shape[1], "the particles");
+  if (group == "snapshots") require_length("/particles/snapshots/body", shape[1], "the particles");
+}
+
 }  // namespace vibro::io

@@ -51,6 +51,11 @@ std::vector<double> read_particle_property(const std::string& path, const std::s
 // An integer one, e.g. /particles/snapshots/body.
 std::vector<std::int64_t> read_particle_integers(const std::string& path, const std::string& name,
                                                  const std::string& group);
+// InputError unless /particles/<group> is consistent: position, velocity and angular_velocity
+// values of one shape [frames][N][3], step and time of `frames` entries, radius (and for
+// snapshots body) of N: a reader indexing them by the position's shape stays in bounds.
+void check_trajectory_shapes(const std::string& path, const std::string& group);
+
 // Whether an object (group or dataset, absolute path) exists; InputError if the file does not
 // open.
 bool has_object(const std::string& path, const std::string& object);

@@ -129,6 +129,19 @@ std::vector<Wall> config_walls(const DemConfig& c) {
   return c.walls;
 }
 
+namespace {
+// Flushes and closes a text output, throwing if any write failed: a buffered stream reports a
+// full disk or a file-size limit only when flushed, so checking before close would miss it.
+void finish_text_file(std::ofstream& out, const fs::path& path) {
+  out.flush();
+  const bool ok = static_cast<bool>(out);
+  out.close();
+  if (!ok || out.fail()) {
+    throw RuntimeFailure("cannot write " + path.string() + " (disk full or file too large?)");
+  }
+}
+}  // namespace
+
 LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
                                      const std::string& dir) {
   check_scene_exportable(c);  // before the walls: a plate lid's wall would pass as a plane
@@ -213,7 +226,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
         << " " << num(p.omega[i].x()) << " " << num(p.omega[i].y()) << " "
         << num(p.omega[i].z()) << "\n";
     }
-    if (!d) throw RuntimeFailure("cannot write " + (partial / "data.lmp").string());
+    finish_text_file(d, partial / "data.lmp");
   }
 
   const Material& m = sim.material();
@@ -310,7 +323,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
        << "thermo_modify   lost error\n"
        << "thermo          ${obs_every}\n"
        << "run             ${steps}\n";
-    if (!in) throw RuntimeFailure("cannot write " + (partial / "in.lmp").string());
+    finish_text_file(in, partial / "in.lmp");
   }
   {
     std::ofstream r(partial / "README.txt");
@@ -359,7 +372,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
          "  are second order, so trajectories agree to O(dt^2) per step, not to round-off\n"
          "- the initial tangential history is zero in both (the packing stores none); LAMMPS'\n"
          "  setup step does not update it, as vibro's\n";
-    if (!r) throw RuntimeFailure("cannot write " + (partial / "README.txt").string());
+    finish_text_file(r, partial / "README.txt");
   }
   if (fs::exists(final_dir, ec)) fs::remove(final_dir, ec);  // an empty directory
   fs::rename(partial, final_dir, ec);

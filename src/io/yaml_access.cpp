@@ -1,5 +1,6 @@
 #include "io/yaml_access.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace vibro::io {
@@ -65,12 +66,17 @@ double YamlMap::number(const std::string& key, std::optional<double> fallback) {
     fail(key, missing("a number"));
   }
   const YAML::Node n = node_[key];
+  double v = 0.0;
   try {
     if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
-    return n.as<double>();
+    v = n.as<double>();
   } catch (const YAML::Exception&) {
     fail(key, "is " + describe(n) + ", expected a number");
   }
+  // No key of a DEM config has a meaning for NaN or infinity (an open wall end is the key's
+  // absence): refusing them here keeps them out of every position, time and count downstream.
+  if (!std::isfinite(v)) fail(key, "is " + describe(n) + ", expected a finite number");
+  return v;
 }
 
 double YamlMap::positive(const std::string& key, std::optional<double> fallback) {
@@ -150,11 +156,18 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t expecte
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
     try {
-      out.push_back(n[i].as<double>());
+      if (!n[i].IsScalar()) throw YAML::Exception(YAML::Mark(), "");
+      v = n[i].as<double>();
     } catch (const YAML::Exception&) {
       fail(key, "element " + std::to_string(i) + " is " + describe(n[i]) + ", expected a number");
     }
+    if (!std::isfinite(v)) {
+      fail(key, "element " + std::to_string(i) + " is " + describe(n[i]) +
+                    ", expected a finite number");
+    }
+    out.push_back(v);
   }
   return out;
 }

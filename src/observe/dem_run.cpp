@@ -26,6 +26,7 @@
 #include "io/h5md_writer.hpp"
 #include "io/output_spool.hpp"
 #include "io/particles_csv.hpp"
+#include "observe/run_sanity.hpp"
 #include "observe/time_average.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
@@ -475,6 +476,16 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   // From here the run is valid input. A fresh run invalidates whatever an earlier run of this
   // output left (an old file would look like this run's result if this one were killed).
   const bool spooled = checkpoint_every > 0 || restored.has_value();
+  // A run that fails (a write error, an instability) before its first checkpoint leaves a spool
+  // nothing can resume from: remove it. With a checkpoint, both stay for --resume.
+  struct OrphanSpool {
+    const std::string& spool;
+    const std::string& ckpt;
+    ~OrphanSpool() {
+      std::error_code ec;
+      if (!std::filesystem::exists(ckpt, ec)) std::filesystem::remove(spool, ec);
+    }
+  } orphan_spool{spool_path, ckpt_path};
   if (!restored) {
     remove_if_present(ckpt_path);
     remove_if_present(spool_path);
@@ -542,10 +553,12 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     max_ledger_residual = saved->max_ledger_residual;
   }
   constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+  const SanityLimits sanity = sanity_limits(config, p, grains, sim->time());
 
   auto observe = [&]() {
     const std::int64_t s = sim->step_count();
     const double t = sim->time();
+    check_sanity(sanity, p, grains, s, t, lid ? std::optional<double>(lid->z()) : std::nullopt);
     double ke_t = 0.0, ke_r = 0.0;
     for (std::size_t i : grains) {
       ke_t += 0.5 * p.mass[i] * p.v[i].squaredNorm();
@@ -733,6 +746,9 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       v["vane_final_angle_deg"] = kDegPerRad * vane->angle();
     }
   }
+  // A value without enough samples (a standard error from fewer than 4, a mean of none) is
+  // absent from /summary rather than NaN: readers treat a missing key as "not measured".
+  std::erase_if(v, [](const auto& kv) { return !std::isfinite(kv.second); });
   if (spooled) {
     // The H5MD file from the spool: the same writer calls, in the same order, as a direct run.
     spool->close();
@@ -752,8 +768,21 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   prov.start_time_utc = start_utc;
   prov.resumed_from_step = restored ? first_step : -1;
   writer->write_provenance(prov);
-  if (!options.final_state_csv.empty()) io::write_particles_csv(options.final_state_csv, p);
+  // Both outputs or neither: the CSV is written completely (its write errors seen) before the
+  // HDF5 file is committed, and renamed into place only after it.
+  std::optional<io::AtomicOutputFile> final_state;
+  if (!options.final_state_csv.empty()) {
+    final_state.emplace(io::stage_particles_csv(options.final_state_csv, p));
+  }
   writer->finalize();
+  if (final_state) {
+    try {
+      final_state->commit();
+    } catch (...) {
+      remove_if_present(options.out_path);
+      throw;
+    }
+  }
   if (spooled) {
     // Only now, with the file in place: a run killed before this point resumes from them.
     remove_if_present(ckpt_path);

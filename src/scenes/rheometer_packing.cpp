@@ -12,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/input_text.hpp"
 #include "io/particles_csv.hpp"
 
 namespace vibro {
@@ -74,21 +75,27 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
                      side + "' is missing, expected a packing written by the rheometer scene");
   }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(side);
-  } catch (const YAML::Exception& e) {
-    throw InputError("packing sidecar '" + side + "' is not valid YAML: " + e.what());
-  }
+  const YAML::Node root =
+      io::load_one_yaml_document(io::read_input_text(side, "packing sidecar"),
+                                 "packing sidecar '" + side + "'");
   auto number = [&](const YAML::Node& n, const std::string& key) {
+    double v = 0.0;
     try {
-      if (!n[key]) throw InputError("");
-      return n[key].as<double>();
+      if (!n.IsMap() || !n[key] || !n[key].IsScalar()) throw InputError("");
+      v = n[key].as<double>();
     } catch (const std::exception&) {
       throw InputError("packing sidecar '" + side + "': key '" + key +
                        "' is missing or not a number");
     }
+    if (!std::isfinite(v)) {
+      throw InputError("packing sidecar '" + side + "': key '" + key + "' is '" +
+                       n[key].Scalar() + "', expected a finite number");
+    }
+    return v;
   };
+  if (!root.IsMap()) {
+    throw InputError("packing sidecar '" + side + "': expected a map with geometry and state");
+  }
   const YAML::Node geo = root["geometry"];
   for (const auto& [k, want] : geometry_of(spec)) {
     const double have = number(geo, k);
@@ -121,12 +128,40 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
   out.lid_z_m = number(st, "lid_z");
   out.lid_vz_m_s = number(st, "lid_vz");
   out.vane_angle_rad = number(st, "vane_angle");
+  // The lid rests on the bed inside the container; anything else is a corrupt sidecar (a lid
+  // far away would fall for ever, one below the floor would start inside the grains).
+  // The lid is dropped just above the highest grain (at most the container's height) with a
+  // gap, so it starts below height + gap + a few radii.
+  const double lid_top =
+      spec.container_height_m + spec.lid_gap_m + 4.0 * std::max(spec.radius_m, spec.lid_radius_m);
+  if (!(out.lid_z_m > 0.0 && out.lid_z_m < lid_top)) {
+    std::ostringstream s;
+    s << "packing sidecar '" << side << "': key 'lid_z' is " << out.lid_z_m
+      << " m, expected a height inside the container (0, " << lid_top << ") m";
+    throw InputError(s.str());
+  }
+  if (!(std::fabs(out.lid_vz_m_s) <= 1.0)) {
+    std::ostringstream s;
+    s << "packing sidecar '" << side << "': key 'lid_vz' is " << out.lid_vz_m_s
+      << " m/s, expected a settled lid (|lid_vz| <= 1 m/s)";
+    throw InputError(s.str());
+  }
   const auto list = io::read_particles_csv(csv_path);
   if (static_cast<std::int64_t>(list.size()) != spec.count) {
     throw InputError("packing '" + csv_path + "' holds " + std::to_string(list.size()) +
                      " grains, expected scene.count = " + std::to_string(spec.count));
   }
   for (const auto& p : list) {
+    // Inside the container's bounding box (a corrupted row would start outside every wall).
+    const double rho = std::hypot(p.x.x(), p.x.y());
+    if (!(rho <= spec.container_radius_m && p.x.z() >= -p.radius_m &&
+          p.x.z() <= spec.container_height_m)) {
+      std::ostringstream s;
+      s << "packing '" << csv_path << "': grain " << p.id << " at (" << p.x.x() << ", "
+        << p.x.y() << ", " << p.x.z() << ") m lies outside the container (radius "
+        << spec.container_radius_m << " m, height " << spec.container_height_m << " m)";
+      throw InputError(s.str());
+    }
     const double m = p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m *
                      p.radius_m;
     out.grains.add(p.id, p.x, p.v, p.omega, p.radius_m, m);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "io/input_text.hpp"
 
 namespace vibro::twoblock {
 namespace {
@@ -214,14 +215,9 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 }
 
 TwoBlockConfig load_twoblock_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError("config file '" + path + "': cannot be read");
-  } catch (const YAML::Exception& e) {
-    throw InputError("config file '" + path + "': not valid YAML (" + e.what() + ")");
-  }
+  const YAML::Node root =
+      io::load_one_yaml_document(io::read_input_text(path, "config file"),
+                                 "config file '" + path + "'");
   return parse_twoblock_config(root);
 }
 

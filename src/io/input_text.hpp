@@ -1,0 +1,98 @@
+#pragma once
+// Reading an input file (config, CSV, sidecar) and parsing one YAML document from it, strictly:
+// only a regular file of bounded size is read (a device like /dev/urandom or a FIFO would never
+// end), the text must hold exactly one YAML document, and no map may repeat a key (yaml-cpp keeps
+// both and a lookup silently takes the first). Header-only, so that both vibro_dem and
+// vibro_twoblock (which does not link the I/O library) use the same rules.
+#include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+
+namespace vibro::io {
+
+// 256 MiB: a particles CSV of a million grains is ~200 MB; anything larger is not an input.
+inline constexpr std::uint64_t kMaxInputBytes = 256ull << 20;
+
+// The whole text of `path`; InputError naming `what` and the path if it is missing, not a regular
+// file, too large or unreadable.
+inline std::string read_input_text(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw InputError(what + " '" + path + "' cannot be opened (it does not exist or is not "
+                     "reachable)");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    throw InputError(what + " '" + path + "' is not a regular file (a directory, device or "
+                     "pipe), expected a text file");
+  }
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxInputBytes) {
+    throw InputError(what + " '" + path + "' is " + std::to_string(st.st_size) +
+                     " bytes, expected at most " + std::to_string(kMaxInputBytes));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + " '" + path + "' cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(what + " '" + path + "' could not be read");
+  return ss.str();
+}
+
+namespace detail {
+inline std::string yaml_where(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return "";
+  return " (line " + std::to_string(m.line + 1) + ")";
+}
+
+inline void reject_duplicate_keys(const YAML::Node& n, const std::string& what,
+                                  const std::string& path, int depth) {
+  if (depth > 64) throw InputError(what + ": nested deeper than 64 levels at '" + path + "'");
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<non-scalar>");
+      const std::string here = path.empty() ? key : path + "." + key;
+      if (!kv.first.IsScalar()) {
+        throw InputError(what + ": key '" + here + "'" + yaml_where(kv.first) +
+                         " is not a plain name, expected text keys");
+      }
+      if (!seen.insert(key).second) {
+        throw InputError(what + ": key '" + here + "' is given twice" + yaml_where(kv.first) +
+                         ", expected each key once");
+      }
+      reject_duplicate_keys(kv.second, what, here, depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      reject_duplicate_keys(n[i], what, path + "[" + std::to_string(i) + "]", depth + 1);
+    }
+  }
+}
+}  // namespace detail
+
+// Parses `text` as exactly one YAML document without repeated keys; InputError naming `what`.
+inline YAML::Node load_one_yaml_document(const std::string& text, const std::string& what) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(what + " is not valid YAML: " + e.what());
+  }
+  if (docs.size() > 1) {
+    throw InputError(what + " holds " + std::to_string(docs.size()) +
+                     " YAML documents (separated by '---'), expected one");
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  detail::reject_duplicate_keys(root, what, "", 0);
+  return root;
+}
+
+}  // namespace vibro::io

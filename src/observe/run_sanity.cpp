@@ -1,0 +1,76 @@
+#include "observe/run_sanity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace vibro {
+
+SanityLimits sanity_limits(const io::DemConfig& c, const ParticleState& p,
+                           const std::vector<std::size_t>& grains, double t_s) {
+  SanityLimits l;
+  double fastest = 0.0;
+  for (std::size_t i : grains) fastest = std::max(fastest, p.v[i].norm());
+  const double wall_speed = 2.0 * std::numbers::pi * c.drive.frequency_hz * c.drive.amplitude_m;
+  l.reference_speed_m_s = std::max({c.max_impact_velocity_m_s, fastest, wall_speed});
+  l.gravity_m_s2 = c.gravity.norm();
+  l.start_time_s = t_s;
+  if (c.kind == "rheometer") {
+    const io::RheometerSpec& r = c.rheo;
+    // Grains fill the container up to its height; the lid is dropped a gap above the highest
+    // grain; the walls move by A. A few radii beyond that is outside by any reading.
+    const double margin = 4.0 * std::max(r.radius_m, r.lid_radius_m) + r.lid_gap_m + r.amplitude_m;
+    l.boxed = true;
+    l.box_radius_m = r.container_radius_m + margin;
+    l.box_zmin_m = -margin;
+    l.box_zmax_m = r.container_height_m + margin;
+  }
+  return l;
+}
+
+void check_sanity(const SanityLimits& l, const ParticleState& p,
+                  const std::vector<std::size_t>& grains, std::int64_t step, double t_s,
+                  std::optional<double> lid_z_m) {
+  const double cap = 10.0 * l.reference_speed_m_s + l.gravity_m_s2 * std::max(0.0, t_s - l.start_time_s);
+  const double cap_sq = cap * cap;
+  auto where = [&](std::ostringstream& s) {
+    s << " at step " << step << " (t = " << t_s << " s): the run is unstable (a drive, damping "
+      << "or time step the integration does not resolve)";
+  };
+  for (std::size_t i : grains) {
+    const double v_sq = p.v[i].squaredNorm();
+    // The negated comparison also catches NaN.
+    if (!(v_sq <= cap_sq)) {
+      std::ostringstream s;
+      s << "grain " << p.id[i] << " moves at " << std::sqrt(v_sq)
+        << " m/s, above the runaway bound 10 v_ref + |g| t = " << cap << " m/s (v_ref = "
+        << l.reference_speed_m_s << " m/s)";
+      where(s);
+      throw RuntimeFailure(s.str());
+    }
+    if (l.boxed) {
+      const Vec3& x = p.x[i];
+      const double rho = std::hypot(x.x(), x.y());
+      if (!(rho <= l.box_radius_m && x.z() >= l.box_zmin_m && x.z() <= l.box_zmax_m)) {
+        std::ostringstream s;
+        s << "grain " << p.id[i] << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+          << ") m has left the container (r <= " << l.box_radius_m << " m, z in ["
+          << l.box_zmin_m << ", " << l.box_zmax_m << "] m)";
+        where(s);
+        throw RuntimeFailure(s.str());
+      }
+    }
+  }
+  if (l.boxed && lid_z_m && !(*lid_z_m >= l.box_zmin_m && *lid_z_m <= l.box_zmax_m)) {
+    std::ostringstream s;
+    s << "the lid is at z = " << *lid_z_m << " m, outside the container (z in [" << l.box_zmin_m
+      << ", " << l.box_zmax_m << "] m)";
+    where(s);
+    throw RuntimeFailure(s.str());
+  }
+}
+
+}  // namespace vibro
