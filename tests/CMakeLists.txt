@@ -1,5 +1,6 @@
 # One GoogleTest executable per test file; the folder gives the ctest label.
 include(GoogleTest)
+include(${CMAKE_SOURCE_DIR}/cmake/sanitize.cmake)
 function(vibro_add_test_dir dir label libs)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(src ${test_sources})
@@ -37,3 +38,14 @@ endforeach()
 add_test(NAME workflow_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/smoke_run.sh
          $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(workflow_smoke PROPERTIES LABELS "workflow;slow" TIMEOUT 1800)
+
+# The fuzzer (tests/fuzz/fuzz.py, docs/robustness.md): mutated configs, CSVs, packings,
+# checkpoints and HDF5 files through every subcommand. `fuzz` (1000 cases, a few minutes on 2
+# cores) runs in CI; `fuzz-long` (20000 cases) only with VIBRO_FUZZ_LONG=1 (else skipped).
+add_test(NAME fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.py
+         --vibro $<TARGET_FILE:vibro> --cases 1000 --jobs 2 --seed 12)
+set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 1200)
+add_test(NAME fuzz_long COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.py
+         --vibro $<TARGET_FILE:vibro> --cases 20000 --jobs 2 --seed 1012
+         --skip-unless-env VIBRO_FUZZ_LONG)
+set_tests_properties(fuzz_long PROPERTIES LABELS fuzz-long TIMEOUT 7200 SKIP_RETURN_CODE 77)

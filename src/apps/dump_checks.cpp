@@ -29,7 +29,10 @@ void check_dump_request(const std::string& h5, const std::string& dump, const st
   io::check_output_is_not_input(xdmf, "--xdmf", dump, "--out file");
   // Only the trajectory read by the dump: an XDMF-only request of a run without frames is the
   // sidecar writer's business.
-  if (!dump.empty()) io::check_trajectory_shapes(h5, group);
+  if (!dump.empty()) {
+    io::check_trajectory_shapes(h5, group);
+    io::check_trajectory_finite(h5, group);
+  }
 }
 
 }  // namespace vibro::apps

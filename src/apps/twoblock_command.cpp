@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -91,16 +92,21 @@ void write_table_h5(const ResultTable& table, const std::string& path, const std
 }
 
 // A result the models could not compute (an overflow: gamma0 = 1e300 gave energy = nan) is a
-// runtime failure, not a table to plot.
+// runtime failure, not a table to plot. Checked: the parameters and the measured values; the
+// diagnostic columns may be NaN by design (energy_analytic: no closed form for Hertz springs).
 void require_finite(const ResultTable& table) {
+  static const std::set<std::string> kMustBeFinite = {
+      "A", "F_P", "f", "Gamma", "mu", "f_min", "Gamma_min", "mu_min", "gamma0", "alpha", "gamma",
+      "energy", "drel_duration", "drel_tolerance"};
   for (const auto& col : table.columns()) {
-    if (col.is_text) continue;
+    if (col.is_text || !kMustBeFinite.count(col.name)) continue;
     for (std::size_t i = 0; i < col.numbers.size(); ++i) {
       if (!std::isfinite(col.numbers[i])) {
         std::ostringstream s;
         s << "twoblock: row " << i + 1 << " has " << col.name << " = " << col.numbers[i]
-          << " (the model's numbers overflowed); no output written. Check the drive and model "
-             "values of that row for extreme magnitudes";
+          << " (the model's numbers overflowed or are undefined, e.g. a relative change of a zero "
+             "energy); no output written. Check the drive and model values of that row for "
+             "extreme magnitudes";
         throw RuntimeFailure(s.str());
       }
     }

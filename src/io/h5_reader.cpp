@@ -1,5 +1,7 @@
 #include "io/h5_reader.hpp"
 
+#include <cmath>
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -320,6 +322,33 @@ void check_trajectory_shapes(const std::string& path, const std::string& group) 
   require_length(element_dataset(group, "position", "time"), shape[0], "the frames");
   require_length("/particles/" + group + "/radius", shape[1], "the particles");
   if (group == "snapshots") require_length("/particles/snapshots/body", shape[1], "the particles");
+}
+
+void check_trajectory_finite(const std::string& path, const std::string& group) {
+  const Handle file = open_file(path);
+  std::vector<std::string> names = {"/particles/" + group + "/radius",
+                                    element_dataset(group, "position", "time")};
+  for (const char* element : {"position", "velocity", "angular_velocity"}) {
+    names.push_back(element_dataset(group, element, "value"));
+  }
+  for (const std::string& name : names) {
+    const Handle dataset = open_dataset(file.get(), path, name);
+    const std::vector<hsize_t> dims = extent(dataset.get(), path, name);
+    hsize_t count = 1;
+    for (hsize_t d : dims) count *= d;
+    if (count == 0) continue;
+    std::vector<double> values(count);
+    check(H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          path, "read '" + name + "' as numbers");
+    for (hsize_t k = 0; k < count; ++k) {
+      if (!std::isfinite(values[k])) {
+        throw InputError("HDF5 file '" + path + "': dataset '" + name + "' holds " +
+                         std::to_string(values[k]) + " at flat index " + std::to_string(k) +
+                         ", expected finite numbers (a vibro run never writes them; the file "
+                         "is corrupt)");
+      }
+    }
+  }
 }
 
 }  // namespace vibro::io

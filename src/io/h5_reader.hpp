@@ -56,6 +56,10 @@ std::vector<std::int64_t> read_particle_integers(const std::string& path, const 
 // snapshots body) of N: a reader indexing them by the position's shape stays in bounds.
 void check_trajectory_shapes(const std::string& path, const std::string& group);
 
+// InputError unless /particles/<group>'s radius, frame times and position/velocity/
+// angular_velocity values are all finite (read whole: a dump converts every frame anyway).
+void check_trajectory_finite(const std::string& path, const std::string& group);
+
 // Whether an object (group or dataset, absolute path) exists; InputError if the file does not
 // open.
 bool has_object(const std::string& path, const std::string& object);

@@ -118,6 +118,21 @@ SimulationSetup common_setup(const io::DemConfig& c) {
 // Checks dt against the shortest contact time among the grains: two equal grains of each
 // (radius, mass) meeting at max_impact_velocity.
 void check_dt(const io::DemConfig& c, const ParticleState& grains) {
+  // The check below assumes no impact faster than max_impact_velocity: a grain that starts
+  // faster (a packing file's row, an explicit list) is refused, not left to tunnel.
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double speed = grains.v[i].norm() + grains.omega[i].norm() * grains.radius[i];
+    if (!(speed <= c.max_impact_velocity_m_s)) {
+      std::ostringstream s;
+      const std::string& pack = c.rheo.packing_path;
+      s << "grain " << grains.id[i]
+        << (c.kind == "rheometer" && !pack.empty() ? " of packing '" + pack + "'" : std::string())
+        << " starts at speed |v| + |omega| r = " << speed
+        << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
+        << " m/s (the speed dt is checked for)";
+      throw InputError(s.str());
+    }
+  }
   double radius = grains.radius[0], mass = grains.mass[0];
   double shortest = 1e300;
   for (std::size_t i = 0; i < grains.size(); ++i) {

@@ -1,5 +1,6 @@
 #include "twoblock/twoblock_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -197,6 +198,25 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
   c.sweep_values =
       has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
 
+  if (c.kind == ModelKind::kOneParticle) {
+    // gamma = gamma0 f^alpha far above critical damping makes the ODE stiff: the explicit
+    // integrator then needs ~gamma/omega steps per period and a case runs for minutes (a fuzzed
+    // gamma0 = 5000 did not finish in 30 s). 200 times critical (2 sqrt(k m)) is ~10x beyond the
+    // seed's range (gamma0 up to 16 at f <= 1).
+    const auto& m = c.one_particle;
+    const double f_max = *std::max_element(c.sweep_values.begin(), c.sweep_values.end());
+    const double g0_max = *std::max_element(c.gamma0_values.begin(), c.gamma0_values.end());
+    const double gamma_max = g0_max * std::pow(f_max, m.alpha);
+    const double limit = 200.0 * 2.0 * std::sqrt(m.stiffness * m.mass);
+    if (!(gamma_max <= limit)) {
+      std::ostringstream msg;
+      msg << "config key 'model.gamma0': gamma = gamma0 f^alpha reaches " << gamma_max
+          << " (gamma0 = " << g0_max << ", f = " << f_max << "), expected at most " << limit
+          << " (200 times critical damping 2 sqrt(k1 mass)); the model is not integrated that "
+             "far into the overdamped regime";
+      throw InputError(msg.str());
+    }
+  }
   auto& s = c.measure;
   s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);
   s.measure_periods = integer(root, "measure_periods", s.measure_periods, 2);

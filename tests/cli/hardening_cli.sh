@@ -153,6 +153,13 @@ sed 's/^  lid_z: .*/  lid_z: 17/' pack.csv.geometry.yaml >bad/far.csv.geometry.y
 rheo_with bad/far.csv >rheo_far.yaml
 run sidecar_lid_outside 2 "expected a height inside the container" out.h5 -- "$vibro" dem rheo_far.yaml --out out.h5
 
+# Found by the fuzzer: a packing row spinning at 1e300 rad/s overflowed the energies to inf.
+awk -F, 'NR == 20 {$8 = "1e300"} 1' OFS=, pack.csv >bad/spin.csv
+cp pack.csv.geometry.yaml bad/spin.csv.geometry.yaml
+rheo_with bad/spin.csv >rheo_spin.yaml
+run packing_speed_above_max_impact 2 "of packing './bad/spin.csv' starts at speed" out.h5 -- \
+  "$vibro" dem rheo_spin.yaml --out out.h5
+
 # --- strict CSV readers -------------------------------------------------------------------------
 sed 's/^2,0,0,0.0070,/2,0,0,0.0070,,/' two.csv >grains.csv
 run csv_extra_field 2 "13 fields, expected 12" out.h5 -- "$vibro" dem csv.yaml --out out.h5
@@ -189,8 +196,10 @@ run duplicate_nested_key 2 "time.dt' is given twice" out.h5 -- "$vibro" dem dup_
 printf -- '---\njunk: 1\n' | cat two.yaml - >two_docs.yaml
 run extra_yaml_document 2 "2 YAML documents" out.h5 -- "$vibro" dem two_docs.yaml --out out.h5
 run urandom_config 2 "not a regular file" out.h5 -- "$vibro" dem /dev/urandom --out out.h5
+# A FIFO nobody writes to reads as empty (not a blocked open); a pipe is read to its end.
 mkfifo fifo.yaml
-run fifo_config 2 "not a regular file" out.h5 -- "$vibro" dem fifo.yaml --out out.h5
+run fifo_config 2 "config key 'scene.kind'" out.h5 -- "$vibro" dem fifo.yaml --out out.h5
+run pipe_config 0 "" -- "$vibro" dem <(cat two.yaml) --out piped.h5
 mkdir dir.yaml
 run directory_config 2 "not a regular file" out.h5 -- "$vibro" dem dir.yaml --out out.h5
 printf 'model: {beta: 1}\nmodel: {beta: 1.5}\ndrive: {A: 0.03, F_P: 0.01}\nsweep: {f: [0.5]}\n' >tb_dup.yaml
@@ -255,6 +264,13 @@ with h5py.File(sys.argv[2], "r+") as f:
     del f["particles/grains/radius"]
     f["particles/grains/radius"] = [0.002]
 EOF
+/usr/bin/python3 - run.h5 nanpos.h5 <<'EOF' || fail "dump_nan_position: could not build the input"
+import shutil, sys, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "r+") as f:
+    f["particles/grains/position/value"][2, 1, 0] = float("nan")
+EOF
+run dump_nan_position 2 "expected finite numbers" n.dump -- "$vibro" dump nanpos.h5 --out n.dump
 run dump_short_radius 2 "radius' has 1 entries, expected 2" r.dump -- "$vibro" dump fewradii.h5 --out r.dump
 
 # --- twoblock: writability before computing; non-finite results refused --------------------------
@@ -279,7 +295,15 @@ sweep: {f: [1.0]}
 transient_periods: 2
 measure_periods: 2
 EOF
-run twoblock_nonfinite_result 1 "overflowed" e.csv -- "$vibro" twoblock tb_energy.yaml --out e.csv
+# gamma0 = 1e300 wrote energy = nan with exit 0; now refused as beyond 200 x critical damping.
+run twoblock_huge_gamma0 2 "model.gamma0" e.csv -- "$vibro" twoblock tb_energy.yaml --out e.csv
+# Found by the fuzzer: a stiffness of 1e-300 gave energy 0 and NaN relative changes (exit 0);
+# critical damping 2 sqrt(k m) is then 2e-150, so gamma0 = 5 is refused the same way.
+sed 's/gamma0: 1.0e300}/gamma0: 5, k1: 1.0e-300}/' tb_energy.yaml >tb_soft.yaml
+run twoblock_soft_spring 2 "model.gamma0" s.csv -- "$vibro" twoblock tb_soft.yaml --out s.csv
+# Found by the fuzzer: gamma0 = 5000 (1000 x critical damping) ran for minutes.
+sed 's/gamma0: 1.0e300}/gamma0: 5000}/' tb_energy.yaml >tb_stiff.yaml
+run twoblock_overdamped 2 "model.gamma0" st.csv -- "$vibro" twoblock tb_stiff.yaml --out st.csv
 
 # --- write failures: a file-size limit at each output stage --------------------------------------
 # limited NAME KIB EXPECTED_FRAGMENT OUTPUT... -- COMMAND...: the command under ulimit -f KIB.
