@@ -340,8 +340,10 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
     } else if (has_steps) {
       c.steps = time.integer("steps");
       if (c.steps < 0 || c.steps > kMaxRunSteps) {
-        time.fail("steps", "is " + std::to_string(c.steps) + ", expected an integer in [0, " +
-                               std::to_string(kMaxRunSteps) + "]");
+        time.fail("steps", "is " + std::to_string(c.steps) +
+                               (c.steps < 0 ? " (negative)" : " (too many)") +
+                               ", expected an integer in [0, " + std::to_string(kMaxRunSteps) +
+                               "]");
       }
     } else {
       c.steps = bounded_steps("time.duration", time.positive("duration"), c.dt_s);
