@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dem_config.hpp"
+#include "apps/work_budget.hpp"
 #include "observe/dem_run.hpp"
 
 namespace vibro::apps {
@@ -48,6 +49,7 @@ void register_dem_command(CLI::App& root) {
       io::check_output_is_not_input(options->out_path, "--out", input, "packing");
       io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
     }
+    check_work_budget(config);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
     const DemRunSummary s = run_dem(config, *options);
     const auto& v = s.values;

@@ -1,6 +1,7 @@
 // `vibro dump RUN.h5 --out RUN.dump [--xdmf RUN.xdmf] [--from T] [--to T] [--snapshots]`:
 // trajectories (or snapshots) for OVITO (LAMMPS text dump) and ParaView (XDMF sidecar to the
 // HDF5 file; it covers the trajectory and the snapshots).
+#include <cstdio>
 #include <iostream>
 
 #include "apps/commands.hpp"
@@ -38,7 +39,13 @@ void register_dump_command(CLI::App& root) {
                 << o->dump << "\n";
     }
     if (!o->xdmf.empty()) {
-      io::write_xdmf_sidecar(o->h5, o->xdmf);
+      try {
+        io::write_xdmf_sidecar(o->h5, o->xdmf);
+      } catch (...) {
+        // Both outputs or neither: a dump without its requested sidecar is a failed command.
+        if (!o->dump.empty()) std::remove(o->dump.c_str());
+        throw;
+      }
       std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
     }
   });

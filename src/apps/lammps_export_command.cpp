@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "apps/work_budget.hpp"
 #include "io/dem_config.hpp"
 #include "io/lammps_export.hpp"
 #include "scenes/scene_builder.hpp"
@@ -24,6 +25,7 @@ void register_lammps_export_command(CLI::App& root) {
     const io::DemConfig c = io::load_dem_config(o->config);
     // Refuse unexportable walls and bodies before a (possibly long) scene preparation.
     io::check_scene_exportable(c);
+    check_work_budget(c);
     auto sim = build_scene(c);
     const auto info = io::write_lammps_export(c, *sim, o->dir);
     std::cerr << "vibro lammps-export: " << info.grains << " grains, " << info.vane_members

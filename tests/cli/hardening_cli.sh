@@ -271,6 +271,13 @@ with h5py.File(sys.argv[2], "r+") as f:
     f["particles/grains/position/value"][2, 1, 0] = float("nan")
 EOF
 run dump_nan_position 2 "expected finite numbers" n.dump -- "$vibro" dump nanpos.h5 --out n.dump
+# Found by the fuzzer: the dump was written, then the XDMF sidecar failed (exit 2) and the
+# complete-looking dump stayed.
+sed 's/observe_every: 10}/observe_every: 10, snapshots: [0.001]}/' two.yaml >snap.yaml
+"$vibro" dem snap.yaml --out snap.h5 2>/dev/null || fail "dump_xdmf_failure: seed run"
+/usr/bin/python3 -c 'import h5py, sys; f = h5py.File(sys.argv[1], "r+"); del f["particles/grains/radius"]' snap.h5
+run dump_xdmf_failure_leaves_no_dump 2 "radius" s.dump s.xdmf -- \
+  "$vibro" dump snap.h5 --out s.dump --xdmf s.xdmf --snapshots
 run dump_short_radius 2 "radius' has 1 entries, expected 2" r.dump -- "$vibro" dump fewradii.h5 --out r.dump
 
 # --- twoblock: writability before computing; non-finite results refused --------------------------

@@ -474,7 +474,9 @@ def run_case(index, opts, ctx):
     case_dir = os.path.join(opts.work, f"case{index:06d}")
     os.makedirs(case_dir)
     args, outputs, classes = TARGETS[target](rng, case_dir, ctx)
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    # The work budget (src/apps/work_budget.hpp) refuses valid-but-long runs (a deleted time key
+    # falls back to the seed's 46 s) with exit 2, so that a timeout means a hang.
+    env = dict(os.environ, OMP_NUM_THREADS="1", VIBRO_MAX_PARTICLE_STEPS=str(opts.budget))
     start = time.monotonic()
     proc = subprocess.Popen([opts.vibro] + args, cwd=case_dir, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, preexec_fn=limits(opts.memory), env=env)
@@ -557,6 +559,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=30.0, help="seconds per case")
     ap.add_argument("--memory-mib", type=int, default=4096,
                     help="address-space limit per case (0: none, needed under ASan)")
+    ap.add_argument("--budget", type=float, default=2e6,
+                    help="VIBRO_MAX_PARTICLE_STEPS of every case (a run larger than this is refused)")
     ap.add_argument("--case", type=int, help="run only this case and keep its directory")
     ap.add_argument("--work", help="directory for the cases (default: a temporary one)")
     ap.add_argument("--keep", action="store_true", help="keep every case directory")
