@@ -7,10 +7,13 @@
 #include <iostream>
 #include <sstream>
 #include <limits>
+#include <sstream>
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/dem_config.hpp"
+#include "apps/work_budget.hpp"
 #include "observe/dem_run.hpp"
 
 namespace vibro::apps {
@@ -37,36 +40,70 @@ void register_dem_command(CLI::App& root) {
                 "Continue from RUN.h5.ckpt if it exists (else start from scratch); refused if "
                 "it is corrupt or was written for another config");
   sub->callback([config_path, options]() {
+    // Before anything is read or built: no output may overwrite an input or another output.
+    io::check_output_is_not_input(options->out_path, "--out", *config_path, "config file");
+    io::check_output_is_not_input(options->final_state_csv, "--final-state", *config_path,
+                                  "config file");
+    io::check_output_is_not_input(options->final_state_csv, "--final-state", options->out_path,
+                                  "--out file");
+    io::check_output_is_not_input(options->out_path, "--out", options->final_state_csv,
+                                  "--final-state file");
     const io::DemConfig config = io::load_dem_config(*config_path);
+    for (const std::string& input : {config.rheo.packing_path, config.rheo.save_packing_path}) {
+      io::check_output_is_not_input(options->out_path, "--out", input, "packing");
+      io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
+    }
+    check_work_budget(config);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
     const DemRunSummary s = run_dem(config, *options);
     const auto& v = s.values;
+    // A value the run could not measure (too few samples) is absent from the summary: say so
+    // instead of printing "nan".
+    auto get = [&v](const char* k) {
+      const auto it = v.find(k);
+      std::ostringstream text;
+      text << std::setprecision(static_cast<int>(std::cerr.precision()));
+      if (it == v.end()) {
+        text << "n/a";
+      } else {
+        text << it->second;
+      }
+      return text.str();
+    };
     std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "
-              << v.at("particles") << " grains, " << v.at("steps") << " steps to t = "
-              << v.at("time_s") << " s in " << v.at("loop_wall_time_s") << " s ("
-              << v.at("particle_steps_per_s") << " particle-steps/s); K = " << v.at("K")
-              << " J; mean contacts " << v.at("contacts_mean") << "; wrote "
+              << get("particles") << " grains, " << get("steps") << " steps to t = "
+              << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
+              << get("particle_steps_per_s") << " particle-steps/s); K = " << get("K")
+              << " J; mean contacts " << get("contacts_mean") << "; wrote "
               << options->out_path << "\n";
     if (config.kind == "rheometer") {
       // Only what this run measured: a run without vane has no <Omega> and eta, one with the
-      // plate lid or without a lid no lid height.
+      // plate lid or without a lid no lid height; a value without enough samples is "n/a".
       auto has = [&v](const char* k) { return v.count(k) > 0; };
+      auto load_fraction = [&v]() -> std::string {
+        const auto f = v.find("lid_contact_force_mean"), w = v.find("lid_weight");
+        if (f == v.end() || w == v.end() || !(w->second != 0.0)) return "n/a";
+        std::ostringstream text;
+        text << std::setprecision(4) << f->second / w->second;
+        return text.str();
+      };
+      std::cerr << std::setprecision(4);
       std::ostringstream line;
       line << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
            << config.rheo.transient_s << ", "
            << config.rheo.transient_s + config.rheo.measure_s << "] s:";
       if (has("mean_omega_deg_s")) {
-        line << " <Omega> = " << v.at("mean_omega_deg_s") << " +- "
-             << v.at("mean_omega_stderr_deg_s") << " deg/s, eta = " << v.at("eta") << " +- "
-             << v.at("eta_stderr") << " N m s/deg,";
+        line << " <Omega> = " << get("mean_omega_deg_s") << " +- "
+             << get("mean_omega_stderr_deg_s") << " deg/s, eta = " << get("eta") << " +- "
+             << get("eta_stderr") << " N m s/deg,";
       }
-      line << " K = " << v.at("K") << " +- " << v.at("K_stderr") << " J (container frame "
-           << v.at("K_container") << " J), Kbar = " << v.at("Kbar");
+      line << " K = " << get("K") << " +- " << get("K_stderr") << " J (container frame "
+           << get("K_container") << " J), Kbar = " << get("Kbar");
       if (has("lid_z_mean")) {
-        line << ", lid z = " << v.at("lid_z_mean") << " m, grains carry "
-             << v.at("lid_contact_force_mean") / v.at("lid_weight") << " of the lid's weight";
+        line << ", lid z = " << get("lid_z_mean") << " m, grains carry " << load_fraction()
+             << " of the lid's weight";
       }
-      line << "; scene prepared in " << v.at("prepare_wall_time_s") << " s\n";
+      line << "; scene prepared in " << get("prepare_wall_time_s") << " s\n";
       std::cerr << line.str();
     }
   });

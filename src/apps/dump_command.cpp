@@ -2,9 +2,11 @@
 // [--to T] [--snapshots]`:
 // trajectories (or snapshots) for OVITO (LAMMPS text dump) and ParaView (XDMF sidecar to the
 // HDF5 file; it covers the trajectory and the snapshots), and the container's surface.
+#include <cstdio>
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "apps/dump_checks.hpp"
 #include "io/container_surface.hpp"
 #include "io/lammps_dump.hpp"
 
@@ -38,6 +40,8 @@ void register_dump_command(CLI::App& root) {
                                  "give --out FILE.dump, --xdmf FILE.xdmf and/or --container "
                                  "FILE.vtk|FILE.stl");
     }
+    check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
+                       o->snapshots ? "snapshots" : "grains");
     if (!o->dump.empty()) {
       const auto n = io::write_lammps_dump(
           o->h5, o->dump, o->t_min, o->t_max,
@@ -46,7 +50,13 @@ void register_dump_command(CLI::App& root) {
                 << o->dump << "\n";
     }
     if (!o->xdmf.empty()) {
-      io::write_xdmf_sidecar(o->h5, o->xdmf);
+      try {
+        io::write_xdmf_sidecar(o->h5, o->xdmf);
+      } catch (...) {
+        // Both outputs or neither: a dump without its requested sidecar is a failed command.
+        if (!o->dump.empty()) std::remove(o->dump.c_str());
+        throw;
+      }
       std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
     }
     if (!o->container.empty()) {
