@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -29,9 +31,17 @@ void check_dump_request(const std::string& h5, const std::string& dump, const st
   io::check_output_is_not_input(xdmf, "--xdmf", dump, "--out file");
   // Only the trajectory read by the dump: an XDMF-only request of a run without frames is the
   // sidecar writer's business.
+  // A missing group is left to the dump writer, which names what the run lacks; the trajectory
+  // has one group per kind of particle (grains, vane, lid).
   if (!dump.empty()) {
-    io::check_trajectory_shapes(h5, group);
-    io::check_trajectory_finite(h5, group);
+    const std::vector<std::string> groups =
+        group == "snapshots" ? std::vector<std::string>{"snapshots"}
+                             : std::vector<std::string>{"grains", "vane", "lid"};
+    for (const std::string& g : groups) {
+      if (!io::has_object(h5, "/particles/" + g + "/position/value")) continue;
+      io::check_trajectory_shapes(h5, g);
+      io::check_trajectory_finite(h5, g);
+    }
   }
 }
 

@@ -78,6 +78,16 @@ std::string summary_unit(const std::string& key) {
       {"eta_stderr", "N m s deg-1"},
       {"vane_moment_of_inertia", "kg m2"},
       {"vane_final_angle_deg", "deg"},
+      {"packing_solid_fraction", "1"},
+      {"packing_bed_height_m", "m"},
+      {"packing_lid_z_m", "m"},
+      {"packing_bed_top_m", "m"},
+      {"packing_metrics_recorded", "1"},
+      {"packing_preparation_known", "1"},
+      {"packing_pour_shake_amplitude_m", "m"},
+      {"packing_pour_shake_frequency_hz", "Hz"},
+      {"packing_pour_shake_duration_s", "s"},
+      {"packing_pour_shake_taper_s", "s"},
   };
   return lookup(units, key);
 }
@@ -102,6 +112,10 @@ std::string parameter_unit(const std::string& key) {
       {"gravity.y", "m s-2"},
       {"gravity.z", "m s-2"},
       {"neighbor.skin", "m"},
+      {"scene.prepare.pour_shake.amplitude", "m"},
+      {"scene.prepare.pour_shake.frequency", "Hz"},
+      {"scene.prepare.pour_shake.duration", "s"},
+      {"scene.prepare.pour_shake.taper", "s"},
       {"stability.max_overlap_ratio", "1"},
       {"output.every", "1"},
       {"output.observe_every", "1"},

@@ -211,7 +211,8 @@ TEST_F(PackingSidecar, RunSummaryCarriesThePackingRecord) {
   v = io::read_summary(opt.out_path);
   EXPECT_EQ(v["packing_metrics_recorded"], 0.0);
   EXPECT_EQ(v["packing_preparation_known"], 0.0);
-  EXPECT_TRUE(std::isnan(v["packing_pour_shake_amplitude_m"]));
+  // Unknown: left out of /summary (a summary holds no NaN).
+  EXPECT_EQ(v.count("packing_pour_shake_amplitude_m"), 0u);
   // Computed on load from the same 17-digit grains: equal up to the summation's round-off.
   EXPECT_NEAR(v["packing_solid_fraction"], pk.metrics.solid_fraction,
               1e-12 * pk.metrics.solid_fraction);
