@@ -278,6 +278,17 @@ bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double work
   return bad == 0;
 }
 
+void Simulation::begin_ledger_step() {
+  if (!track_energy_) return;
+  // The last step's parts become the previous ones; the force pass overwrites the others.
+  std::swap(f_pair_prev_, f_pair_);
+  std::swap(t_pair_prev_, t_pair_);
+  std::swap(f_wall_prev_, f_wall_);
+  std::swap(t_wall_prev_, t_wall_);
+  wall_power_prev_ = wall_power_;
+  save_body_ledger_state();
+}
+
 void Simulation::save_body_ledger_state() {
   body_prev_.resize(bodies_.size());
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -308,15 +319,7 @@ void Simulation::step() {
     return;
   }
   if (!setup_done_) setup();
-  if (track_energy_) {
-    // The last step's parts become the previous ones; the force pass overwrites the others.
-    std::swap(f_pair_prev_, f_pair_);
-    std::swap(t_pair_prev_, t_pair_);
-    std::swap(f_wall_prev_, f_wall_);
-    std::swap(t_wall_prev_, t_wall_);
-    wall_power_prev_ = wall_power_;
-    save_body_ledger_state();
-  }
+  begin_ledger_step();
   ++step_;  // as LAMMPS, the step counter advances before initial_integrate
   // nve/sphere initial_integrate: kick v and omega, drift x.
   double max_speed_sq = 0.0;

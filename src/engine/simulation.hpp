@@ -146,6 +146,7 @@ class Simulation {
   bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
   void add_ledger_works(const double works[3]);
   void save_body_ledger_state();
+  void begin_ledger_step();  // the ledger's previous-step parts, before a step
   void check_finite() const;
   void step_threaded();
   void forces_threaded(int tid, bool update_history);

@@ -19,6 +19,19 @@ void zero(std::vector<Vec3>& a) {
   std::memset(static_cast<void*>(a.data()), 0, a.size() * sizeof(Vec3));
 }
 
+// Keeps the first strictly worst overlap ratio, dividing only where it may be a new maximum.
+inline void note_overlap(Simulation::OverlapStats& stats, double overlap, double radius, int i,
+                         int j, int wall) {
+  if (!(overlap > stats.worst_ratio * radius * (1.0 - 1e-9))) return;
+  const double ratio = overlap / radius;
+  if (ratio > stats.worst_ratio) {
+    stats.worst_ratio = ratio;
+    stats.worst_i = i;
+    stats.worst_j = j;
+    stats.worst_wall = wall;
+  }
+}
+
 std::string where(std::int64_t step, double t) {
   std::ostringstream s;
   s << "at step " << step << " (t = " << t << " s)";
@@ -109,16 +122,7 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
         t[j] -= radius[j] * g;
       }
       pairs_.shear(slot_k[m]) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
-      // The worst overlap ratio, with the division only where it may be a new maximum.
-      const double min_radius = std::min(radius[i], radius[j]);
-      if (b.overlap[m] > stats.worst_ratio * min_radius * (1.0 - 1e-9)) {
-        const double ratio = b.overlap[m] / min_radius;
-        if (ratio > stats.worst_ratio) {
-          stats.worst_ratio = ratio;
-          stats.worst_i = i;
-          stats.worst_j = j;
-        }
-      }
+      note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
     }
     n = 0;
   };
@@ -272,14 +276,7 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
           reaction_z[wi] -= force.z();
         }
       }
-      if (b.overlap[m] > stats.worst_ratio * ri * (1.0 - 1e-9)) {
-        const double ratio = b.overlap[m] / ri;
-        if (ratio > stats.worst_ratio) {
-          stats.worst_ratio = ratio;
-          stats.worst_i = i;
-          stats.worst_wall = wi;
-        }
-      }
+      note_overlap(stats, b.overlap[m], ri, i, -1, wi);
     }
     n = 0;
   };

@@ -159,14 +159,7 @@ void Simulation::finish_forces_threaded() {
 
 void Simulation::step_threaded() {
   if (!setup_done_) setup();
-  if (track_energy_) {
-    std::swap(f_pair_prev_, f_pair_);
-    std::swap(t_pair_prev_, t_pair_);
-    std::swap(f_wall_prev_, f_wall_);
-    std::swap(t_wall_prev_, t_wall_);
-    wall_power_prev_ = wall_power_;
-    save_body_ledger_state();
-  }
+  begin_ledger_step();
   ++step_;
   const std::size_t nk = kick_count_, n = p_.size();
   if (track_energy_) ledger_terms_.resize(3 * n);
