@@ -37,3 +37,14 @@ endforeach()
 add_test(NAME workflow_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/smoke_run.sh
          $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(workflow_smoke PROPERTIES LABELS "workflow;slow" TIMEOUT 1800)
+
+# The command blocks of README.md, workflow/README.md and docs/*.md (tests/workflow/doc_commands.py).
+add_test(NAME doc_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/workflow/doc_commands.py
+         $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(doc_commands PROPERTIES LABELS "docs;workflow" TIMEOUT 1200)
+
+# SLURM for real (tests/slurm/slurm_smoke.sh): a private cluster on this machine, the smoke
+# scale submitted through workflow/profiles/slurm. Label slurm; tools/test.sh (CI) leaves it out.
+add_test(NAME slurm_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_smoke.sh
+         $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_smoke PROPERTIES LABELS "slurm" TIMEOUT 3600 RUN_SERIAL TRUE)

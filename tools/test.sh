@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the whole test suite (the README's second command; CI runs it).
+# Not in it: the SLURM test (ctest label `slurm`: a private single-node cluster on this machine,
+# the smoke scale submitted through it; about TIME_SLURM), which is run by hand:
+#   ctest --test-dir build -L slurm --output-on-failure
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
+ctest --test-dir build --output-on-failure -j"$(nproc)" -LE '^slurm$' "$@"

@@ -18,19 +18,37 @@ ln -s "$build" "$work/build"
 cd "$work"
 fail() { echo "smoke_run: FAIL: $*" >&2; exit 1; }
 
+# The committed figures (the quick scale's) must come out of a smoke run untouched.
+find figures -type f | sort | xargs sha256sum > committed_figures.sha256
 SECONDS=0
 /usr/bin/snakemake -s workflow/Snakefile --configfile workflow/config/smoke.yaml -c2 all \
   >smoke.log 2>&1 || { tail -60 smoke.log; fail "snakemake all failed (log above)"; }
 echo "smoke_run: workflow all in ${SECONDS} s"
+grep -q "^plan: scale smoke, [0-9]* jobs" smoke.log || fail "the run printed no plan before it started"
+grep "^plan:" smoke.log
+sha256sum --quiet -c committed_figures.sha256 || fail "the smoke run changed the committed figures/"
 
 for fig in fig1_K_map fig2_apparatus fig3_eta_gamma fig4_eta_min fig5_K_pressure fig6_wall_power \
            fig7_twoblock_mu fig8_twoblock_mumin fig9_twoblock_schematic one_particle_energy \
            crosscheck_lammps speed_vs_error; do
   for ext in png pdf json; do
-    [ -s "figures/$fig.$ext" ] || fail "figures/$fig.$ext missing or empty"
+    [ -s "results/smoke/figures/$fig.$ext" ] || fail "results/smoke/figures/$fig.$ext missing or empty"
   done
 done
-head -c 5 paper/report.pdf | grep -q '%PDF-' || fail "paper/report.pdf is not a PDF"
+head -c 5 results/smoke/report/report.pdf | grep -q '%PDF-' || fail "results/smoke/report/report.pdf is not a PDF"
+
+# The deposit: relative paths only, the packings in it, every manifest entry resolving (the
+# rule runs deposit.py --check itself; rerun it here so a rule change cannot drop it).
+SECONDS=0
+/usr/bin/snakemake -s workflow/Snakefile --configfile workflow/config/smoke.yaml -c2 deposit \
+  >deposit.log 2>&1 || { tail -40 deposit.log; fail "snakemake deposit failed"; }
+/usr/bin/python3 workflow/scripts/deposit.py --check results/smoke/deposit || fail "deposit check"
+ls results/smoke/deposit/dem/packings/*.csv >/dev/null || fail "no packing in the deposit"
+echo "smoke_run: deposit in ${SECONDS} s"
+# verify evaluates the tables that exist and runs no job.
+/usr/bin/snakemake -s workflow/Snakefile --configfile workflow/config/smoke.yaml -c2 verify \
+  >verify.log 2>&1 || { tail -40 verify.log; fail "snakemake verify failed"; }
+grep -q "claims evaluated from the tables" verify.log || { cat verify.log; fail "verify printed no summary"; }
 
 /usr/bin/python3 - <<'PY' || fail "claims table incomplete"
 import pandas as pd, yaml

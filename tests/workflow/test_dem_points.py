@@ -1,11 +1,14 @@
 """The DEM runs a config asks for (dem_points) and the cost of the scales (scale_cost.py)."""
+import shutil
 import subprocess
 import sys
+
+import pytest
 
 import pandas as pd
 import yaml
 
-from conftest import REPO
+from conftest import REPO, SNAKEMAKE
 from dem_points import all_points, dem_num, packing_kind, packings
 
 DEM = {"studies": {
@@ -55,6 +58,26 @@ def test_scale_cost_is_cpu_per_step_times_steps(tmp_path):
     row = pd.read_csv(out).iloc[0]
     dem = yaml.safe_load(cfg.read_text())["dem"]
     steps = (dem["time"]["transient"] + dem["time"]["measure"]) / dem["time"]["dt"]
-    expect = (len(all_points(dem)) * steps * 2e-3 + len(packings(dem)) * 10.0) / 3600
+    # Speed runs of the smoke config: dt 5e-6, 1e-5, 2e-5 (skin 1e-3, glued lid), skin 5e-4 and
+    # 2e-3 (dt 1e-5), the plate (dt 1e-5, skin 1e-3): 6 runs of 0.04 s = 8000 + 5 x 4000 - 2000
+    # steps (the 2e-5 run has 2000) = 26000 steps; packings: the studies' 4 and the plate's.
+    speed_steps = 8000 + 4000 + 2000 + 4000 + 4000 + 4000
+    expect = (len(all_points(dem)) * steps * 2e-3 + speed_steps * 2e-3 + 5 * 10.0) / 3600
     assert abs(row["core_hours"] - expect) < 1e-3 * expect  # CSV keeps 4 digits
-    assert row["runs"] == len(all_points(dem))
+    assert row["runs"] == len(all_points(dem)) and row["speed_runs"] == 6 and row["packings"] == 5
+
+
+@pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
+@pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
+def test_cost_table_counts_what_the_dry_run_makes(scale):
+    """The packing and run counts of the cost table are the dry run's job counts."""
+    import plan
+    from dem_points import all_packings
+    cfg = yaml.safe_load((REPO / f"workflow/config/{scale}.yaml").read_text())
+    r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "--nolock",
+                        "--configfile", f"workflow/config/{scale}.yaml"], cwd=REPO,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    jobs = [rule for rule, _ in plan.parse_dry_run(r.stdout + r.stderr)]
+    assert jobs.count("dem_pack") == len(all_packings(cfg))
+    assert jobs.count("dem_run") == len(all_points(cfg["dem"]))

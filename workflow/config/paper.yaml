@@ -5,7 +5,6 @@
 scale: paper
 vibro: build/vibro
 results: results
-figures: figures
 
 twoblock:
   fig7:

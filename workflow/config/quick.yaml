@@ -4,7 +4,6 @@
 scale: quick
 vibro: build/vibro
 results: results
-figures: figures
 
 twoblock:
   fig7:

@@ -4,7 +4,6 @@
 scale: smoke
 vibro: build/vibro
 results: results
-figures: figures
 
 twoblock:
   fig7:

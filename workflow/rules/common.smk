@@ -10,7 +10,10 @@ from snakemake.exceptions import WorkflowError
 PY = sys.executable
 SCALE = config["scale"]
 RES = f"{config['results']}/{SCALE}"
-FIG = config["figures"]
+# Every scale keeps its own figures and report under results/<scale>/, so scales never mix; the
+# committed figures/ is a copy of the quick scale's, made only by the `publish` target.
+FIG = f"{RES}/figures"
+REPORT = f"{RES}/report"
 VIBRO = config["vibro"]
 FIGLIB = ["workflow/scripts/figlib.py", "workflow/scripts/wfio.py"]
 

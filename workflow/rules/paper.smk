@@ -1,9 +1,11 @@
-# The report: paper/report.tex with its generated parts (paper/generated/*.tex, written by
-# scripts/report_inputs.py from this scale's tables) and the figures, built with pdflatex into
-# paper/report.pdf (scripts/build_pdf.py: temporary folder, atomic move, log on failure).
+# The report: paper/report.tex with its generated parts (results/<scale>/report/generated/*.tex,
+# written by scripts/report_inputs.py from this scale's tables) and this scale's figures, built
+# with pdflatex in results/<scale>/report/ into results/<scale>/report/report.pdf
+# (scripts/build_pdf.py: temporary folder, atomic move, log on failure). Each scale has its own
+# report folder, so a smoke report never touches the quick one.
 # REPORT_FIGURES is the one list of the report's figures: name, whether it needs the DEM
 # rules (config dem.enabled), caption (LaTeX, our words). \vb{...} values come from
-# paper/generated/macros.tex.
+# generated/macros.tex.
 import os
 
 SPEED_TABLE = config.get("report", {}).get("speed_table", False)
@@ -71,7 +73,7 @@ REPORT_FIGURE_WIDTH = {"fig9_twoblock_schematic": 0.45, "fig2_apparatus": 0.6}  
 REPORT_ACTIVE = [name for name, dem, _ in REPORT_FIGURES if config["dem"]["enabled"] or not dem]
 REPORT_FIGURE_PDFS = [f"{FIG}/{n}.pdf" for n in REPORT_ACTIVE]
 REPORT_FIGURE_SIDECARS = [f"{FIG}/{n}.json" for n in REPORT_ACTIVE]
-REPORT_GENERATED = expand("paper/generated/{part}.tex",
+REPORT_GENERATED = expand(f"{REPORT}/generated/{{part}}.tex",
                           part=["macros", "parameters", "grids", "claims", "crosscheck", "speed",
                                 "cost", "figures"])
 
@@ -108,21 +110,22 @@ rule report_inputs:
         cost=f"--cost {RES}/cost/scales.csv" if config["dem"]["enabled"] else "",
         twoblock=" ".join(f"{j}={RES}/twoblock/{j}.yaml" for j in sorted(TWOBLOCK)),
     shell:
-        "{PY} {input.script} --outdir paper/generated --tex-dir paper --claims {input.claims}"
+        "{PY} {input.script} --outdir {REPORT}/generated --tex-dir {REPORT} --claims {input.claims}"
         " --crosscheck {input.crosscheck} {params.speed} {params.cost} --parameters {input.parameters}"
         " --figures {params.figures} --section {params.section} --twoblock {params.twoblock}"
 
 
 rule paper:
-    """Target: paper/report.pdf (pdflatex twice; the PDF appears only when the build succeeded)."""
+    """Target: results/<scale>/report/report.pdf (pdflatex twice, run in the scale's report
+    folder; the PDF appears only when the build succeeded)."""
     input:
         tex="paper/report.tex",
         generated=REPORT_GENERATED,
         figures=REPORT_FIGURE_PDFS,
         script="workflow/scripts/build_pdf.py",
     output:
-        "paper/report.pdf",
+        f"{REPORT}/report.pdf",
     log:
         f"{RES}/logs/paper/report.log",
     shell:
-        "{PY} {input.script} {input.tex} --out {output} --log {log}"
+        "{PY} {input.script} {input.tex} --workdir {REPORT} --out {output} --log {log}"

@@ -101,7 +101,14 @@ properties:
   vibro: {type: string, default: build/vibro, description: "the vibro binary"}
   lmp: {type: string, default: lmp, description: "LAMMPS binary (rules/lammps.smk)"}
   results: {type: string, default: results, description: "root of the results/<scale>/ trees"}
-  figures: {type: string, default: figures, description: "folder of the figures and sidecars"}
+  slurm:
+    type: object
+    additionalProperties: false
+    description: "SLURM site details (rules/slurm.smk); the environment's VIBRO_SLURM_ACCOUNT / VIBRO_SLURM_PARTITION take precedence"
+    properties:
+      account: {type: string}
+      partition: {type: string}
+  verify_runs: {type: boolean, default: false, description: "target verify: make every table first (DEM runs included) instead of evaluating the existing ones (--config verify_runs=true)"}
 
   twoblock:
     type: object

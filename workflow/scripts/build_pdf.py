@@ -2,9 +2,11 @@
 into place only when every pass succeeded, so an interrupted or failed build leaves no
 complete-looking PDF.
 
-    build_pdf.py paper/report.tex --out paper/report.pdf --log LOG [--passes 2]
+    build_pdf.py paper/report.tex --workdir results/smoke/report --out results/smoke/report/report.pdf
+                 --log LOG [--passes 2]
 
-pdflatex runs in the document's folder (relative \\input and figure paths resolve there) with
+pdflatex runs in WORKDIR (default: the document's folder; relative \\input and figure paths
+resolve there, so one report.tex serves every scale's generated parts and figures) with
 -interaction=nonstopmode -halt-on-error. On failure the error lines and the end of the LaTeX
 log go to stderr and the whole log to LOG. Undefined references after the last pass are errors.
 SOURCE_DATE_EPOCH is the commit time of HEAD (unless set) and the trailer ID is empty, so the
@@ -50,11 +52,13 @@ def main(argv=None):
     p.add_argument("tex")
     p.add_argument("--out", required=True)
     p.add_argument("--log", required=True)
+    p.add_argument("--workdir", help="folder pdflatex runs in [the document's folder]")
     p.add_argument("--passes", type=int, default=2)
     p.add_argument("--pdflatex", default="pdflatex")
     a = p.parse_args(argv)
 
     tex = Path(a.tex).resolve()
+    workdir = Path(a.workdir).resolve() if a.workdir else tex.parent
     out, log = Path(a.out).resolve(), Path(a.log).resolve()
     if shutil.which(a.pdflatex) is None:
         print(f"build_pdf: {a.pdflatex} not found; install TeX Live with tools/setup.sh "
@@ -67,10 +71,11 @@ def main(argv=None):
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.stem}.build.", dir=out.parent))
     try:
         cmd = [a.pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-               f"-output-directory={tmp}", f"\\pdftrailerid{{}}\\input{{{tex.name}}}"]
+               f"-output-directory={tmp}", f"-jobname={tex.stem}",
+               f"\\pdftrailerid{{}}\\input{{{tex if a.workdir else tex.name}}}"]
         log_file = tmp / f"{tex.stem}.log"
         for n in range(1, a.passes + 1):
-            run = subprocess.run(cmd, cwd=tex.parent, env=env, capture_output=True, text=True,
+            run = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True,
                                  errors="replace", timeout=300)
             text = log_file.read_text(errors="replace") if log_file.exists() else run.stdout
             shutil.copyfile(log_file, log) if log_file.exists() else log.write_text(text)

@@ -3,7 +3,13 @@
   dem_config.py pack BASE.yaml --pressure P --seed S --vane {0,1} [--lid {spheres,plate}]
                      --packing OUT.csv --out OUT.yaml
   dem_config.py run  BASE.yaml --variant V --amplitude-um A --frequency F --pressure P --seed S
-                     --packing PACK.csv --transient T0 --measure T --out OUT.yaml [--set KEY=VALUE]
+                     [--packing PACK.csv] --transient T0 --measure T --out OUT.yaml [--set KEY=VALUE]
+
+`vibro dem` on a pack config pours, compacts, drops the lid and saves OUT.csv (plus its geometry
+sidecar). A run config without --packing makes vibro pour its own bed first (same seed, same
+preparation); a --packing that does not exist is refused (exit 2) before anything is written.
+Packing paths are written relative to the folder of OUT.yaml (vibro resolves them from there),
+so a config stays valid wherever its folder and the packings are moved together.
 
 Variants (SPEC section 3; seed Appendix B):
   vane       vane turning under the torque, glued-sphere lid (eta and K)
@@ -14,6 +20,7 @@ A pack job prepares the packing (pour, compact, lid drop) and runs one step of m
 """
 import argparse
 import copy
+import os
 import sys
 from pathlib import Path
 
@@ -43,11 +50,16 @@ def _set_path(cfg, dotted, value):
     node[keys[-1]] = value
 
 
-def pack_config(base, pressure, seed, vane, packing, lid="spheres"):
+def relative_to_config(path, out):
+    """PATH as vibro should read it from the config OUT: relative to OUT's folder."""
+    return os.path.relpath(Path(path).resolve(), Path(out).resolve().parent)
+
+
+def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None):
     cfg = copy.deepcopy(base)
     sc = cfg["scene"]
     sc.update(pressure=pressure, vane=bool(vane), amplitude=0.0, frequency=100.0,
-              save_packing=str(Path(packing).resolve()))
+              save_packing=relative_to_config(packing, out) if out else str(Path(packing).resolve()))
     sc["lid"] = {"model": lid}
     cfg["seed"] = int(seed)
     dt = float(cfg["time"]["dt"])
@@ -56,14 +68,15 @@ def pack_config(base, pressure, seed, vane, packing, lid="spheres"):
 
 
 def run_config(base, variant, amplitude_um, frequency, pressure, seed, packing, transient,
-               measure, overrides=()):
+               measure, overrides=(), out=None):
     if variant not in VARIANTS:
         raise SystemExit(f"dem_config: variant '{variant}' is not one of {sorted(VARIANTS)}")
     v = VARIANTS[variant]
     cfg = copy.deepcopy(base)
     sc = cfg["scene"]
-    sc.update(pressure=pressure, vane=v["vane"], frequency=frequency,
-              packing=str(Path(packing).resolve()))
+    sc.update(pressure=pressure, vane=v["vane"], frequency=frequency)
+    if packing is not None:
+        sc["packing"] = relative_to_config(packing, out) if out else str(Path(packing).resolve())
     sc["lid"] = {"model": v["lid"]}
     sc.setdefault("container", {})["friction"] = v["wall_friction"]
     cfg["seed"] = int(seed)
@@ -87,7 +100,8 @@ def main():
     p.add_argument("--out", required=True)
     p.add_argument("--pressure", type=float, required=True)
     p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--packing", required=True)
+    p.add_argument("--packing", help="pack: the CSV to write; run: the CSV to start from "
+                   "(omit it to let vibro pour a bed first)")
     p.add_argument("--vane", type=int, choices=[0, 1])
     p.add_argument("--lid", choices=["spheres", "plate"], default="spheres",
                    help="pack: the lid model the bed settles under")
@@ -100,17 +114,27 @@ def main():
     a = p.parse_args()
     base = yaml.safe_load(open(a.base))
     if a.mode == "pack":
+        for name in ("packing", "vane"):
+            if getattr(a, name) is None:
+                p.error(f"pack needs --{name}")
         text = "# vibro pack job (workflow/scripts/dem_config.py)\n" + yaml.safe_dump(
-            pack_config(base, a.pressure, a.seed, a.vane, a.packing, a.lid), sort_keys=False,
-            default_flow_style=None)
+            pack_config(base, a.pressure, a.seed, a.vane, a.packing, a.lid, a.out),
+            sort_keys=False, default_flow_style=None)
     else:
+        for name in ("variant", "amplitude_um", "frequency", "transient", "measure"):
+            if getattr(a, name) is None:
+                p.error(f"run needs --{name.replace('_', '-')}")
         try:
             float(a.amplitude_um)
         except (TypeError, ValueError):
             p.error(f"--amplitude-um is {a.amplitude_um!r}: expected a number (micrometres)")
+        if a.packing is not None and not Path(a.packing).is_file():
+            p.error(f"--packing '{a.packing}': no such packing file (make one with "
+                    f"`dem_config.py pack ... --packing {a.packing}` and `vibro dem` on that "
+                    "config, or omit --packing and vibro pours a bed first)")
         text = "# vibro run job (workflow/scripts/dem_config.py)\n" + run_config(
             base, a.variant, a.amplitude_um, a.frequency, a.pressure, a.seed, a.packing,
-            a.transient, a.measure, a.set)
+            a.transient, a.measure, a.set, a.out)
     write_text_atomic(a.out, text)
 
 

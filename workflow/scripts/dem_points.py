@@ -35,3 +35,18 @@ def all_points(dem):
 def packings(dem):
     """(kind, p, seed) of every packing the runs start from."""
     return sorted({(packing_kind(pt["variant"]), pt["p"], pt["seed"]) for pt in all_points(dem)})
+
+
+def speed_packings(cfg):
+    """(kind, p, seed) of the packings the speed-against-error runs start from (rules/speed.smk:
+    the first seed's, at the point's pressure, one per lid model)."""
+    sp = cfg.get("speed")
+    if not sp:
+        return []
+    p = dem_num(sp["point"]["pressure_Pa"])
+    return sorted({("plate" if lid == "plate" else "vane", p, 1) for lid in sp["lid"]})
+
+
+def all_packings(cfg):
+    """Every packing a whole config's DEM jobs make: the studies' and the speed runs'."""
+    return sorted(set(packings(cfg["dem"])) | set(speed_packings(cfg)))

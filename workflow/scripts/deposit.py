@@ -2,6 +2,7 @@
 
     deposit.py --out DIR [--root ROOT] [--file DEST=SRC ...] [--glob DEST=PATTERN ...]
                [--text DEST=TEXT ...]
+    deposit.py --check DIR
 
 --file copies one file to DIR/DEST (DEST ending in '/' keeps the file's name); a missing SRC is
 an error. --glob copies every file matching PATTERN (relative to ROOT, ** allowed) into DIR/DEST/,
@@ -10,6 +11,12 @@ keeping its path relative to the pattern's fixed leading folders; no match is al
 The deposit is built in a hidden sibling folder and renamed onto DIR when complete;
 MANIFEST.sha256 (sha256sum format, sorted, every file but itself) is written last, so
 `sha256sum -c MANIFEST.sha256` in DIR checks it.
+
+--check DIR verifies a finished deposit: MANIFEST.sha256 lists every file and each entry
+resolves with its digest; no file holds an absolute path of the machine that made it (the
+working directory, the repository root, $HOME); every path a vibro config in it names
+(scene.packing, scene.save_packing, scene.particles_file) is relative and resolves to a file
+of the deposit. Exit 1 with every problem listed.
 """
 import argparse
 import glob
@@ -109,14 +116,87 @@ def build(out, entries, texts=None):
     return out
 
 
+CONFIG_PATH_KEYS = ("packing", "save_packing", "particles_file")
+
+
+def machine_paths():
+    """Absolute folders of this machine that must not leak into a deposit."""
+    from wfio import REPO
+    paths = {os.getcwd(), str(REPO), os.path.realpath(os.getcwd()), str(REPO.resolve())}
+    home = os.environ.get("HOME", "")
+    if len(home) > 1:
+        paths.add(home)
+    return sorted(p for p in paths if len(p) > 1)
+
+
+def check(folder):
+    """Problems of a finished deposit (an empty list when it is sound)."""
+    import yaml
+    folder = Path(folder)
+    problems = []
+    manifest = folder / MANIFEST
+    if not manifest.is_file():
+        return [f"{manifest} is missing"]
+    listed = {}
+    for n, line in enumerate(manifest.read_text().splitlines(), 1):
+        digest, sep, path = line.partition("  ")
+        if not sep or len(digest) != 64:
+            problems.append(f"{MANIFEST} line {n} is not 'SHA256  PATH': {line!r}")
+            continue
+        listed[path] = digest
+        target = folder / path
+        if Path(path).is_absolute() or ".." in Path(path).parts:
+            problems.append(f"{MANIFEST} lists {path!r}: not a path inside the deposit")
+        elif not target.is_file():
+            problems.append(f"{MANIFEST} lists {path}, which does not exist")
+        elif sha256_of(target) != digest:
+            problems.append(f"{path}: sha256 differs from {MANIFEST}")
+    present = {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
+    for path in sorted(present - set(listed) - {MANIFEST}):
+        problems.append(f"{path} is in the deposit but not in {MANIFEST}")
+    leaks = [m.encode() for m in machine_paths()]
+    for path in sorted(present):
+        data = (folder / path).read_bytes()
+        for m in leaks:
+            if m in data:
+                problems.append(f"{path} holds the absolute path {m.decode()!r}")
+        if path.endswith(".yaml"):
+            try:
+                doc = yaml.safe_load(data)
+            except yaml.YAMLError:
+                continue
+            scene = doc.get("scene") if isinstance(doc, dict) else None
+            for key in CONFIG_PATH_KEYS if isinstance(scene, dict) else ():
+                if key not in scene:
+                    continue
+                ref = Path(str(scene[key]))
+                if ref.is_absolute():
+                    problems.append(f"{path}: scene.{key} is the absolute path {str(ref)!r}")
+                elif not ((folder / path).parent / ref).is_file():
+                    problems.append(f"{path}: scene.{key} '{ref}' does not resolve in the deposit")
+    return problems
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", required=True)
+    p.add_argument("--check", metavar="DIR", help="verify a finished deposit instead")
+    p.add_argument("--out")
     p.add_argument("--root", default=".")
     p.add_argument("--file", nargs="*", default=[], metavar="DEST=SRC")
     p.add_argument("--glob", nargs="*", default=[], metavar="DEST=PATTERN")
     p.add_argument("--text", nargs="*", default=[], metavar="DEST=TEXT")
     a = p.parse_args(argv)
+    if a.check:
+        problems = check(a.check)
+        for msg in problems:
+            print(f"deposit: {a.check}: {msg}", file=sys.stderr)
+        if problems:
+            return 1
+        n = len((Path(a.check) / MANIFEST).read_text().splitlines())
+        print(f"deposit: {a.check}: {n} files, every entry resolves, no absolute path")
+        return 0
+    if not a.out:
+        p.error("--out DIR is required (or --check DIR)")
     entries = plan(a.file, a.glob, a.root)
     texts = dict(_split(t, "--text") for t in a.text)
     out = build(a.out, entries, texts)

@@ -1,7 +1,7 @@
-"""Writes the generated parts of paper/report.tex (paper/generated/*.tex) from the workflow's
+"""Writes the generated parts of paper/report.tex (results/<scale>/report/generated/*.tex) from the workflow's
 tables, so that every number in the report comes from a file the workflow made.
 
-    report_inputs.py --outdir paper/generated --tex-dir paper --claims CLAIMS.csv
+    report_inputs.py --outdir results/S/report/generated --tex-dir results/S/report --claims CLAIMS.csv
         --crosscheck TABLE.csv [--speed SPEED.csv] --parameters reference/parameters.yaml
         --figures FIGURES.json --section SECTION.json --twoblock JOB=CONFIG.yaml ...
 
@@ -262,8 +262,11 @@ def check_scales(figures, scale):
         if f["active"]:
             got = json.loads(Path(f["sidecar"]).read_text()).get("scale")
             if got != scale:
-                raise SystemExit(f"report_inputs: {f['sidecar']} was made at scale {got!r}, "
-                                 f"this report is for {scale!r}; rerun its rule")
+                rule = json.loads(Path(f["sidecar"]).read_text()).get("rule", f["name"])
+                raise SystemExit(
+                    f"report_inputs: {f['sidecar']} was made at scale {got!r}, this report is "
+                    f"for {scale!r}; remake it with `snakemake -s workflow/Snakefile -c2 -R {rule} "
+                    f"paper --configfile workflow/config/{scale}.yaml`")
 
 
 def macros_tex(values, switches):

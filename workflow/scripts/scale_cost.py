@@ -5,7 +5,8 @@ runs and packings each scale's config asks for.
   scale_cost.py --steps-per-run N --runs VARIANT:BENCH.tsv ... --packs BENCH.tsv ...
                 --configs smoke.yaml quick.yaml paper.yaml --measured-scale S --out OUT.csv
 
-The DEM part only: the two-block and cross-check jobs take minutes at every scale. Per-step
+The DEM part only (study runs, speed-against-error runs, packings of both): the two-block and
+cross-check jobs take minutes at every scale. Per-step
 costs do not depend on the window length, so a smoke or quick measurement scales to the paper.
 """
 import argparse
@@ -16,8 +17,8 @@ import pandas as pd
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from dem_points import all_points, packings  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
+from dem_points import all_packings, all_points  # noqa: E402
+from wfio import REPO, write_csv_atomic  # noqa: E402
 
 
 def cpu_seconds(path):
@@ -47,9 +48,24 @@ def main():
         steps = (dem["time"]["transient"] + dem["time"]["measure"]) / dem["time"]["dt"]
         pts = all_points(dem)
         run_s = sum(per_step.get(pt["variant"], fallback) * steps for pt in pts)
-        packs = len(packings(dem))
+        # The speed-against-error runs (rules/speed.smk): one per distinct (dt, skin, lid)
+        # setting, each knob varied with the others at the production setting; the vane's cost.
+        sp = cfg.get("speed", {})
+        speed_steps = 0.0
+        if sp:
+            dt0 = float(dem["time"]["dt"])
+            base = Path(dem["base"]) if Path(dem["base"]).exists() else REPO / dem["base"]
+            skin0 = float(yaml.safe_load(base.read_text())["neighbor"]["skin"])
+            settings = ({(float(v), skin0, "spheres") for v in sp["dt_s"]}
+                        | {(dt0, float(v), "spheres") for v in sp["skin_m"]}
+                        | {(dt0, skin0, lid) for lid in sp["lid"]})
+            window = sp["time"]["transient"] + sp["time"]["measure"]
+            speed_steps = sum(window / dt for dt, _, _ in settings)
+        run_s += per_step.get("vane", fallback) * speed_steps
+        packs = len(all_packings(cfg))
         total_h = (run_s + packs * pack_s) / 3600
         rows.append(dict(scale=cfg["scale"], runs=len(pts), packings=packs,
+                         speed_runs=len(settings) if sp else 0,
                          steps_per_run=int(round(steps)), core_hours=total_h,
                          wall_hours_2_cores=total_h / 2, wall_hours_64_cores=total_h / 64,
                          measured_at=a.measured_scale,

@@ -1,4 +1,6 @@
-# Snakemake >= 8 twin of config.yaml (needs the snakemake-executor-plugin-slurm package).
+# Snakemake >= 8 twin of config.yaml (needs the snakemake-executor-plugin-slurm package); the
+# account and partition come from VIBRO_SLURM_ACCOUNT / VIBRO_SLURM_PARTITION or the config's
+# `slurm` section, as with config.yaml (rules/slurm.smk).
 #   snakemake -s workflow/Snakefile all --configfile workflow/config/paper.yaml --profile workflow/profiles/slurm
 executor: slurm
 jobs: 100
@@ -9,11 +11,5 @@ printshellcmds: true
 retries: 1
 max-jobs-per-second: 5
 default-resources:
-  slurm_account: "CHANGE_ME"
-  slurm_partition: "CHANGE_ME"
   runtime: 30
   mem_mb: 2000
-# set-resources:
-#   dem_run:
-#     runtime: 720
-#     slurm_partition: "long"

@@ -1,8 +1,13 @@
 # Snakemake 7.21 profile for a SLURM cluster (built-in executor, `--slurm`).
+#   export VIBRO_SLURM_ACCOUNT=myaccount VIBRO_SLURM_PARTITION=mypartition
 #   snakemake -s workflow/Snakefile all --configfile workflow/config/paper.yaml --profile workflow/profiles/slurm
-# Site details live only here: set your account and partition below. Rules carry their own
-# threads, runtime (minutes) and mem_mb; light rules (configs, tables, figures) run on the
-# submitting node (localrules). Snakemake 8 and later read config.v8+.yaml in this folder instead.
+# The account and partition come from those variables or from the workflow config
+# (`slurm: {account: ..., partition: ...}`); rules/slurm.smk stops with an error naming both
+# when neither gives them. Rules carry their own threads, runtime (minutes) and mem_mb; light
+# rules (configs, tables, figures) run on the submitting node (localrules). Snakemake 8 and
+# later read config.v8+.yaml in this folder instead (tests/workflow/test_slurm_profile.py keeps
+# the two the same). Per-rule overrides, e.g. a longer queue for the DEM runs:
+#   set-resources: ["dem_run:runtime=720", "dem_run:slurm_partition='long'"]
 slurm: true
 jobs: 100
 latency-wait: 60
@@ -12,11 +17,5 @@ printshellcmds: true
 retries: 1
 max-jobs-per-second: 5
 default-resources:
-  - "slurm_account='CHANGE_ME'"
-  - "slurm_partition='CHANGE_ME'"
   - runtime=30
   - mem_mb=2000
-# Per-rule overrides, e.g. a longer queue for the DEM runs once rules/dem.smk exists:
-# set-resources:
-#   - dem_run:runtime=720
-#   - dem_run:slurm_partition='long'

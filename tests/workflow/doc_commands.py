@@ -1,0 +1,136 @@
+"""Runs the command blocks of README.md, workflow/README.md and docs/*.md, so the docs cannot rot.
+
+    doc_commands.py BUILD/vibro [--list] [--only FILE]
+
+Marker convention (README.md, "Tests of the documentation"): the line before a fenced block
+without a language is one of
+    <!-- cmd: run -->                 run the block as written
+    <!-- cmd: twin                    run the lines up to --> instead (its smoke-sized twin)
+    ... -->
+    <!-- cmd: skip: REASON -->        do not run it
+A command block without a marker is an error, so a new command cannot go untested by accident.
+Blocks with a language (```yaml, ```python) are file examples and are not run.
+
+The blocks run in a copy of the checkout (tracked and untracked-but-not-ignored files, as a
+fresh clone plus local edits) next to the build, with build/ linked to the real build, from the
+copy's root, each block with `bash -euo pipefail`, in document order. Each block's wall time is
+printed. Exit 1 on the first failing block (its output is shown), 2 on a marker error.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+DOCS = ["README.md", "workflow/README.md"] + sorted(
+    str(p.relative_to(REPO)) for p in (REPO / "docs").glob("*.md"))
+MARKER = re.compile(r"<!--\s*cmd:\s*(run|skip|twin)\b(.*?)-->", re.S)
+
+
+class MarkerError(ValueError):
+    pass
+
+
+def blocks(path, text):
+    """(line, action, commands, detail) of every command block of a Markdown text."""
+    out = []
+    lines = text.splitlines()
+    i = 0
+    while i < len(lines):
+        m = re.match(r"^```(\S*)\s*$", lines[i])
+        if not m:
+            i += 1
+            continue
+        lang, start = m[1], i
+        j = i + 1
+        while j < len(lines) and not lines[j].startswith("```"):
+            j += 1
+        body = "\n".join(lines[start + 1:j])
+        i = j + 1
+        if lang:
+            continue
+        # The marker is the HTML comment that ends on the line just above the fence.
+        before = "\n".join(lines[:start])
+        mk = None
+        for mk in MARKER.finditer(before):
+            pass
+        if mk is None or before[mk.end():].strip():
+            raise MarkerError(f"{path}:{start + 1}: command block without a "
+                              "<!-- cmd: run|twin|skip --> marker on the line before it")
+        action, rest = mk[1], mk[2]
+        if action == "run":
+            out.append((start + 1, "run", body, ""))
+        elif action == "twin":
+            if not rest.strip():
+                raise MarkerError(f"{path}:{start + 1}: 'cmd: twin' with no commands")
+            out.append((start + 1, "twin", rest.strip("\n"), ""))
+        else:
+            reason = rest.lstrip(": ").strip()
+            if not reason:
+                raise MarkerError(f"{path}:{start + 1}: 'cmd: skip' needs a reason")
+            out.append((start + 1, "skip", body, reason))
+    return out
+
+
+def copy_tree(build, work):
+    if work.exists():
+        shutil.rmtree(work)
+    work.mkdir(parents=True)
+    files = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                           cwd=REPO, capture_output=True, check=True).stdout.split(b"\0")
+    for f in files:
+        if not f:
+            continue
+        src = REPO / os.fsdecode(f)
+        if src.is_file():
+            dst = work / os.fsdecode(f)
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dst)
+    (work / "build").symlink_to(build)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("vibro")
+    p.add_argument("--list", action="store_true", help="print the blocks, run nothing")
+    p.add_argument("--only", help="one document (path relative to the repository)")
+    a = p.parse_args(argv)
+    docs = [a.only] if a.only else DOCS
+    try:
+        todo = [(doc, *b) for doc in docs for b in blocks(doc, (REPO / doc).read_text())]
+    except MarkerError as e:
+        print(f"doc_commands: {e}", file=sys.stderr)
+        return 2
+    if a.list:
+        for doc, line, action, cmds, detail in todo:
+            print(f"{doc}:{line}: {action} {detail}\n{cmds}\n")
+        return 0
+    build = Path(a.vibro).resolve().parent
+    work = build / "doc-tree"
+    copy_tree(build, work)
+    env = dict(os.environ, PATH=f"/usr/bin:{os.environ.get('PATH', '')}")
+    total = time.monotonic()
+    for doc, line, action, cmds, detail in todo:
+        if action == "skip":
+            print(f"doc_commands: {doc}:{line}: skipped ({detail})")
+            continue
+        t0 = time.monotonic()
+        run = subprocess.run(["bash", "-euo", "pipefail", "-c", cmds], cwd=work, env=env,
+                             capture_output=True, text=True, timeout=1200)
+        dt = time.monotonic() - t0
+        if run.returncode != 0:
+            print(f"doc_commands: FAIL {doc}:{line} ({action}, exit {run.returncode}, {dt:.0f} s):"
+                  f"\n{cmds}\n--- output ---\n{run.stdout[-6000:]}{run.stderr[-6000:]}",
+                  file=sys.stderr)
+            return 1
+        print(f"doc_commands: {doc}:{line}: {action} ok in {dt:.1f} s")
+    print(f"doc_commands: every block ran, {time.monotonic() - total:.0f} s in all")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
