@@ -183,3 +183,18 @@ def test_targets_write_only_under_results(target):
     assert [p for p in outputs if not p.startswith("results/")] == []
     ignored = subprocess.run(["git", "check-ignore", "-q", "results/smoke/x"], cwd=REPO)
     assert ignored.returncode == 0
+
+
+def test_verify_runs_nothing_unless_asked(capsys):
+    import shutil
+    from conftest import SNAKEMAKE
+    if not shutil.which(SNAKEMAKE):
+        pytest.skip("Snakemake 7 not installed")
+    smoke = str(REPO / "workflow/config/smoke.yaml")
+    assert plan.main(["verify", "--configfile", smoke, "--forceall"]) == 0
+    out = capsys.readouterr().out
+    assert "1 jobs: verify 1" in out and "dem_run" not in out
+    assert plan.main(["verify", "--configfile", smoke, "--forceall", "--config",
+                      "verify_runs=true"]) == 0
+    out = capsys.readouterr().out
+    assert "dem_run 23" in out and "claims 1" in out

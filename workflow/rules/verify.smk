@@ -37,7 +37,8 @@ rule verify:
         claims="reference/claims.yaml",
         script="workflow/scripts/verify_existing.py",
         lib=["workflow/scripts/claims.py", "workflow/scripts/wfio.py"],
-        full=f"{RES}/verify/claims.csv" if config.get("verify_runs", False) else [],
+        # --config verify_runs=true arrives as the text "true".
+        full=f"{RES}/verify/claims.csv" if str(config.get("verify_runs")).lower() == "true" else [],
     params:
         out=f"{RES}/verify/claims_existing.csv",
         hint=("make the missing tables with `snakemake -s workflow/Snakefile -c2 verify --configfile "

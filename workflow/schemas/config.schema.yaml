@@ -108,7 +108,7 @@ properties:
     properties:
       account: {type: string}
       partition: {type: string}
-  verify_runs: {type: boolean, default: false, description: "target verify: make every table first (DEM runs included) instead of evaluating the existing ones (--config verify_runs=true)"}
+  verify_runs: {enum: [true, false, "true", "false"], default: false, description: "target verify: make every table first (DEM runs included) instead of evaluating the existing ones (--config verify_runs=true)"}
 
   twoblock:
     type: object

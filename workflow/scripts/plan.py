@@ -1,6 +1,6 @@
 """What a workflow target will run and what it will cost, before it starts.
 
-    plan.py TARGET ... [--configfile CONFIG.yaml] [--cores N]
+    plan.py TARGET ... [--configfile CONFIG.yaml] [--cores N] [--config KEY=VALUE ...] [--forceall]
 
 runs `snakemake -n` for the targets (nothing is executed), counts the jobs per rule and
 estimates the CPU time of the DEM jobs from measured per-step costs: this scale's own
@@ -86,7 +86,7 @@ def summary(jobs, config, cores=None, costs=None):
             text += f", {_duration(cpu / max(1, min(int(cores), sum(dem.values()))))} of wall time on {cores} cores"
         lines.append(text + f"; per-step costs from {costs['source']}")
     else:
-        lines.append("plan: no DEM job; the rest takes minutes")
+        lines.append("plan: no DEM job (the other jobs take seconds to minutes)")
     return lines
 
 
@@ -110,11 +110,17 @@ def main(argv=None):
     p.add_argument("targets", nargs="+")
     p.add_argument("--configfile", default=str(REPO / "workflow/config/quick.yaml"))
     p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--config", nargs="*", default=[], metavar="KEY=VALUE",
+                   help="passed to snakemake --config (e.g. verify_runs=true)")
+    p.add_argument("--forceall", action="store_true",
+                   help="the whole chain, as from a fresh clone, whatever exists already")
     p.add_argument("--snakemake", default="/usr/bin/snakemake")
     a = p.parse_args(argv)
     config = yaml.safe_load(Path(a.configfile).read_text())
     run = subprocess.run([a.snakemake, "-s", "workflow/Snakefile", *a.targets, "-n", "--nolock",
-                          "--configfile", a.configfile],
+                          "--configfile", a.configfile]
+                         + (["--forceall"] if a.forceall else [])
+                         + (["--config", *a.config] if a.config else []),
                          cwd=REPO, capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
         sys.stderr.write(run.stdout[-4000:] + run.stderr[-4000:])
