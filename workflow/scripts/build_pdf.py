@@ -71,8 +71,10 @@ def main(argv=None):
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.stem}.build.", dir=out.parent))
     try:
         cmd = [a.pdflatex, "-interaction=nonstopmode", "-halt-on-error", "-file-line-error",
-               f"-output-directory={tmp}", f"-jobname={tex.stem}",
-               f"\\pdftrailerid{{}}\\input{{{tex if a.workdir else tex.name}}}"]
+               # Paths relative to the folder pdflatex runs in: the log (which the deposit
+               # keeps) then names no absolute path of this machine.
+               f"-output-directory={os.path.relpath(tmp, workdir)}", f"-jobname={tex.stem}",
+               f"\\pdftrailerid{{}}\\input{{{os.path.relpath(tex, workdir)}}}"]
         log_file = tmp / f"{tex.stem}.log"
         for n in range(1, a.passes + 1):
             run = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True,
