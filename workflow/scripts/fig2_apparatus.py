@@ -52,9 +52,11 @@ def main():
     lid = members_of.get("lid", st.iloc[0:0])
     vane = members_of.get("vane", st.iloc[0:0])
 
-    fig = plt.figure(figsize=(7.2, 5.6))
+    # The scene is twice as wide as high: a wide, short figure, the 3D box zoomed to fill it and
+    # the colour bar close by, so the drawing has no large blank margins.
+    fig = plt.figure(figsize=(6.0, 4.2))
     ax = fig.add_subplot(projection="3d")
-    fig.subplots_adjust(left=0.0, right=0.92, bottom=0.02, top=0.97)
+    fig.subplots_adjust(left=-0.12, right=0.93, bottom=0.0, top=0.93)
     mm = 1e3
     rd = float(par["scene.container.disk_radius"])
     rc = float(par["scene.container.radius"])
@@ -70,16 +72,16 @@ def main():
     lid_back = lid[lid["y"] > 0]
     ax.scatter(lid_back["x"] * mm, lid_back["y"] * mm, lid_back["z"] * mm, color="0.55", s=5,
                depthshade=False, label=f"lid ({len(lid)} spheres, back half)")
-    fig.colorbar(sc, ax=ax, shrink=0.6, pad=0.08, label="grain speed [mm/s]")
+    fig.colorbar(sc, ax=ax, shrink=0.6, pad=0.06, label="grain speed [mm/s]")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
     ax.set_zlabel("z [mm]")
-    ax.set_box_aspect((2 * rc, 2 * rc, top))
+    ax.set_box_aspect((2 * rc, 2 * rc, top), zoom=1.25)
     ax.view_init(elev=14, azim=-90)
-    ax.legend(loc="upper left", fontsize=8)
-    ax.set_title(f"{n} grains (back half shown) at t = {t_end:.3g} s; A = "
+    ax.legend(loc="upper left", fontsize=8, bbox_to_anchor=(0.02, 0.98))
+    fig.suptitle(f"{n} grains (back half shown) at t = {t_end:.3g} s; A = "
                  f"{float(par['scene.amplitude']) * 1e6:.3g} um, f = {float(par['scene.frequency']):g} Hz, "
-                 f"p = {float(par['scene.pressure']):g} Pa", fontsize=9)
+                 f"p = {float(par['scene.pressure']):g} Pa", fontsize=9, x=0.5, y=0.985)
     figlib.finish(fig, args, [args.run])
 
 

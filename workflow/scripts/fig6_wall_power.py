@@ -4,6 +4,7 @@ import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -26,8 +27,10 @@ def main():
     ax.set_xlabel(r"$\Gamma = (2\pi f)^2 A / g$")
     ax.set_ylabel(r"$w_d / K$ [1/s]")
     ax.set_title(f"wall power over K (no lid, no vane; scale {args.scale})")
-    ax.legend(loc="lower right")
-    ins = ax.inset_axes([0.14, 0.58, 0.36, 0.34])
+    # w_d / K rises with Gamma from the lower left to the upper right: the inset sits in the
+    # empty lower-right corner, clear of the curve around Gamma = 1, and the key above it.
+    ax.legend(loc="upper left")
+    ins = ax.inset_axes([0.60, 0.16, 0.36, 0.28])
     for a, g in df.groupby("A_um"):
         ins.errorbar(g["f_Hz"], g["w_d"], yerr=g["w_d_err"], fmt="o-", ms=3, capsize=1.5)
     ins.set_xscale("log")
@@ -35,6 +38,9 @@ def main():
     ins.set_xlabel("f [Hz]", fontsize=8)
     ins.set_ylabel(r"$w_d$ [W]", fontsize=8)
     ins.tick_params(labelsize=7)
+    # Plain numbers on the inset's f axis: its minor ticks would print 2 x 10^2 and overlap.
+    ins.xaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ins.xaxis.set_minor_formatter(mticker.NullFormatter())
     figlib.finish(fig, args, [args.table])
 
 

@@ -1,18 +1,33 @@
 """Speed against error (SPEC section 7): relative error of each quantity against the reference
 setting, over the cost of the run, one panel per shortcut (time step, Verlet skin, lid model)
 and one for the contact-level impacts. Errors with their standard error (rheometer runs);
-points at zero error (the reference itself, or a bit-identical result) sit on the axis floor."""
+points at exactly zero error (the reference itself, or a bit-identical result) cannot sit on a
+log axis: they are drawn as open triangles on the panel's bottom edge and the legend says so."""
 import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
+import matplotlib.transforms as mtransforms
 import numpy as np
 import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
 
-FLOOR = 1e-7  # where exact (zero-error) points are drawn on the log axis
+
+
+def cost_axis(ax, xs):
+    """Log cost axis with labelled ticks even when the costs span less than a decade (the
+    rheometer panels: a factor of 2 to 4), where a log axis has no labelled major tick."""
+    ax.set_xscale("log")
+    xs = np.asarray([x for x in xs if x > 0], float)
+    if xs.size and xs.max() / xs.min() < 10:
+        ax.xaxis.set_major_locator(mticker.LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)))
+        ax.xaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.xaxis.set_minor_formatter(mticker.NullFormatter())
+    if xs.size:
+        ax.set_xlim(xs.min() / 1.25, xs.max() * 1.35)
 
 
 def main():
@@ -30,23 +45,51 @@ def main():
         # A two-grain impact costs milliseconds, below the process start-up: its cost axis is
         # the number of steps instead.
         xcol = "steps" if study == "impact" else "cost_s"
+        # Exact zeros go on the bottom edge (x in data, y in axes coordinates).
+        edge = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+        labelled = {}
         for (st, q), g in sel.groupby(["study", "quantity"]):
             g = g.sort_values(xcol)
-            err = np.maximum(g["error"].to_numpy(float), FLOOR)
-            lower = np.minimum(g["error_err"].fillna(0).to_numpy(float), err - FLOOR * 0.5)
-            ax.errorbar(g[xcol], err, yerr=[lower, g["error_err"].fillna(0)], fmt="o-", ms=4,
-                        capsize=2, label=q if study == "rheometer" else f"{st[7:]}: {q}")
+            err = g["error"].to_numpy(float)
+            sig = g["error_err"].fillna(0).to_numpy(float)
+            nz = err > 0
+            label = q if study == "rheometer" else f"{st[7:]}: {q}"
+            # Lower bars clipped just above zero: a bar reaching zero has no log position.
+            lower = np.minimum(sig[nz], err[nz] * 0.999)
+            line = ax.errorbar(g[xcol].to_numpy()[nz], err[nz], yerr=[lower, sig[nz]], fmt="o-",
+                               ms=4, capsize=2, label=label)
+            colour = line[0].get_color()
+            if (~nz).any():
+                ax.plot(g[xcol].to_numpy()[~nz], np.full((~nz).sum(), 0.02), "v", ms=6,
+                        mfc="none", color=colour, transform=edge, clip_on=False)
+            # One value label per x (the quantities of a setting share it), by the highest point.
             for x, y, v in zip(g[xcol], err, g["value"]):
-                ax.annotate(f"{v:g}" if not isinstance(v, str) else v, (x, y), fontsize=6.5,
-                            textcoords="offset points", xytext=(3, 3))
-        ax.set_xscale("log")
+                labelled[x] = (max(labelled.get(x, (0.0, v))[0], y), v)
         ax.set_yscale("log")
+        for x, (y, v) in labelled.items():
+            text = f"{v:g}" if not isinstance(v, str) else v
+            if y > 0:
+                ax.annotate(text, (x, y), fontsize=6.5, textcoords="offset points",
+                            xytext=(3, 4))
+            else:
+                ax.annotate(text, (x, 0.02), xycoords=edge, fontsize=6.5,
+                            textcoords="offset points", xytext=(5, 2))
+        if study == "impact":
+            ax.set_xscale("log")
+            xs = sel[xcol].to_numpy(float)
+            if xs.size:  # room on the right for the last point's label
+                ax.set_xlim(xs.min() / 1.3, xs.max() * 1.8)
+        else:
+            cost_axis(ax, sel[xcol])
+        if len(sel) and not (sel["error"] > 0).any():
+            ax.text(0.5, 0.5, "every setting gives exactly\nthe reference's result (error 0)",
+                    transform=ax.transAxes, ha="center", va="center", fontsize=8, color="0.3")
         ax.set_title(title)
-        ax.xaxis.set_minor_formatter(plt.NullFormatter())
         ax.set_xlabel("cost: steps" if study == "impact" else "cost: CPU time of the run [s]")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6.5, loc="upper right" if study == "impact" else "best")
     axes[0].set_ylabel("relative error against the reference")
-    fig.text(0.99, 0.005, f"scale {args.scale}; labels: the knob's value", fontsize=8,
+    fig.text(0.99, 0.005, f"scale {args.scale}; labels: the knob's value; open triangles on "
+             "the bottom edge: exactly zero error (the reference itself or identical bits)", fontsize=8,
              ha="right", va="bottom")
     figlib.finish(fig, args, [args.table])
 
