@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds and runs vibro's main job (the README's first command): the Snakemake
-# workflow at the quick scale (every figure, the claims table, paper/report.pdf).
+# workflow at the quick scale (every figure, the claims table and the report, all under
+# results/quick/; it prints its plan, the jobs and their estimated cost, before it starts).
 # Usage: bash tools/run.sh [smoke|quick|paper] [extra snakemake arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."

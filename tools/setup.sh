@@ -8,7 +8,7 @@ packages=(build-essential cmake git pkg-config libeigen3-dev libhdf5-dev libyaml
   libcli11-dev libboost-dev libgtest-dev googletest lammps snakemake python3-pandas
   python3-h5py python3-matplotlib python3-scipy python3-pytest python3-yaml python3-jsonschema
   texlive-latex-base texlive-latex-recommended texlive-fonts-recommended lmodern)
-# TeX Live (about 1 min to install, ~130 MB) is for paper/report.pdf (workflow rule `paper`).
+# TeX Live (~130 MB) is for results/<scale>/report/report.pdf (workflow rule `paper`).
 [ -n "${VIBRO_EXTRA_PACKAGES:-}" ] && packages+=(${VIBRO_EXTRA_PACKAGES})
 
 missing=()

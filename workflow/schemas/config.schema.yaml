@@ -144,7 +144,7 @@ properties:
     default: {}
 
   report:
-    description: the report paper/report.pdf (rules/paper.smk)
+    description: the report results/<scale>/report/report.pdf (rules/paper.smk)
     type: object
     additionalProperties: false
     properties:
