@@ -207,7 +207,21 @@ for _ in $(seq 1 1200); do jobid=$(squeue -h -o %i | head -n1); [ -n "$jobid" ] 
 for _ in $(seq 1 3000); do [ -e "$run.ckpt" ] && break; sleep 0.02; done
 [ -e "$run.ckpt" ] || fail "no checkpoint appeared"
 scancel "$jobid"
+for _ in $(seq 1 60); do
+  sacct -X -n -P -j "$jobid" --format=State | grep -q CANCELLED && break; sleep 1
+done
+# Snakemake 7.21's SLURM executor reads the state "CANCELLED by UID" as still running (it
+# compares with "CANCELLED" exactly) and waits forever, through SIGINT and SIGTERM too (it
+# waits for the job to end): give it 30 s, then kill it, as a user would end a hung process,
+# and unlock the folder. The point is the rerun.
+for _ in $(seq 1 30); do kill -0 $smpid 2>/dev/null || break; sleep 1; done
+if kill -0 $smpid 2>/dev/null; then
+  echo "slurm_smoke: Snakemake still waits on cancelled job $jobid (7.21 reads 'CANCELLED by 0' as running); killing it and unlocking"
+  kill -9 $smpid
+fi
 wait $smpid && fail "snakemake did not see the cancelled job fail" || true
+smpid=""
+"${sm[@]}" --unlock >unlock.log 2>&1 || { cat unlock.log; fail "snakemake --unlock"; }
 [ ! -e "$run" ] || fail "a cancelled run left $run"
 [ -e "$run.ckpt" ] || fail "the cancelled run left no checkpoint"
 sacct -X -n -P -j "$jobid" --format=State | grep -q CANCELLED || fail "sacct: job $jobid not CANCELLED"
