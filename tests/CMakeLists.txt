@@ -49,3 +49,14 @@ add_test(NAME fuzz_long COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuz
          --vibro $<TARGET_FILE:vibro> --cases 20000 --jobs 2 --seed 1012
          --skip-unless-env VIBRO_FUZZ_LONG)
 set_tests_properties(fuzz_long PROPERTIES LABELS fuzz-long TIMEOUT 7200 SKIP_RETURN_CODE 77)
+
+# The command blocks of README.md, workflow/README.md and docs/*.md (tests/workflow/doc_commands.py).
+add_test(NAME doc_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/workflow/doc_commands.py
+         $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(doc_commands PROPERTIES LABELS "docs;workflow" TIMEOUT 1200)
+
+# SLURM for real (tests/slurm/slurm_smoke.sh): a private cluster on this machine, the smoke
+# scale submitted through workflow/profiles/slurm. Label slurm; tools/test.sh (CI) leaves it out.
+add_test(NAME slurm_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_smoke.sh
+         $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_smoke PROPERTIES LABELS "slurm" TIMEOUT 3600 RUN_SERIAL TRUE)
