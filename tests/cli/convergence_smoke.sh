@@ -21,7 +21,7 @@ SECONDS=0
 /usr/bin/snakemake -s workflow/Snakefile --configfile workflow/config/smoke.yaml -c2 convergence \
   >conv.log 2>&1 || { tail -60 conv.log; fail "snakemake convergence failed (log above)"; }
 echo "convergence_smoke: target in ${SECONDS} s"
-for ext in png pdf json; do [ -s "figures/convergence.$ext" ] || fail "figures/convergence.$ext"; done
+for ext in png pdf json; do [ -s "results/smoke/figures/convergence.$ext" ] || fail "results/smoke/figures/convergence.$ext"; done
 /usr/bin/python3 - <<'PY' || fail "tables incomplete"
 import pandas as pd, yaml
 d = "results/smoke/convergence"

@@ -78,7 +78,7 @@ grep -q "output.snapshots" "$dir/err" || fail "no snapshots: message $(cat "$dir
 # The workflow plans the viewing target (config, run, bundle, movie) at the smoke scale.
 cd "$repo"
 /usr/bin/snakemake -s workflow/Snakefile --configfile workflow/config/smoke.yaml \
-  --config results="$dir/res" figures="$dir/figs" -n viewing >"$dir/plan" 2>&1 || fail "dry run: $(tail "$dir/plan")"
+  --config results="$dir/res" -n viewing >"$dir/plan" 2>&1 || fail "dry run: $(tail "$dir/plan")"
 for rule in viewing_run_config viewing_run viewing_bundle fig2_movie; do
   grep -q "^rule $rule:\|^localrule $rule:" "$dir/plan" || fail "dry run lacks $rule"
 done
