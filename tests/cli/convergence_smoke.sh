@@ -10,11 +10,8 @@ vibro=$(readlink -f "$1")
 build=$(dirname "$vibro")
 root=$(cd "$(dirname "$0")/../.." && pwd)
 work="$build/convergence-tree"
-rm -rf "$work"
-mkdir -p "$work"
-(cd "$root" && git ls-files -z --cached --others --exclude-standard) |
-  (cd "$root" && tar --null -T - -cf - 2>/dev/null) | tar -xf - -C "$work"
-ln -s "$build" "$work/build"
+source "$root/tests/checkout_copy.sh"
+checkout_copy "$root" "$work" "$build"
 cd "$work"
 fail() { echo "convergence_smoke: FAIL: $*" >&2; exit 1; }
 SECONDS=0

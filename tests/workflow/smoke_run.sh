@@ -9,12 +9,8 @@ vibro=$(readlink -f "$1")
 build=$(dirname "$vibro")
 root=$(cd "$(dirname "$0")/../.." && pwd)
 work="$build/smoke-tree"
-rm -rf "$work"
-mkdir -p "$work"
-# Tracked and untracked-but-not-ignored files: what a clean clone (plus local edits) holds.
-(cd "$root" && git ls-files -z --cached --others --exclude-standard) |
-  (cd "$root" && tar --null -T - -cf - 2>/dev/null) | tar -xf - -C "$work"
-ln -s "$build" "$work/build"
+source "$root/tests/checkout_copy.sh"
+checkout_copy "$root" "$work" "$build"
 cd "$work"
 fail() { echo "smoke_run: FAIL: $*" >&2; exit 1; }
 
