@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 #include "contact/hertz_history.hpp"
@@ -162,34 +160,24 @@ void Simulation::precompute_kicks() {
   // The factors of nve/sphere's half kick, computed as LAMMPS does each step (same rounding).
   const double dtf = 0.5 * dt_;
   const double dtfrotate = dtf / kSphereInertiaFactor;
-  kick_v_.resize(p_.size());
-  kick_w_.resize(p_.size());
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    // Body members move with their body, not by nve/sphere.
-    const bool free = body_of_[i] < 0;
-    kick_v_[i] = free ? dtf / p_.mass[i] : 0.0;
-    kick_w_[i] = free ? dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]) : 0.0;
-  }
-  // Per component for the flat loops; m g is the product the per-particle form forms.
+  // Per component for the flat loops (each particle's factor three times); m g is the product
+  // the per-particle form forms.
   kick_v3_.resize(3 * p_.size());
   kick_w3_.resize(3 * p_.size());
   gravity3_.resize(3 * p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) {
+    // Body members move with their body, not by nve/sphere.
+    const bool free = body_of_[i] < 0;
+    const double kick_v = free ? dtf / p_.mass[i] : 0.0;
+    const double kick_w = free ? dtfrotate / (p_.radius[i] * p_.radius[i] * p_.mass[i]) : 0.0;
     for (int d = 0; d < 3; ++d) {
-      kick_v3_[3 * i + d] = kick_v_[i];
-      kick_w3_[3 * i + d] = kick_w_[i];
+      kick_v3_[3 * i + d] = kick_v;
+      kick_w3_[3 * i + d] = kick_w;
       gravity3_[3 * i + d] = gravity_mass_[i] * gravity_[d];
     }
   }
 }
 
-namespace {
-
-// Non-zero if s is not finite: inf and NaN survive the product with 0 as NaN, which is unequal
-// to everything. A flag that ORs into an integer keeps the loops branch-free.
-inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 == 0.0)); }
-
-}  // namespace
 
 bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq) {
   const std::size_t c = 3 * i_begin, count = 3 * (i_end - i_begin);
@@ -246,36 +234,34 @@ void Simulation::update_lists(double max_speed_sq) {
   }
 }
 
+bool Simulation::half_kick(std::size_t i_begin, std::size_t i_end) {
+  const std::size_t c = 3 * i_begin;
+  return half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c,
+                        p_.omega.data()->data() + c, p_.f.data()->data() + c,
+                        p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
+                        direct_forces() ? gravity3_.data() + c : nullptr) == 0;
+}
+
+void Simulation::ledger_terms(std::size_t i, double terms[3]) const {
+  const Vec3 vsum = v_prev_[i] + p_.v[i];
+  const Vec3 wsum = w_prev_[i] + p_.omega[i];
+  terms[0] = (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
+  terms[1] = (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
+  terms[2] = 2.0 * p_.mass[i] * gravity_.dot(vsum);
+}
+
 bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
-  unsigned bad = 0;
-  if (!track_energy_) {
-    const std::size_t c = 3 * i_begin;
-    bad = half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c,
-                         p_.omega.data()->data() + c, p_.f.data()->data() + c,
-                         p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
-                         direct_forces() ? gravity3_.data() + c : nullptr);
-    return bad == 0;
-  }
-  // The ledger's sums run in grain order, as they always have (same bits).
-  double w_pair = works[0], w_wall = works[1], w_grav = works[2];
+  const bool finite = half_kick(i_begin, i_end);
+  if (!track_energy_) return finite;
+  // The ledger's sums run in grain order, as they always have (same bits). Body members move
+  // with their body; their contact loads are booked through it.
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    p_.v[i] += kick_v_[i] * p_.f[i];
-    p_.omega[i] += kick_w_[i] * p_.torque[i];
-    const Vec3& v = p_.v[i];
-    const Vec3& w = p_.omega[i];
-    bad |= not_finite((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z()));
-    // Body members move with their body; their contact loads are booked through it.
     if (body_of_[i] >= 0) continue;
-    const Vec3 vsum = v_prev_[i] + v;
-    const Vec3 wsum = w_prev_[i] + w;
-    w_pair += (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
-    w_wall += (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
-    w_grav += 2.0 * p_.mass[i] * gravity_.dot(vsum);
+    double terms[3];
+    ledger_terms(i, terms);
+    for (int q = 0; q < 3; ++q) works[q] += terms[q];
   }
-  works[0] = w_pair;
-  works[1] = w_wall;
-  works[2] = w_grav;
-  return bad == 0;
+  return finite;
 }
 
 void Simulation::begin_ledger_step() {

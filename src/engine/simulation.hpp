@@ -142,6 +142,10 @@ class Simulation {
   // Second half kick, with the ledger's works of [i_begin, i_end) added to `works` (pair,
   // wall, gravity) when the ledger is on; false if a velocity became non-finite.
   bool kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]);
+  // Second half kick (gravity first when forces are formed in place); false if non-finite.
+  bool half_kick(std::size_t i_begin, std::size_t i_end);
+  // Grain i's ledger works this step (pair, wall, gravity), before the factor dt/4.
+  void ledger_terms(std::size_t i, double terms[3]) const;
   // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).
   bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
   void add_ledger_works(const double works[3]);
@@ -215,8 +219,8 @@ class Simulation {
   // Per pruned entry, for threaded passes: force on the owner, n x F_t, touching flag.
   std::vector<Vec3> entry_force_, entry_ncft_;
   std::vector<unsigned char> entry_touching_;
-  std::vector<double> kick_v_, kick_w_;  // dt/(2m), dt/(2 * 0.4 m r^2)
-  std::vector<double> kick_v3_, kick_w3_, gravity3_;  // the same per component, and m g
+  // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
+  std::vector<double> kick_v3_, kick_w3_, gravity3_;
   // Per-grain force parts (the ledger needs them separately) and the previous step's (swapped,
   // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;

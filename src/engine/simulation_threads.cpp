@@ -79,25 +79,12 @@ std::size_t Simulation::chunk_begin(std::size_t n, int tid) const {
 }
 
 bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
-  unsigned bad = 0;
-  double* terms = ledger_terms_.data();
+  const bool finite = half_kick(i_begin, i_end);
+  if (!track_energy_) return finite;
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    p_.v[i] += kick_v_[i] * p_.f[i];
-    p_.omega[i] += kick_w_[i] * p_.torque[i];
-    const Vec3& v = p_.v[i];
-    const Vec3& w = p_.omega[i];
-    const double probe = ((v.x() + v.y() + v.z()) + (w.x() + w.y() + w.z())) * 0.0;
-    bad |= static_cast<unsigned>(!(probe == 0.0));
-    if (!track_energy_ || body_of_[i] >= 0) continue;
-    const Vec3 vsum = v_prev_[i] + v;
-    const Vec3 wsum = w_prev_[i] + w;
-    terms[3 * i] =
-        (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
-    terms[3 * i + 1] =
-        (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
-    terms[3 * i + 2] = 2.0 * p_.mass[i] * gravity_.dot(vsum);
+    if (body_of_[i] < 0) ledger_terms(i, ledger_terms_.data() + 3 * i);
   }
-  return bad == 0;
+  return finite;
 }
 
 void Simulation::forces_threaded(int tid, bool update_history) {
