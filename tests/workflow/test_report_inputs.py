@@ -172,3 +172,80 @@ def test_build_pdf_success_and_failure(tmp_path):
     assert not [p for p in tmp_path.iterdir() if ".build." in p.name]   # temp folder removed
     res, out = build(tmp_path, "see \\ref{nowhere}")
     assert res.returncode != 0 and not out.exists() and "nowhere" in res.stderr
+
+
+def write_runs(tmp_path):
+    """Two kinds of run; the vane runs come from two packings, one of them shared by two runs."""
+    rows = [dict(variant="vane", p_Pa=92.0, seed=1, A_um=26.0, packing_solid_fraction=0.541,
+                 packing_bed_height_m=0.0339, packing_lid_z_m=0.0355),
+            dict(variant="vane", p_Pa=92.0, seed=1, A_um=58.0, packing_solid_fraction=0.541,
+                 packing_bed_height_m=0.0339, packing_lid_z_m=0.0355),
+            dict(variant="vane", p_Pa=368.0, seed=1, A_um=26.0, packing_solid_fraction=0.562,
+                 packing_bed_height_m=0.0330, packing_lid_z_m=0.0346),
+            dict(variant="novane", p_Pa=92.0, seed=1, A_um=26.0, packing_solid_fraction=float("nan"),
+                 packing_bed_height_m=float("nan"), packing_lid_z_m=float("nan"))]
+    pd.DataFrame(rows).to_csv(tmp_path / "study_runs.csv", index=False)
+    return [str(tmp_path / "study_runs.csv")]
+
+
+def run_with(tmp_path, extra):
+    figures = write_inputs(tmp_path)
+    argv = ["--outdir", str(tmp_path / "gen"), "--tex-dir", str(tmp_path),
+            "--claims", str(tmp_path / "claims.csv"), "--crosscheck", str(tmp_path / "xc.csv"),
+            "--parameters", str(REPO / "reference/parameters.yaml"), "--figures", json.dumps(figures),
+            "--section", json.dumps({"scale": "smoke", "dem": {"enabled": True}})] + extra
+    assert ri.main(argv) == 0
+    return {p.name: p.read_text() for p in (tmp_path / "gen").iterdir()}
+
+
+def test_packings_table_one_row_per_kind_with_ranges(tmp_path):
+    out = run_with(tmp_path, ["--packings"] + write_runs(tmp_path))
+    rows = [ln for ln in out["packings.tex"].splitlines() if ln.startswith(("vane", "novane"))]
+    # three distinct packings (the two 92 Pa vane runs share one); old runs without the
+    # packing record show "--", not nan
+    assert rows == ["novane & 1 & -- & -- & -- \\\\", "vane & 2 & 0.541--0.562 & 33--33.9 & 34.6--35.5 \\\\"]
+    m = out["macros.tex"]
+    assert r"\vbpackingstrue" in m and r"\vbdef{packing:count}{3}" in m
+    assert r"\vbdef{packing:phi:range}{0.541--0.562}" in m and r"\vbconvergencefalse" in m
+
+
+REDUCED = REPO / "reference/convergence/reduced_26um_1000Hz"
+
+
+def test_convergence_table_from_a_committed_study(tmp_path):
+    out = run_with(tmp_path, ["--convergence-table", str(REDUCED / "table.csv"),
+                              "--convergence-answers", str(REDUCED / "answers.csv")])
+    table = pd.read_csv(REDUCED / "table.csv")
+    m = out["macros.tex"]
+    assert r"\vbconvergencetrue" in m and r"\vbdef{conv:t0}{1}" in m and r"\vbdef{conv:T}{3}" in m
+    assert r"\vbdef{conv:compare:t0}{0.5}" in m and r"\vbdef{conv:runs}{2}" in m
+    assert r"\vbdef{conv:target:K}{5}" in m and r"\vbdef{conv:target:omega}{10}" in m
+    # the largest quick-window bias on <Omega>, in percent, from the table itself
+    worst = table[table.quantity == "omega_deg_s"].rel_diff.abs().max()
+    assert rf"\vbdef{{conv:bias:omega:max}}{{{ri.number(100 * worst, 2)}}}" in m
+    body = [ln for ln in out["convergence.tex"].splitlines() if "Hz &" in ln]
+    assert len(body) == len(table)                    # one row per run and quantity
+    loose_K = next(ln for ln in body if "$K$" in ln and "& loose &" in ln)
+    row = table[(table.prep == "loose") & (table.quantity == "K")].iloc[0]
+    assert ri.value_pm(row.value_seed, row.se_seed) in loose_K
+    assert "not reached" in loose_K                   # agree_after_s is empty in this study
+
+
+def test_convergence_needs_both_files(tmp_path):
+    with pytest.raises(SystemExit, match="go together"):
+        run_with(tmp_path, ["--convergence-table", str(REDUCED / "table.csv")])
+
+
+@needs_tex
+def test_generated_convergence_and_packing_tables_compile(tmp_path):
+    out = run_with(tmp_path, ["--packings"] + write_runs(tmp_path) + [
+        "--convergence-table", str(REDUCED / "table.csv"),
+        "--convergence-answers", str(REDUCED / "answers.csv")])
+    tex = tmp_path / "doc.tex"
+    tex.write_text("\\documentclass{article}\\usepackage{booktabs,longtable,array,textcomp}"
+                   "\\newcommand{\\vbcaptionconvergence}{c}\\begin{document}"
+                   + out["packings.tex"] + out["convergence.tex"] + "\\end{document}\n")
+    cmd = [sys.executable, str(SCRIPTS / "build_pdf.py"), str(tex), "--out",
+           str(tmp_path / "doc.pdf"), "--log", str(tmp_path / "doc.log")]
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr

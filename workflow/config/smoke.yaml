@@ -59,6 +59,7 @@ dem:
 
 report:
   speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
+  convergence: null    # the seed-window study (reference/convergence) is of the full apparatus, not this one
 
 # Speed against error (rules/speed.smk): one rheometer point from the first vane packing,
 # rerun with each shortcut; the first dt is the reference of the dt runs.

@@ -1,6 +1,7 @@
 # Shared names for the rules: interpreter, scale, folders, and the helpers that pass a config
 # section to a script (it goes into the figure's provenance sidecar).
 import json
+import os
 import shlex
 import sys
 
@@ -18,6 +19,21 @@ VIBRO = config["vibro"]
 FIGLIB = ["workflow/scripts/figlib.py", "workflow/scripts/wfio.py"]
 
 DEM_ENABLED = config["dem"]["enabled"]
+
+# The convergence study at the seed's windows that the report and Figures 1 and 3 show (the
+# target `convergence`'s tables, copied there as reference/convergence/README.md says); left
+# out, with a note in the report, while the folder holds no study.
+# `report.convergence` is one folder or a list of them (a study run in parts, each part the
+# target at a cut config); `null` turns it off (the smoke scale: another apparatus).
+_conv = config.get("report", {}).get("convergence", "reference/convergence")
+REPORT_CONVERGENCE = [_conv] if isinstance(_conv, str) else list(_conv or [])
+REPORT_CONVERGENCE_FILES = {k: [f"{d}/{k}.csv" for d in REPORT_CONVERGENCE]
+                            for k in ("table", "answers", "running_means")}
+REPORT_HAS_CONVERGENCE = bool(REPORT_CONVERGENCE) and all(
+    os.path.exists(f) for files in REPORT_CONVERGENCE_FILES.values() for f in files)
+SEED_WINDOW_TABLE = REPORT_CONVERGENCE_FILES["table"] if REPORT_HAS_CONVERGENCE else []
+SEED_WINDOW_ARG = (f"--seed-window {' '.join(SEED_WINDOW_TABLE)}" if REPORT_HAS_CONVERGENCE
+                   else "")
 
 
 def file_digest(path):

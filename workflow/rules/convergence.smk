@@ -25,7 +25,8 @@ CONV_LIB = ["workflow/scripts/convergence_config.py", "workflow/scripts/dem_conf
             "workflow/scripts/wfio.py"]
 
 
-localrules: conv_pack_config, conv_run_config, conv_analysis, conv_figure, convergence
+localrules: conv_pack_config, conv_run_config, conv_analysis, conv_figure, conv_report_figure,
+    convergence
 
 
 rule conv_pack_config:
@@ -141,6 +142,7 @@ rule conv_analysis:
 rule conv_figure:
     input:
         series=f"{CONV_DIR}/running_means.csv",
+        table=f"{CONV_DIR}/table.csv",
         script="workflow/scripts/convergence_figure.py",
         lib=FIGLIB,
     output:
@@ -148,7 +150,24 @@ rule conv_figure:
     params:
         args=figure_args("convergence", "conv_figure", CONV),
     shell:
-        "{PY} {input.script} --series {input.series} {params.args}"
+        "{PY} {input.script} --series {input.series} --table {input.table} {params.args}"
+
+
+rule conv_report_figure:
+    """The report's convergence figure, from the study at the seed's windows committed in
+    REPORT_CONVERGENCE (config report.convergence; by default reference/convergence), so that
+    every scale's report shows how far its windows sit from the seed's without rerunning it."""
+    input:
+        series=REPORT_CONVERGENCE_FILES["running_means"],
+        table=REPORT_CONVERGENCE_FILES["table"],
+        script="workflow/scripts/convergence_figure.py",
+        lib=FIGLIB,
+    output:
+        **figure_files("convergence_seed"),
+    params:
+        args=figure_args("convergence_seed", "conv_report_figure", {"source": REPORT_CONVERGENCE}),
+    shell:
+        "{PY} {input.script} --series {input.series} --table {input.table} {params.args}"
 
 
 rule convergence:

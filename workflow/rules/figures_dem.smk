@@ -32,14 +32,16 @@ rule dem_eta_analysis:
 rule fig1_K_map:
     input:
         table=f"{TAB}/fig1_K_map.csv",
+        seed_window=SEED_WINDOW_TABLE,
         script="workflow/scripts/fig1_K_map.py",
-        lib=FIGLIB,
+        lib=FIGLIB + ["workflow/scripts/seed_window_marks.py"],
     output:
         **figure_files("fig1_K_map"),
     params:
         args=figure_args("fig1_K_map", "fig1_K_map", DEM["studies"]["fig1_K_map"]),
+        seed_window=SEED_WINDOW_ARG,
     shell:
-        "{PY} {input.script} --table {input.table} {params.args}"
+        "{PY} {input.script} --table {input.table} {params.seed_window} {params.args}"
 
 
 rule fig2_apparatus:
@@ -63,17 +65,19 @@ rule fig3_eta_gamma:
         # The experimental file is optional: an input when it exists, so adding it (a changed
         # set of inputs) reruns the figure.
         experiment=lambda w: [p for p in [config["experiment"]["fig3a"]] if os.path.isfile(p)],
+        seed_window=SEED_WINDOW_TABLE,
         script="workflow/scripts/fig3_eta_gamma.py",
-        lib=FIGLIB,
+        lib=FIGLIB + ["workflow/scripts/seed_window_marks.py"],
     output:
         **figure_files("fig3_eta_gamma"),
     params:
         experiment=config["experiment"]["fig3a"],
+        seed_window=SEED_WINDOW_ARG,
         args=figure_args("fig3_eta_gamma", "fig3_eta_gamma",
                          {k: DEM["studies"][k] for k in ("fig3_eta_gamma", "fig3_K_gamma")}),
     shell:
         "{PY} {input.script} --eta {input.eta} --K {input.K} --fit {input.fit}"
-        " --experiment {params.experiment}"
+        " --experiment {params.experiment} {params.seed_window}"
         " {params.args}"
 
 

@@ -9,6 +9,7 @@
 import os
 
 SPEED_TABLE = config.get("report", {}).get("speed_table", False)
+# REPORT_CONVERGENCE (rules/common.smk): the study at the seed's windows the report shows.
 SPEED_CSV = f"{RES}/speed/speed_vs_error.csv"
 FIG3A = config.get("experiment", {}).get("fig3a", "reference/experiment/fig3a_eta_vs_gamma.csv")
 FIG3A_TEX = FIG3A.replace("_", "\\_")
@@ -44,6 +45,12 @@ REPORT_FIGURES = [
     ("fig6_wall_power", True,
      "Power fed into the bed by the shaken walls, per grain and divided by $K$, against "
      "$\\Gamma$ (no lid, no vane, walls without tangential forces)."),
+    ("convergence_seed", True,
+     "Convergence of the windows at the seed's length (the committed study in "
+     "\\texttt{" + (", ".join(REPORT_CONVERGENCE) or "(none)").replace("_", "\\_") + "}): running means from $t_0$ "
+     "(thick) and means of sliding windows (thin) of $K$ without the vane, "
+     "$\\langle\\Omega\\rangle$ with it and the lid height, for both preparations of the bed; "
+     "bands: $\\pm1$ block standard error; dashed: $t_0$; grey: the quick scale's window."),
     ("speed_vs_error", True,
      "Cost of a run (CPU time) against the error it makes in $K$, $\\langle\\Omega\\rangle$ "
      "and the lid height, for each numerical knob: (a) the time step, against the finest; (b) "
@@ -70,12 +77,18 @@ REPORT_FIGURES = [
      "(Table~\\ref{tab:crosscheck}); failures would be drawn in red."),
 ]
 REPORT_FIGURE_WIDTH = {"fig9_twoblock_schematic": 0.45, "fig2_apparatus": 0.6}  # else 0.85
-REPORT_ACTIVE = [name for name, dem, _ in REPORT_FIGURES if config["dem"]["enabled"] or not dem]
+REPORT_AVAILABLE = {"convergence_seed": REPORT_HAS_CONVERGENCE}
+REPORT_ACTIVE = [name for name, dem, _ in REPORT_FIGURES
+                 if (config["dem"]["enabled"] or not dem) and REPORT_AVAILABLE.get(name, True)]
 REPORT_FIGURE_PDFS = [f"{FIG}/{n}.pdf" for n in REPORT_ACTIVE]
 REPORT_FIGURE_SIDECARS = [f"{FIG}/{n}.json" for n in REPORT_ACTIVE]
 REPORT_GENERATED = expand(f"{REPORT}/generated/{{part}}.tex",
                           part=["macros", "parameters", "grids", "claims", "crosscheck", "speed",
-                                "cost", "figures"])
+                                "cost", "figures", "packings", "convergence"])
+REPORT_RUN_TABLES = ([f"{RES}/tables/{s}_runs.csv" for s in sorted(config["dem"]["studies"])]
+                     if config["dem"]["enabled"] else [])
+REPORT_CONVERGENCE_USED = (REPORT_CONVERGENCE_FILES if config["dem"]["enabled"]
+                           and REPORT_HAS_CONVERGENCE else {})
 
 
 def report_figures_json():
@@ -95,6 +108,8 @@ rule report_inputs:
         crosscheck=f"{RES}/crosscheck/table.csv",
         speed=SPEED_CSV if SPEED_TABLE else [],
         cost=f"{RES}/cost/scales.csv" if config["dem"]["enabled"] else [],
+        runs=REPORT_RUN_TABLES,
+        convergence=[f for files in REPORT_CONVERGENCE_USED.values() for f in files],
         parameters="reference/parameters.yaml",
         twoblock=expand(f"{RES}/twoblock/{{job}}.yaml", job=sorted(TWOBLOCK)),
         sidecars=REPORT_FIGURE_SIDECARS,
@@ -109,10 +124,15 @@ rule report_inputs:
         speed=f"--speed {SPEED_CSV}" if SPEED_TABLE else "",
         cost=f"--cost {RES}/cost/scales.csv" if config["dem"]["enabled"] else "",
         twoblock=" ".join(f"{j}={RES}/twoblock/{j}.yaml" for j in sorted(TWOBLOCK)),
+        packings=(f"--packings {' '.join(REPORT_RUN_TABLES)}" if REPORT_RUN_TABLES else ""),
+        convergence=(f"--convergence-table {' '.join(REPORT_CONVERGENCE_USED['table'])}"
+                     f" --convergence-answers {' '.join(REPORT_CONVERGENCE_USED['answers'])}"
+                     if REPORT_CONVERGENCE_USED else ""),
     shell:
         "{PY} {input.script} --outdir {REPORT}/generated --tex-dir {REPORT} --claims {input.claims}"
         " --crosscheck {input.crosscheck} {params.speed} {params.cost} --parameters {input.parameters}"
-        " --figures {params.figures} --section {params.section} --twoblock {params.twoblock}"
+        " --figures {params.figures} --section {params.section} {params.packings}"
+        " {params.convergence} --twoblock {params.twoblock}"
 
 
 rule paper:

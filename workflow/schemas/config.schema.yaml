@@ -154,6 +154,15 @@ properties:
         description: >-
           include the speed-against-error table, results/<scale>/speed/speed_vs_error.csv
           (columns knob, value, cost_s, quantity, error); true makes that file an input
+      convergence:
+        type: [string, array, "null"]
+        items: {type: string}
+        default: reference/convergence
+        description: >-
+          folder, or list of folders (a study run in parts), of a convergence study at the
+          seed's windows (table.csv, answers.csv, running_means.csv of the target
+          `convergence`): the report shows it and Figures 1 and 3 mark its points; null, or a
+          folder without those files, leaves it out
     default: {}
 
   dem:

@@ -50,6 +50,13 @@ def read_summary(path):
                 for k, v in f["summary"].attrs.items()}
 
 
+def read_torque(path):
+    """The vane's applied torque [N m] from the run's /parameters (nan without a vane)."""
+    with h5py.File(path, "r") as f:
+        p = f["parameters"].attrs
+        return float(p["scene.torque"]) if "scene.torque" in p else math.nan
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--section", required=True)
@@ -91,6 +98,7 @@ def main():
             table_rows.append(dict(
                 key, solid_fraction=s.get("packing_solid_fraction", math.nan),
                 bed_height_m=s.get("packing_bed_height_m", math.nan),
+                torque_N_m=read_torque(path) if variant == "vane" else math.nan,
                 compare_t0_s=q0, compare_T_s=qT, value_compare=vq, se_compare=eq,
                 t0_s=t0, T_s=T, value_seed=vs, se_seed=es,
                 diff_in_se=difference_in_se(vq, eq, vs, es),

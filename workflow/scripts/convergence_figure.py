@@ -1,8 +1,9 @@
 """Convergence figure: for each drive point (rows) and quantity (columns: K without the vane,
 <Omega> with it, the lid height with it), the sliding-window means of both preparations against
 time with bands of +-1 block standard error, the running mean from t0 as a thicker line with
-its band, and the seed's t0 and the compared (quick-scale) window marked."""
-import json
+its band, and the seed's t0 and the compared (quick-scale) window marked. The windows and the
+preparations come from the study's table (--table), so a figure drawn from a committed study
+(reference/convergence) shows the windows that study was made with."""
 import sys
 from pathlib import Path
 
@@ -20,16 +21,22 @@ COLUMNS = [("K", ("novane", "vane"), "K [J]"), ("omega_deg_s", ("vane",), r"$\Om
 
 def main():
     p = figlib.figure_parser(__doc__)
-    p.add_argument("--series", required=True)
+    p.add_argument("--series", required=True, nargs="+", help="running_means.csv (one per part)")
+    p.add_argument("--table", required=True, nargs="+",
+                   help="the study's table.csv (windows, preparations), one per part")
     args = p.parse_args()
     figlib.use_style()
-    sec = json.loads(args.section)
-    df = pd.read_csv(args.series)
+    df = pd.concat([pd.read_csv(s) for s in args.series], ignore_index=True)
+    table = pd.concat([pd.read_csv(t) for t in args.table], ignore_index=True)
     points = sorted({(a, f) for a, f in zip(df["A_um"], df["f_Hz"])}, key=lambda af: (af[0], -af[1]))
-    preps = list(sec.get("preparations", sorted(df["prep"].unique())))
+    preps = list(dict.fromkeys(table["prep"]))
     colors = dict(zip(preps, ["tab:orange", "tab:blue", "tab:green", "tab:red"]))
-    t0 = float(sec["time"]["transient"])
-    q0, qT = float(sec["compare_window"]["transient"]), float(sec["compare_window"]["measure"])
+    windows = {c: sorted(set(table[c])) for c in ("t0_s", "compare_t0_s", "compare_T_s")}
+    if any(len(v) != 1 for v in windows.values()):
+        raise SystemExit(f"convergence_figure: {' '.join(args.table)} mix windows {windows}; "
+                         "one study has one seed window and one compared window")
+    t0 = float(windows["t0_s"][0])
+    q0, qT = float(windows["compare_t0_s"][0]), float(windows["compare_T_s"][0])
     fig, axes = plt.subplots(len(points), 3, figsize=(11, 2.6 * len(points) + 0.6), squeeze=False)
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08 + 0.12 / len(points), top=0.93,
                         wspace=0.32, hspace=0.45)
@@ -61,7 +68,7 @@ def main():
         with_lines[0].legend(fontsize=6.5, loc="best")
     fig.text(0.01, 0.005, f"scale {args.scale}; dashed: t0 = {t0:g} s; grey: the compared window "
              f"({q0:g} + {qT:g} s); bands: +-1 block s.e.", fontsize=8, va="bottom")
-    figlib.finish(fig, args, [args.series])
+    figlib.finish(fig, args, args.series + args.table)
 
 
 if __name__ == "__main__":

@@ -2,6 +2,8 @@
 
 Left: the map of log10 K on the (f, A) grid of the runs (one cell per run, grid values on the
 axes). Right: K(f) per A with the runs' standard errors, the Gamma = 1 frequency marked.
+Given --seed-window (the convergence study's table.csv), the points the study ran over the
+seed's windows are drawn as open markers beside the scale's values (and ringed on the map).
 """
 import sys
 from pathlib import Path
@@ -12,11 +14,14 @@ import pandas as pd
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
+import seed_window_marks as swm  # noqa: E402
 
 
 def main():
     p = figlib.figure_parser(__doc__)
     p.add_argument("--table", required=True)
+    p.add_argument("--seed-window", nargs="+",
+                   help="convergence table.csv (one per part): mark the seed-window runs")
     args = p.parse_args()
     figlib.use_style()
     df = pd.read_csv(args.table)
@@ -45,15 +50,27 @@ def main():
         f1 = float((g["f_Hz"] / np.sqrt(g["Gamma"])).iloc[0])  # Gamma grows as f^2: Gamma(f1) = 1
         if freqs[0] <= f1 <= freqs[-1]:
             ax1.axvline(f1, color=c, ls=":", lw=0.8)
+    inputs = [args.table]
+    if args.seed_window:
+        inputs += args.seed_window
+        marks = swm.select(swm.load(args.seed_window), "K", "novane")
+        drawn = set()
+        for r in marks.itertuples():
+            c = colors[amps.index(r.A_um)] if r.A_um in amps else "k"
+            swm.draw(ax1, r.f_Hz, r.value, None, r.se, r.prep, c, swm.label_once(drawn, r.prep),
+                     r.t0_s, r.T_s)
+            if r.A_um in amps and r.f_Hz in freqs:
+                ax0.plot(freqs.index(r.f_Hz), amps.index(r.A_um), "o", ms=11, mfc="none",
+                         mec="w", mew=1.2)
     ax1.set_xscale("log")
     ax1.set_yscale("log")
     ax1.set_xlabel("f [Hz]")
     ax1.set_ylabel("K [J]")
     ax1.set_title(r"(b) K(f); dotted: $\Gamma = 1$")
-    ax1.legend()
+    ax1.legend(fontsize=7)
     p_text = ", ".join(f"{v:g}" for v in sorted(df["p_Pa"].unique()))
     fig.text(0.99, 0.005, f"p = {p_text} Pa, scale {args.scale}", fontsize=8, ha="right", va="bottom")
-    figlib.finish(fig, args, [args.table])
+    figlib.finish(fig, args, inputs)
 
 
 if __name__ == "__main__":

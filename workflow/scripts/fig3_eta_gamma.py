@@ -4,6 +4,8 @@ for one seed), (c) K against Gamma for each A (no vane), (d) eta of the vane run
 the runs without the vane at the same (A, f) (as the seed measures it), with the guides K^-2 and
 K^-1.5 and, given --fit (eta_K_fit.csv, dem_eta_analysis.py), the fitted eta ~ K^alpha.
 Lower error bars that run off a log axis end in a triangle on the panel's bottom edge.
+Given --seed-window (the convergence study's table.csv), the points the study ran over the
+seed's windows are drawn in (b)-(d) as open markers, one shape per preparation of the bed.
 
 Panel (a): the seed's experimental data (Gnoli et al. 2018) is not distributed with vibro and
 cannot be fetched offline. A user who has it adds a CSV with columns Gamma, eta [, eta_err]
@@ -20,6 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import figlib  # noqa: E402
 from dem_eta_analysis import fig3_pairs  # noqa: E402
 from errorbar_marks import draw_fit, mark_clipped  # noqa: E402
+import seed_window_marks as swm  # noqa: E402
 
 
 def spread_bars(g, col):
@@ -35,6 +38,8 @@ def main():
     p.add_argument("--K", required=True, help="fig3_K_gamma.csv (no-vane runs)")
     p.add_argument("--experiment", required=True, help="optional experimental CSV (may be absent)")
     p.add_argument("--fit", help="eta_K_fit.csv: draws its K row on panel (d)")
+    p.add_argument("--seed-window", nargs="+",
+                   help="convergence table.csv (one per part): mark the seed-window runs")
     args = p.parse_args()
     figlib.use_style()
     eta = pd.read_csv(args.eta)
@@ -104,6 +109,23 @@ def main():
     if args.fit:
         draw_fit(ax_d, pd.read_csv(args.fit), "K", "K")
         inputs.append(args.fit)
+    if args.seed_window:
+        inputs += args.seed_window
+        marks = swm.load(args.seed_window)
+        color = lambda a: colors.get(a, "k")  # noqa: E731
+        seen = {ax_b: set(), ax_c: set(), ax_d: set()}
+        sw_eta, sw_K = swm.select(marks, "eta", "vane"), swm.select(marks, "K", "novane")
+        for ax, m in ((ax_b, sw_eta), (ax_c, sw_K)):
+            for r in m.itertuples():
+                swm.draw(ax, r.Gamma, r.value, None, r.se, r.prep, color(r.A_um),
+                         swm.label_once(seen[ax], r.prep), r.t0_s, r.T_s)
+        # (d) pairs as the scale's: eta of a vane run against K of the run without the vane at
+        # the same point and preparation
+        for r in sw_eta.itertuples():
+            k = sw_K[(sw_K["prep"] == r.prep) & (sw_K["A_um"] == r.A_um) & (sw_K["f_Hz"] == r.f_Hz)]
+            if len(k):
+                swm.draw(ax_d, float(k["value"].iloc[0]), r.value, float(k["se"].iloc[0]), r.se,
+                         r.prep, color(r.A_um), swm.label_once(seen[ax_d], r.prep), r.t0_s, r.T_s)
     for ax in (ax_b, ax_c, ax_d):
         ax.set_xscale("log")
         ax.set_yscale("log")

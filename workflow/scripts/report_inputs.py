@@ -6,7 +6,8 @@ tables, so that every number in the report comes from a file the workflow made.
         --figures FIGURES.json --section SECTION.json --twoblock JOB=CONFIG.yaml ...
 
 Writes macros.tex (\\vbdef{name}{value} lines and the \\ifvb... switches), parameters.tex,
-grids.tex, claims.tex, crosscheck.tex, speed.tex and figures.tex (\\vbfigdef{name}{...}).
+grids.tex, claims.tex, crosscheck.tex, speed.tex, cost.tex, packings.tex, convergence.tex and
+figures.tex (\\vbfigdef{name}{...}).
 Text from the tables is escaped for LaTeX; captions come from rules/paper.smk and are LaTeX.
 """
 import argparse
@@ -208,6 +209,93 @@ def cost_tex(df):
                                "hours on 2 cores", "hours on 64 cores"], rows)
 
 
+PACKING_COLUMNS = ["variant", "p_Pa", "seed", "packing_solid_fraction", "packing_bed_height_m",
+                   "packing_lid_z_m"]
+
+
+def packings_table(run_tables):
+    """One row per packing the runs started from (variant, pressure, seed): its solid fraction,
+    bed height and lid height, as the runs' /summary recorded them."""
+    runs = pd.concat([read_table(t, PACKING_COLUMNS, "DEM runs") for t in run_tables])
+    return runs.drop_duplicates(["variant", "p_Pa", "seed"])[PACKING_COLUMNS]
+
+
+def value_range(series, scale=1.0, digits=3):
+    """'min--max' of the finite values ('--' when none; one value when all agree)."""
+    v = series.dropna() * scale
+    if v.empty:
+        return "--"
+    lo, hi = number(float(v.min()), digits), number(float(v.max()), digits)
+    return lo if lo == hi else f"{lo}--{hi}"
+
+
+def packings_tex(packs):
+    rows = [[escape(variant), str(len(g)), value_range(g["packing_solid_fraction"]),
+             value_range(g["packing_bed_height_m"], 1e3), value_range(g["packing_lid_z_m"], 1e3)]
+            for variant, g in packs.groupby("variant", sort=True)]
+    return tabular("lrccc", ["runs of", "packings", "solid fraction", "bed height [mm]",
+                             "lid height [mm]"], rows)
+
+
+CONV_QUANTITY = {"K": "$K$ [J]", "omega_deg_s": r"$\langle\Omega\rangle$ [deg/s]",
+                 "lid_z": "lid $z$ [m]"}
+CONV_TABLE_COLUMNS = ["prep", "variant", "A_um", "f_Hz", "quantity", "solid_fraction",
+                      "compare_t0_s", "compare_T_s", "value_compare", "se_compare", "t0_s", "T_s",
+                      "value_seed", "se_seed", "diff_in_se", "rel_diff", "target_rel_se",
+                      "T_for_target_measured_s", "T_for_target_extrapolated_s"]
+CONV_ANSWER_COLUMNS = ["variant", "A_um", "f_Hz", "quantity", "agree_after_s"]
+
+
+def value_pm(value, se):
+    return f"{number(float(value))} $\\pm$ {number(float(se), 2)}"
+
+
+def convergence_tex(table, answers):
+    """Per drive point, variant, quantity and preparation: the seed-window value, the compared
+    (quick) window's relative bias and its size in combined standard errors, the T the target
+    error needs, and when the two preparations' windows agree."""
+    agree = {(r.variant, r.A_um, r.f_Hz, r.quantity): r.agree_after_s for r in answers.itertuples()}
+    rows = []
+    order = {q: i for i, q in enumerate(CONV_QUANTITY)}
+    table = table.assign(_q=table["quantity"].map(order)).sort_values(
+        ["A_um", "f_Hz", "variant", "_q", "prep"], ascending=[True, False, False, True, True])
+    for r in table.itertuples():
+        T = r.T_for_target_measured_s
+        T = T if isinstance(T, float) and math.isfinite(T) else r.T_for_target_extrapolated_s
+        after = agree.get((r.variant, r.A_um, r.f_Hz, r.quantity), math.nan)
+        rows.append([f"{number(float(r.A_um))}~\\textmu m, {number(float(r.f_Hz))}~Hz",
+                     "vane" if r.variant == "vane" else "no vane",
+                     CONV_QUANTITY.get(r.quantity, escape(r.quantity)), escape(r.prep),
+                     number(float(r.solid_fraction)), value_pm(r.value_seed, r.se_seed),
+                     f"{number(100 * float(r.rel_diff), 2)}\\,\\% ({number(float(r.diff_in_se), 2)})",
+                     number(float(T), 2) if isinstance(T, float) and math.isfinite(T) else "--",
+                     number(float(after), 2) if math.isfinite(float(after)) else "not reached"])
+    return longtable("llllrlrrr", ["point", "variant", "quantity", "preparation", r"$\phi$",
+                                   "seed window", "quick window: bias (s.e.)", "$T$ for target [s]",
+                                   "agree after [s]"], rows,
+                     r"\vbcaptionconvergence", "tab:convergence")
+
+
+def convergence_macros(table):
+    """The windows of the study and the largest quick-window bias per quantity (percent)."""
+    out = [("conv:t0", number(float(table["t0_s"].iloc[0]))),
+           ("conv:T", number(float(table["T_s"].iloc[0]))),
+           ("conv:compare:t0", number(float(table["compare_t0_s"].iloc[0]))),
+           ("conv:compare:T", number(float(table["compare_T_s"].iloc[0]))),
+           ("conv:runs", str(len(table.drop_duplicates(["prep", "variant", "A_um", "f_Hz"]))))]
+    for q, name in (("K", "K"), ("omega_deg_s", "omega"), ("lid_z", "lid")):
+        g = table[(table["quantity"] == q) & table["rel_diff"].notna()]
+        worst = g.loc[g["rel_diff"].abs().idxmax()] if len(g) else None
+        target = g["target_rel_se"].dropna()
+        out.append((f"conv:target:{name}", number(100 * float(target.iloc[0]), 2)
+                    if len(target) else "--"))
+        out.append((f"conv:bias:{name}:max", "--" if worst is None
+                    else number(100 * abs(float(worst.rel_diff)), 2)))
+        out.append((f"conv:bias:{name}:se", "--" if worst is None
+                    else number(abs(float(worst.diff_in_se)), 2)))
+    return out
+
+
 def grid_text(g, scale=1.0, digits=3):
     """A vibro grid (number, list or {min, max, n, log}) as short text."""
     if isinstance(g, dict):
@@ -290,6 +378,11 @@ def main(argv=None):
     p.add_argument("--parameters", required=True)
     p.add_argument("--figures", required=True, help="JSON list of {name, caption, active, pdf, sidecar}")
     p.add_argument("--section", required=True, help="JSON: scale, dem, report, experiment")
+    p.add_argument("--packings", nargs="+", default=[], metavar="RUNS.csv",
+                   help="the scale's *_runs.csv tables (the packings' solid fraction, heights)")
+    p.add_argument("--convergence-table", nargs="+", default=None,
+                   help="the convergence study's table.csv (one per part of a study run in parts)")
+    p.add_argument("--convergence-answers", nargs="+", default=None, help="its answers.csv")
     p.add_argument("--twoblock", nargs="*", default=[], metavar="JOB=CONFIG")
     a = p.parse_args(argv)
 
@@ -332,8 +425,22 @@ def main(argv=None):
         values.append(("cost:measured_at", escape(str(cost["measured_at"].iloc[0]))))
         for r in cost.itertuples():
             values.append((f"cost:{r.scale}:core_hours", number(float(r.core_hours))))
+    packs = packings_table(a.packings) if a.packings else None
+    if packs is not None:
+        values += [("packing:phi:range", value_range(packs["packing_solid_fraction"])),
+                   ("packing:count", str(len(packs)))]
+    if (a.convergence_table is None) != (a.convergence_answers is None):
+        raise SystemExit("report_inputs: --convergence-table and --convergence-answers go together")
+    conv = conv_answers = None
+    if a.convergence_table:
+        conv = pd.concat([read_table(t, CONV_TABLE_COLUMNS, "convergence study")
+                          for t in a.convergence_table], ignore_index=True)
+        conv_answers = pd.concat([read_table(t, CONV_ANSWER_COLUMNS, "convergence answers")
+                                  for t in a.convergence_answers], ignore_index=True)
+        values += convergence_macros(conv)
     switches = {"dem": bool(dem.get("enabled")), "speed": speed is not None, "cost": cost is not None,
-                "smoke": scale == "smoke"}
+                "smoke": scale == "smoke", "packings": packs is not None,
+                "convergence": conv is not None}
 
     out = Path(a.outdir)
     files = {
@@ -345,6 +452,9 @@ def main(argv=None):
         "speed.tex": speed_tex(speed) if speed is not None else "% speed table not requested\n",
         "cost.tex": cost_tex(cost) if cost is not None else "% cost table not requested\n",
         "figures.tex": figures_tex(figures, a.tex_dir),
+        "packings.tex": packings_tex(packs) if packs is not None else "% no DEM runs\n",
+        "convergence.tex": (convergence_tex(conv, conv_answers) if conv is not None
+                            else "% no convergence study\n"),
     }
     for name, text in files.items():
         write_text_atomic(out / name, text)
