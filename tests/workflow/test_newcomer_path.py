@@ -54,6 +54,24 @@ def test_packing_paths_are_relative_to_the_config(tmp_path):
     assert yaml.safe_load(run_yaml.read_text())["scene"]["packing"] == "../packings/vane.csv"
 
 
+def test_pack_overrides_set_the_scales_preparation(tmp_path):
+    # the quick and paper scales' dem.pack_overrides (the shaken pour) reach the packing config
+    quick = yaml.safe_load((REPO / "workflow/config/quick.yaml").read_text())
+    overrides = quick["dem"]["pack_overrides"]
+    args = [a for k, v in overrides.items() for a in ("--set", f"{k}={json.dumps(v)}")]
+    out = tmp_path / "pack.yaml"
+    r = dem_config("pack", BASE, "--pressure", 92, "--seed", 1, "--vane", 1,
+                   "--packing", tmp_path / "vane.csv", *args, "--out", out)
+    assert r.returncode == 0, r.stderr
+    prep = yaml.safe_load(out.read_text())["scene"]["prepare"]
+    assert prep["pour_shake"] == overrides["scene.prepare.pour_shake"]
+    assert prep["pour_shake"]["amplitude"] > 0          # the compacting preparation, not "off"
+    # the rest of the base's preparation is kept
+    base_prep = yaml.safe_load(BASE.read_text())["scene"]["prepare"]
+    assert {k: v for k, v in prep.items() if k != "pour_shake"} == \
+        {k: v for k, v in base_prep.items() if k != "pour_shake"}
+
+
 CFG = {"scale": "smoke", "results": "results",
        "dem": {"time": {"dt": 1e-5, "transient": 0.5, "measure": 1.5}},
        "speed": {"time": {"transient": 0.01, "measure": 0.03}}}

@@ -219,6 +219,7 @@ def test_convergence_table_from_a_committed_study(tmp_path):
     m = out["macros.tex"]
     assert r"\vbconvergencetrue" in m and r"\vbdef{conv:t0}{1}" in m and r"\vbdef{conv:T}{3}" in m
     assert r"\vbdef{conv:compare:t0}{0.5}" in m and r"\vbdef{conv:runs}{2}" in m
+    assert r"\vbdef{conv:points}{(26~\textmu m, 1000~Hz)}" in m
     assert r"\vbdef{conv:target:K}{5}" in m and r"\vbdef{conv:target:omega}{10}" in m
     # the largest quick-window bias on <Omega>, in percent, from the table itself
     worst = table[table.quantity == "omega_deg_s"].rel_diff.abs().max()

@@ -40,6 +40,14 @@ dem:
   checkpoint_every: 50000   # steps; a killed run resumes from its last checkpoint
   # Shortened windows (the seed: 13 + 33 s), one seed, seven frequencies up to 1000 Hz (so that
   # K(f) can turn over at A = 6 um, as the paper grid lets it); 159 runs.
+  # The preparation: the compacting shaken pour (1 mm at 50 Hz for 0.5 s, tapered off over 8 s;
+  # solid fraction 0.57 against 0.54-0.55 without it). Chosen from the convergence study at the
+  # seed's windows (reference/convergence/README.md): at (26 um, 300 Hz) K differs by 15 %
+  # between the two preparations after 46 s, more than any window effect, and the seed
+  # compacts its bed by shaking while pouring. A compacted packing costs about 150-160 s of CPU
+  # (7-12 s without the shaking), measured on the 2-core Debian 12 VM (shared).
+  pack_overrides:
+    scene.prepare.pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}
   time: {dt: 1.0e-5, transient: 0.5, measure: 1.5}
   snapshot: {variant: vane, amplitude_m: 58.0e-6, frequency_Hz: 100, pressure_Pa: 92}
   studies:
@@ -52,6 +60,8 @@ dem:
 
 report:
   speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
+  # The study at the seed's windows the report shows and Figures 1 and 3 mark (the parts run so far).
+  convergence: [reference/convergence/seed_windows_26um_300Hz]
 
 # Speed against error (rules/speed.smk): one rheometer point from the first vane packing,
 # rerun with each shortcut; the first dt is the reference of the dt runs.

@@ -53,9 +53,13 @@ rule dem_pack_config:
         vane=lambda w: int(w.kind != "novane"),
         lid=lambda w: "plate" if w.kind == "plate" else "spheres",
         packing=lambda w: f"{RES}/dem/packings/{w.kind}_p{w.p}_s{w.seed}.csv",
+        # The scale's preparation of the bed (config dem.pack_overrides; reference/convergence).
+        overrides=" ".join(f"--set {k}={json_arg(v)}" for k, v in
+                           DEM.get("pack_overrides", {}).items()),
     shell:
         "{PY} {input.script} pack {input.base} --pressure {wildcards.p} --seed {wildcards.seed}"
-        " --vane {params.vane} --lid {params.lid} --packing {params.packing} --out {output}"
+        " --vane {params.vane} --lid {params.lid} --packing {params.packing} {params.overrides}"
+        " --out {output}"
 
 
 rule dem_pack:

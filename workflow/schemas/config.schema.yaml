@@ -192,6 +192,12 @@ properties:
       overrides:
         type: object
         description: "dotted vibro config keys set in every run config (e.g. output.observe_every)"
+      pack_overrides:
+        type: object
+        description: >-
+          dotted vibro config keys set in every packing config: the scale's preparation of the
+          bed (e.g. scene.prepare.pour_shake, the compacting shaken pour;
+          reference/convergence/README.md)
       snapshot:
         description: the run rendered in Figure 2 (one of the grid points above)
         type: object

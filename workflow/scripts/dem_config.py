@@ -55,7 +55,7 @@ def relative_to_config(path, out):
     return os.path.relpath(Path(path).resolve(), Path(out).resolve().parent)
 
 
-def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None):
+def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None, overrides=()):
     cfg = copy.deepcopy(base)
     sc = cfg["scene"]
     sc.update(pressure=pressure, vane=bool(vane), amplitude=0.0, frequency=100.0,
@@ -64,6 +64,9 @@ def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None):
     cfg["seed"] = int(seed)
     dt = float(cfg["time"]["dt"])
     cfg["time"].update(transient=dt, measure=dt)
+    for item in overrides:   # e.g. the preparation a scale chooses (config dem.pack_overrides)
+        key, _, text = item.partition("=")
+        _set_path(cfg, key, yaml.safe_load(text))
     return cfg
 
 
@@ -118,7 +121,7 @@ def main():
             if getattr(a, name) is None:
                 p.error(f"pack needs --{name}")
         text = "# vibro pack job (workflow/scripts/dem_config.py)\n" + yaml.safe_dump(
-            pack_config(base, a.pressure, a.seed, a.vane, a.packing, a.lid, a.out),
+            pack_config(base, a.pressure, a.seed, a.vane, a.packing, a.lid, a.out, a.set),
             sort_keys=False, default_flow_style=None)
     else:
         for name in ("variant", "amplitude_um", "frequency", "transient", "measure"):

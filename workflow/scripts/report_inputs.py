@@ -282,7 +282,10 @@ def convergence_macros(table):
            ("conv:T", number(float(table["T_s"].iloc[0]))),
            ("conv:compare:t0", number(float(table["compare_t0_s"].iloc[0]))),
            ("conv:compare:T", number(float(table["compare_T_s"].iloc[0]))),
-           ("conv:runs", str(len(table.drop_duplicates(["prep", "variant", "A_um", "f_Hz"]))))]
+           ("conv:runs", str(len(table.drop_duplicates(["prep", "variant", "A_um", "f_Hz"])))),
+           ("conv:points", ", ".join(f"({number(float(a))}~\\textmu m, {number(float(f))}~Hz)"
+                                     for a, f in table[["A_um", "f_Hz"]].drop_duplicates()
+                                     .itertuples(index=False)))]
     for q, name in (("K", "K"), ("omega_deg_s", "omega"), ("lid_z", "lid")):
         g = table[(table["quantity"] == q) & table["rel_diff"].notna()]
         worst = g.loc[g["rel_diff"].abs().idxmax()] if len(g) else None
