@@ -14,11 +14,15 @@ Blocks with a language (```yaml, ```python) are file examples and are not run.
 The blocks run in a copy of the checkout (tracked and untracked-but-not-ignored files, as a
 fresh clone plus local edits) next to the build, with build/ linked to the real build, from the
 copy's root, each block with `bash -euo pipefail`, in document order. Each block's wall time is
-printed. Exit 1 on the first failing block (its output is shown), 2 on a marker error.
+printed, and under it the wall time of each of its commands (a line, with the lines its trailing
+backslashes continue; a block with compound syntax or a here-document is timed as one). Exit 1
+on the first failing block (its output and the command that failed are shown), 2 on a marker
+error.
 """
 import argparse
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -76,6 +80,56 @@ def blocks(path, text):
     return out
 
 
+# Shell syntax that spans lines: a block holding any of it is timed as one command.
+COMPOUND = re.compile(r"<<|^\s*(for|while|until|if|then|elif|else|fi|do|done|case|esac|function)\b"
+                      r"|[{(]\s*$|^\s*[})]")
+
+
+def commands(block):
+    """The block's commands: its non-empty, non-comment lines, each joined with the lines its
+    trailing backslashes continue; the whole block as one when it has compound syntax."""
+    out, cur = [], ""
+    for ln in block.splitlines():
+        if not cur and (not ln.strip() or ln.lstrip().startswith("#")):
+            continue
+        cur = f"{cur}\n{ln}" if cur else ln
+        if not ln.endswith("\\"):
+            out.append(cur)
+            cur = ""
+    if cur:
+        out.append(cur)
+    if any(COMPOUND.search(ln) for ln in block.splitlines()):
+        return [block]
+    return out
+
+
+def timed_script(cmds, times_path):
+    """A bash script that runs `cmds` in one shell (state carries from one to the next) and
+    appends "INDEX EPOCHREALTIME" to `times_path` before each command and after the last."""
+    mark = 'printf "%s %s\\n" {} "$EPOCHREALTIME" >> ' + shlex.quote(str(times_path))
+    lines = []
+    for i, c in enumerate(cmds):
+        lines += [mark.format(i), c]
+    lines.append(mark.format(len(cmds)))
+    return "\n".join(lines) + "\n"
+
+
+def command_times(cmds, times_path):
+    """(command, seconds or None) for each command: None for one that never finished."""
+    stamps = {}
+    if times_path.exists():
+        for ln in times_path.read_text().splitlines():
+            i, t = ln.split()
+            stamps[int(i)] = float(t.replace(",", "."))  # a locale may print a comma
+    return [(c, stamps[i + 1] - stamps[i] if i in stamps and i + 1 in stamps else None)
+            for i, c in enumerate(cmds)]
+
+
+def one_line(cmd, width=110):
+    flat = " ".join(cmd.replace("\\\n", " ").split())
+    return flat if len(flat) <= width else flat[:width - 3] + "..."
+
+
 def copy_tree(build, work):
     if work.exists():
         shutil.rmtree(work)
@@ -118,16 +172,24 @@ def main(argv=None):
         if action == "skip":
             print(f"doc_commands: {doc}:{line}: skipped ({detail})")
             continue
+        each = commands(cmds)
+        times_path = build / "doc-times.txt"
+        times_path.unlink(missing_ok=True)
         t0 = time.monotonic()
-        run = subprocess.run(["bash", "-euo", "pipefail", "-c", cmds], cwd=work, env=env,
-                             capture_output=True, text=True, timeout=1200)
+        run = subprocess.run(["bash", "-euo", "pipefail", "-c", timed_script(each, times_path)],
+                             cwd=work, env=env, capture_output=True, text=True, timeout=1200)
         dt = time.monotonic() - t0
+        timed = command_times(each, times_path)
         if run.returncode != 0:
+            failed = next((c for c, t in timed if t is None), cmds)
             print(f"doc_commands: FAIL {doc}:{line} ({action}, exit {run.returncode}, {dt:.0f} s):"
-                  f"\n{cmds}\n--- output ---\n{run.stdout[-6000:]}{run.stderr[-6000:]}",
+                  f"\n{cmds}\n--- the command that failed ---\n{failed}"
+                  f"\n--- output ---\n{run.stdout[-6000:]}{run.stderr[-6000:]}",
                   file=sys.stderr)
             return 1
         print(f"doc_commands: {doc}:{line}: {action} ok in {dt:.1f} s")
+        for c, t in timed:
+            print(f"doc_commands:   {t:7.1f} s  {one_line(c)}")
     print(f"doc_commands: every block ran, {time.monotonic() - total:.0f} s in all")
     return 0
 
