@@ -31,9 +31,10 @@ def test_no_site_details_in_the_profiles():
         assert "CHANGE_ME" not in text and "slurm_account" not in yaml.safe_dump(load(name)), name
 
 
-def slurm_dry_run(env):
-    cmd = [SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "-q", "--nolock", "--profile",
-           str(PROFILE), "--configfile", "workflow/config/smoke.yaml"]
+def slurm_dry_run(env, extra=(), quiet=True):
+    cmd = [SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", *(["-q"] if quiet else []),
+           "--nolock", "--profile", str(PROFILE), "--configfile", "workflow/config/smoke.yaml",
+           *extra]
     clean = {k: v for k, v in os.environ.items() if not k.startswith("VIBRO_SLURM_")}
     return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=300,
                           env={**clean, **env})
@@ -48,3 +49,16 @@ def test_account_and_partition_are_required_and_named():
     assert r.returncode != 0 and "VIBRO_SLURM_PARTITION not set" in r.stdout + r.stderr
     r = slurm_dry_run({"VIBRO_SLURM_ACCOUNT": "acct", "VIBRO_SLURM_PARTITION": "part"})
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    # The config's `slurm` section stands in for the environment, and one value may come from
+    # each; the environment wins over the config.
+    r = slurm_dry_run({}, ["--config", "slurm={account: acct, partition: part}"])
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    r = slurm_dry_run({"VIBRO_SLURM_PARTITION": "part"}, ["--config", "slurm={account: acct}"])
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    r = slurm_dry_run({"VIBRO_SLURM_ACCOUNT": "envacct"},
+                      ["--config", "slurm={account: cfgacct, partition: part}"], quiet=False)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert "slurm_account=envacct" in r.stdout and "cfgacct" not in r.stdout
+    r = slurm_dry_run({}, ["--config", "slurm={partition: part}"])
+    assert r.returncode != 0
+    assert "VIBRO_SLURM_ACCOUNT not set" in r.stdout + r.stderr

@@ -10,6 +10,7 @@ keep-going: true
 printshellcmds: true
 retries: 1
 max-jobs-per-second: 5
+max-status-checks-per-second: 1
 default-resources:
   runtime: 30
   mem_mb: 2000

@@ -16,6 +16,9 @@ keep-going: true
 printshellcmds: true
 retries: 1
 max-jobs-per-second: 5
+# Snakemake 7.21 asks sacct about one job at a time, and turns any rate above 1 per second
+# into one per 33 s: in the SLURM test (41 jobs) a finished job was noticed up to 16 min late.
+max-status-checks-per-second: 1
 default-resources:
   - runtime=30
   - mem_mb=2000
