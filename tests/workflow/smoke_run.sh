@@ -70,7 +70,16 @@ rm -f "$run"
 sm=$!
 for _ in $(seq 1 600); do [ -e "$run.ckpt" ] && break; sleep 0.2; done
 [ -e "$run.ckpt" ] || fail "no checkpoint appeared"
-pkill -9 -f "vibro dem ${run%.h5}.yaml" || true
+# Only this test's vibro (a descendant of its Snakemake): every copy of the tree (other
+# worktrees' smoke runs, the SLURM test's jobs, CI clones) runs the same relative command line,
+# and a `pkill -f` on it killed a SLURM test job on the same machine (2026-12-15).
+victims=$(ps -e -o pid=,ppid=,comm= | awk -v root="$sm" '
+  { parent[$1] = $2; name[$1] = $3 }
+  END { for (p in name) if (name[p] == "vibro") {
+          q = p; while ((q in parent) && q != root && q > 1) q = parent[q]
+          if (q == root) print p } }')
+[ -n "$victims" ] || fail "no vibro under this test's Snakemake (pid $sm) to kill"
+kill -9 $victims
 wait $sm || true
 [ ! -e "$run" ] || fail "a killed run left $run"
 /usr/bin/snakemake -s workflow/Snakefile "$run" --configfile workflow/config/smoke.yaml -c1 \
