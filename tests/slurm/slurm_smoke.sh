@@ -30,15 +30,52 @@ fi
 
 T=$(mktemp -d /tmp/vibro-slurm.XXXXXX)
 pids=()
+# A process that has not exited (an exited child stays a zombie until waited for).
+running() { local st; st=$(awk '{print $3}' "/proc/$1/stat" 2>/dev/null) && [ "$st" != Z ]; }
 cleanup() {
   if [ -n "${smpid:-}" ]; then kill "$smpid" 2>/dev/null || true; fi
   scancel --user="${USER:-root}" 2>/dev/null && sleep 2 || true   # job steps go with their jobs
+  # SIGTERM to every daemon, 20 s in all to exit (slurmctld saves its state, which takes a few
+  # seconds), then SIGKILL; then any job step left in the test's folders (slurmstepd survives
+  # its slurmd). A ctest timeout kills this script, so the whole cleanup stays under a minute.
+  local pid p left t_term=$SECONDS
+  cd /   # out of the test's folders, which the last step below clears of processes
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  sleep 1
-  for pid in "${pids[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
+  while [ $((SECONDS - t_term)) -lt 20 ]; do
+    left=0; for pid in "${pids[@]}"; do running "$pid" && left=1; done
+    [ $left = 1 ] || break; sleep 0.2
+  done
+  for pid in "${pids[@]}"; do
+    if running "$pid"; then echo "slurm_smoke: pid $pid runs 20 s after SIGTERM: SIGKILL" >&2; kill -9 "$pid"; fi
+  done
+  for p in /proc/[0-9]*; do
+    case "$(readlink "$p/cwd" 2>/dev/null)" in
+      "${work:-/nonexistent}"*|"$T"*) [ "${p#/proc/}" = $$ ] || kill -9 "${p#/proc/}" 2>/dev/null || true ;;
+    esac
+  done
+  # The daemons' logs outlive the cluster, next to the job logs in $work/.snakemake/slurm_logs.
+  rm -rf "$build/slurm-logs"; cp -r "$T/log" "$build/slurm-logs" 2>/dev/null || true
   [ -n "${KEEP_SLURM_TMP:-}" ] || rm -rf "$T"
 }
 trap cleanup EXIT
+# Every job sacct does not list as COMPLETED, with its exit code (STATUS:SIGNAL), its Snakemake
+# log and the log of the rule's command, so that a failure can be read after the cluster is gone.
+failed_jobs() {
+  local id name state code
+  sacct -X -n -P -a --format=JobID,JobName,State,ExitCode,DerivedExitCode 2>/dev/null |
+    while IFS='|' read -r id name state code dcode; do
+      [ "$state" = COMPLETED ] && continue
+      echo "--- job $id ($name): $state, exit code $code, derived $dcode" >&2
+      for f in .snakemake/slurm_logs/*/"$id".log; do
+        [ -e "$f" ] || continue
+        tail -25 "$f" >&2
+        sed -n 's/^    log: \([^ ,]*\).*/\1/p' "$f" | sort -u | while read -r log; do
+          [ -e "$log" ] && { echo "--- $log:" >&2; tail -10 "$log" >&2; }
+        done
+      done
+    done
+  echo "slurm_smoke: daemon logs in $build/slurm-logs" >&2
+}
 free_port() { /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 wait_for() {  # wait_for TRIES WHAT COMMAND...: retry COMMAND (10 s each) once a second
   local n=$1 what=$2; shift 2
@@ -49,6 +86,8 @@ wait_for() {  # wait_for TRIES WHAT COMMAND...: retry COMMAND (10 s each) once a
 host=$(hostname -s)
 db_port=$(free_port); dbd_port=$(free_port); ctld_port=$(free_port); slurmd_port=$(free_port)
 mkdir -p "$T"/{db,state,spool,log,run}
+# The daemons run from the cluster's folder, not from the checkout.
+cd "$T"
 
 # munge: a private key, on munge's standard socket (sacctmgr and srun use that one whatever
 # AuthInfo says), which must be free: this test does not share a machine's own munged.
@@ -87,6 +126,7 @@ SlurmctldPidFile=$T/run/slurmctld.pid
 SlurmdPidFile=$T/run/slurmd.pid
 SlurmctldLogFile=$T/log/slurmctld.log
 SlurmdLogFile=$T/log/slurmd.log
+SlurmdDebug=debug
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/linux
@@ -156,56 +196,90 @@ export VIBRO_SLURM_ACCOUNT=vibroacct VIBRO_SLURM_PARTITION=vibro
 t0=$SECONDS
 "${sm[@]}" all --retries 0 >all.log 2>&1 &
 smpid=$!
-wait $smpid || { tail -60 all.log; fail "snakemake all through SLURM failed"; }
+wait $smpid || { tail -60 all.log; failed_jobs; fail "snakemake all through SLURM failed"; }
 smpid=""
 echo "slurm_smoke: smoke scale through SLURM in $((SECONDS - t0)) s"
 
-# Every submitted job, with what the rule asked for: the rule from Snakemake's per-rule log folder.
-sacct -X -n -P -a --format=JobID,Account,Partition,AllocCPUS,ReqMem,Timelimit,State >sacct.txt
-/usr/bin/python3 - <<'PY' || fail "sacct does not show the rules' resources"
-import glob, os, re, sys
+# Every submitted job, with what its rule asked for: (1) as Snakemake printed each job before
+# submitting it (threads, resources), for every job; (2) independently, from the config and the
+# rule's formula, for dem_run and dem_pack.
+sacct -X -n -P -a --format=JobID,JobName,Account,Partition,AllocCPUS,ReqMem,Timelimit,State >sacct.txt
+/usr/bin/python3 - all.log <<'PY' || fail "sacct does not show the rules' resources"
+import re, sys
 sys.path.insert(0, "workflow/scripts")
 import yaml
 from dem_points import all_points
+
+def planned(log):
+    """SLURM job id -> (rule, threads, resources) from Snakemake's log of the run."""
+    jobs, out, cur = {}, {}, None
+    for ln in open(log).read().splitlines():
+        m = re.match(r"(local)?rule (\w+):$", ln)
+        if m:
+            cur = {"rule": m[2], "threads": 1, "res": {}, "local": bool(m[1])}
+        elif cur is not None and (m := re.match(r"\s+jobid: (\d+)$", ln)):
+            jobs[m[1]] = cur
+        elif cur is not None and (m := re.match(r"\s+threads: (\d+)$", ln)):
+            cur["threads"] = int(m[1])
+        elif cur is not None and (m := re.match(r"\s+resources: (.*)$", ln)):
+            cur["res"] = dict(kv.split("=", 1) for kv in m[1].split(", "))
+        elif m := re.match(r"Job (\d+) has been submitted with SLURM jobid (\d+)", ln):
+            out[m[2]] = jobs[m[1]]
+    return out
+
+def minutes(limit):
+    days, _, hms = limit.rpartition("-")
+    h, m, s = (int(x) for x in hms.split(":"))
+    return (int(days or 0) * 24 + h) * 60 + m + s / 60
+
 cfg = yaml.safe_load(open("workflow/config/smoke.yaml"))
-rule_of = {os.path.basename(p)[:-4]: os.path.basename(os.path.dirname(p))[5:]
-           for p in glob.glob(".snakemake/slurm_logs/rule_*/*.log")}
+plan = planned(sys.argv[1])
 rows = [ln.split("|") for ln in open("sacct.txt").read().splitlines() if ln]
 assert rows, "sacct lists no job"
+assert sorted(plan, key=int) == [r[0] for r in rows], ("submitted vs sacct", sorted(plan), rows)
+assert not any(j["local"] for j in plan.values()), "a localrule was submitted"
 t = cfg["dem"]["time"]
 steps = (t["transient"] + t["measure"]) / t["dt"]
 want = {"dem_run": (cfg["dem"]["threads"], "1000M", int(10 + 2 * steps / 2000.0 / 60)),
         "dem_pack": (cfg["dem"]["threads"], "1000M", 30)}
 seen = {}
-print(f"{'JobID':>6} {'rule':<18} {'Account':<10} {'Partition':<9} CPUs ReqMem Timelimit State")
-for jobid, account, part, cpus, mem, limit, state in rows:
-    rule = rule_of.get(jobid, "?")
-    print(f"{jobid:>6} {rule:<18} {account:<10} {part:<9} {cpus:>4} {mem:>6} {limit:>9} {state}")
-    assert account == "vibroacct" and part == "vibro", (jobid, account, part)
-    seen[rule] = seen.get(rule, 0) + 1
+for jobid, name, account, part, cpus, mem, limit, state in rows:
+    job = plan[jobid]
+    rule, res = job["rule"], job["res"]
+    got = (account, part, int(cpus), mem, minutes(limit))
+    declared = (res["slurm_account"], res["slurm_partition"], job["threads"],
+                f"{res['mem_mb']}M", float(res["runtime"]))
+    assert got == declared, (jobid, rule, got, declared)
+    assert (account, part) == ("vibroacct", "vibro"), (jobid, account, part)
+    assert state == "COMPLETED", (jobid, rule, state)
     if rule in want:
-        threads, wmem, minutes = want[rule]
-        h, m, s = (int(x) for x in re.sub(r"^\d+-", "", limit).split(":"))
-        assert (int(cpus), mem, h * 60 + m) == (threads, wmem, minutes), (rule, cpus, mem, limit)
+        assert got[2:] == (want[rule][0], want[rule][1], float(want[rule][2])), (rule, got)
+    seen[rule] = seen.get(rule, 0) + 1
 n_runs = len(all_points(cfg["dem"]))
-assert seen.get("dem_run", 0) >= n_runs, (seen, n_runs)
+assert seen.get("dem_run", 0) == n_runs, (seen, n_runs)
 assert seen.get("dem_pack", 0) >= 1, seen
-print("slurm_smoke: jobs per rule:", dict(sorted(seen.items())))
+print(f"slurm_smoke: {len(rows)} jobs, each with the account, partition, CPUs, memory and time "
+      f"limit its rule declared; per rule: {dict(sorted(seen.items()))}")
 PY
 
 # scancel after the first checkpoint, then rerun: the run resumes and equals the uninterrupted one.
 run=results/smoke/dem/runs/vane/p92_s1/A58um_f150Hz.h5
 cp "$run" ref.h5
+[ ! -e "$run.ckpt" ] && [ ! -e "$run.spool" ] || fail "the completed run left its checkpoint or spool"
 rm -f "$run"
 "${sm[@]}" "$run" --retries 0 >cancel.log 2>&1 &
 smpid=$!
 # The job id as soon as it is queued; scancel the moment the first checkpoint exists (a smoke
 # run lasts seconds).
 jobid=""
-for _ in $(seq 1 1200); do jobid=$(squeue -h -o %i | head -n1); [ -n "$jobid" ] && break; sleep 0.1; done
-[ -n "$jobid" ] || fail "no job was queued"
-for _ in $(seq 1 3000); do [ -e "$run.ckpt" ] && break; sleep 0.02; done
-[ -e "$run.ckpt" ] || fail "no checkpoint appeared"
+# Time-based waits: on a loaded machine a job's start (two Snakemake start-ups) takes a while.
+t_wait=$SECONDS
+while [ -z "$jobid" ] && [ $((SECONDS - t_wait)) -lt 300 ]; do
+  jobid=$(squeue -h -o %i | head -n1); [ -n "$jobid" ] || sleep 0.1
+done
+[ -n "$jobid" ] || { tail -30 cancel.log; fail "no job was queued in 300 s"; }
+while [ ! -e "$run.ckpt" ] && [ $((SECONDS - t_wait)) -lt 600 ]; do sleep 0.02; done
+[ -e "$run.ckpt" ] || { tail -30 cancel.log; failed_jobs; fail "no checkpoint appeared in 600 s"; }
 scancel "$jobid"
 for _ in $(seq 1 60); do
   sacct -X -n -P -j "$jobid" --format=State | grep -q CANCELLED && break; sleep 1
@@ -235,6 +309,8 @@ assert np.array_equal(a["observables/vane_omega/value"][:], b["observables/vane_
 assert b["provenance"].attrs["resumed_from_step"] > 0, "the rerun did not resume"
 PY
 echo "slurm_smoke: job $jobid cancelled after its checkpoint, resumed by the rerun: same bits"
-echo "slurm_smoke: sacct of the whole test:"
-sacct -X -a --format=JobID,Account,Partition,AllocCPUS,ReqMem,Timelimit,State,Elapsed
+echo "slurm_smoke: sacct of the whole test (also in $build/slurm_smoke.sacct.txt):"
+sacct -X -a --format=JobID,JobName%36,State,Elapsed,AllocCPUS,ReqMem,Account,Partition,Timelimit |
+  tee "$build/slurm_smoke.sacct.txt"
 echo "slurm_smoke: OK in ${SECONDS} s"
+
