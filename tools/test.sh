@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the whole test suite (the README's second command; CI runs it).
 # Not in it: the SLURM test (ctest label `slurm`: a private single-node cluster on this machine,
-# the smoke scale submitted through it: 17 s to start the cluster, 1518 s for the smoke `all`
-# (41 jobs) on the 2-core Debian 12 VM loaded by other jobs, 2026-12-15), which is run by hand:
+# the smoke scale submitted through it, a job cancelled and resumed; as root; 637 s on the 2-core
+# Debian 12 VM shared with a background DEM study, 2026-12-15; workflow/README.md, "SLURM"),
+# which is run by hand:
 #   ctest --test-dir build -L slurm --output-on-failure
 set -euo pipefail
 cd "$(dirname "$0")/.."
