@@ -540,13 +540,19 @@ def prepare_context(opts):
     return ctx
 
 
-def table(title, rows):
+def table(title, rows, total=False):
     names = sorted(rows)
     width = max([len(title)] + [len(n) for n in names])
     print(f"{title:<{width}} " + " ".join(f"{o:>8}" for o in OUTCOMES) + f" {'cases':>7}")
     for n in names:
         c = rows[n]
         print(f"{n:<{width}} " + " ".join(f"{c.get(o, 0):>8}" for o in OUTCOMES) +
+              f" {c['cases']:>7}")
+    if total:
+        # Every case is in exactly one target; a case with several mutation classes is counted
+        # once in each, so only the per-target table has a meaningful total.
+        c = sum(rows.values(), collections.Counter())
+        print(f"{'total':<{width}} " + " ".join(f"{c.get(o, 0):>8}" for o in OUTCOMES) +
               f" {c['cases']:>7}")
 
 
@@ -601,7 +607,7 @@ def main():
     total = sum(c["cases"] for c in per_target.values())
     print(f"vibro fuzz: {total} cases, seed {opts.seed}, {opts.jobs} jobs, {elapsed:.1f} s wall "
           f"(slowest case {slowest[1]}: {slowest[0]:.2f} s)")
-    table("target", per_target)
+    table("target", per_target, total=True)
     print()
     table("mutation", per_class)
     for d in details:
