@@ -262,7 +262,7 @@ constexpr std::uint32_t kRunStateVersion = 1;
 struct RunState {
   std::string yaml_text;
   std::map<std::string, std::string> parameters;  // flat_parameters()
-  int threads = 1;
+  int threads = 1;  // of the process that wrote it (a resume may use another count)
   std::int64_t checkpoint_every = 0;
   std::uint64_t spool_length = 0, spool_hash = 0;
   double max_ledger_residual = 0.0;
@@ -315,7 +315,7 @@ RunState decode(const std::vector<unsigned char>& data, const std::string& path)
 }
 
 // InputError naming what differs between a checkpoint's run and this one, if anything does.
-void require_same_run(const RunState& saved, const io::DemConfig& config, int threads,
+void require_same_run(const RunState& saved, const io::DemConfig& config,
                       const std::string& ckpt_path) {
   const std::string prefix = "checkpoint '" + ckpt_path + "' was written for another run: ";
   const auto now = flat_parameters(config);
@@ -360,12 +360,8 @@ void require_same_run(const RunState& saved, const io::DemConfig& config, int th
                      "' in the config (the resolved values agree, but the output records the "
                      "text; restore the text or start afresh without --resume)");
   }
-  if (saved.threads != threads) {
-    throw InputError(prefix + "--threads is " + std::to_string(saved.threads) +
-                     " in the checkpoint, " + std::to_string(threads) +
-                     " now (results are bitwise reproducible only for one thread count; "
-                     "resume with --threads " + std::to_string(saved.threads) + ")");
-  }
+  // The thread count may differ: a run gives the same bits for any count (the engine's force
+  // sums have a fixed order, tests/unit/threads_test.cpp), so a resume may use another one.
 }
 
 void remove_if_present(const std::string& path) {
@@ -447,7 +443,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     if (std::filesystem::exists(ckpt_path)) {
       restored = io::read_checkpoint_file(ckpt_path);
       saved = decode(restored->attachment, ckpt_path);
-      require_same_run(*saved, config, options.threads, ckpt_path);
+      require_same_run(*saved, config, ckpt_path);
       if (restored->config_fingerprint != io::fingerprint(config.yaml_text)) {
         throw InputError("checkpoint '" + ckpt_path + "' is corrupt: its fingerprint does not "
                          "match its own config text");
@@ -468,7 +464,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
                                    : (saved ? saved->checkpoint_every : 0);
 
   // The preparation (pour, settling, ...) is repeated on a resume: it is a deterministic
-  // function of the config and the thread count, and the checkpoint then overwrites the state.
+  // function of the config (for any thread count), and the checkpoint then overwrites the state.
   auto sim = build_scene(
       config,
       [&](const std::string& phase, double frac) {

@@ -3,8 +3,9 @@
 # VIBRO_STOP_AFTER_STEPS, and by an external `kill -9`) leaves no RUN.h5, only its checkpoint
 # and spool; resumed, it writes a file equal bit for bit to an uninterrupted run's in every
 # dataset and attribute except the wall-clock/provenance ones (tests/cli/compare_h5.py). A
-# resume with another config, another thread count or a corrupt checkpoint exits 2 naming what
-# differs. The reduced rheometer (vane and lid) is checked the same way, with its snapshots.
+# resume with another config or a corrupt checkpoint exits 2 naming what differs; one with
+# another thread count continues the same bits. The reduced rheometer (vane and lid) is checked
+# the same way, with its snapshots.
 # Usage: bash tests/cli/checkpoint_cli.sh PATH_TO_VIBRO
 set -u
 vibro=$(realpath "${1:?usage: checkpoint_cli.sh PATH_TO_VIBRO}")
@@ -97,9 +98,6 @@ sed 's/amplitude: 2.5e-4/amplitude: 3.0e-4/' "$tmp/box.yaml" >"$tmp/changed.yaml
 expect_refusal changed_config "drive.amplitude is '0.00025' in the checkpoint, '3e-04' in the config" "$tmp/changed.yaml"
 sed 's/^seed: 5/seed: 5  # a comment/' "$tmp/box.yaml" >"$tmp/comment.yaml"
 expect_refusal changed_text "config text differs at line 12" "$tmp/comment.yaml"
-if "$vibro" dem "$tmp/box.yaml" --out "$tmp/probe.h5" --threads 2 >/dev/null 2>&1; then
-  expect_refusal other_threads "threads is 1 in the checkpoint, 2 now" "$tmp/box.yaml" --threads 2
-fi
 /usr/bin/python3 - "$tmp/run.h5.ckpt" <<'PY'
 import sys
 p = sys.argv[1]
@@ -115,6 +113,31 @@ expect_refusal truncated_spool "spool.*bytes, the checkpoint records" "$tmp/box.
 restore_ckpt
 "$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --resume 2>/dev/null || fail "resume after refusals"
 $compare "$tmp/straight.h5" "$tmp/run.h5" >/dev/null || fail "resume after refusals differs"
+
+# 2b. resume_other_threads: a run gives the same bits for any thread count
+#     (tests/unit/threads_test.cpp), so the checkpoint of a --threads 1 run resumes with
+#     --threads 2 --fixed-threads (really two threads for the rest of the run, the preparation
+#     repeated with two) and equals the uninterrupted one-thread run bit for bit; only
+#     /provenance@threads records the resuming process's count. The reverse direction too.
+restore_ckpt
+"$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --resume --threads 2 --fixed-threads \
+  2>"$tmp/threads2.err" || fail "resume_other_threads: $(cat "$tmp/threads2.err")"
+$compare "$tmp/straight.h5" "$tmp/run.h5" --ignore /provenance@threads ||
+  fail "resume_other_threads: resumed with 2 threads differs from the 1-thread run"
+/usr/bin/python3 - "$tmp/straight.h5" "$tmp/run.h5" <<'PY' || fail "resume_other_threads: provenance threads"
+import sys, h5py
+for path, want in zip(sys.argv[1:], (1, 2)):
+    with h5py.File(path, "r") as f:
+        assert f["provenance"].attrs["threads"] == want, (path, f["provenance"].attrs["threads"])
+PY
+rm -f "$tmp/run.h5"
+VIBRO_STOP_AFTER_STEPS=3500 "$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --threads 2 \
+  --fixed-threads --checkpoint-every 1000 2>/dev/null
+[ -s "$tmp/run.h5.ckpt" ] || fail "resume_other_threads: the 2-thread run left no checkpoint"
+"$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --resume --threads 1 2>"$tmp/threads1.err" ||
+  fail "resume_other_threads (2 -> 1): $(cat "$tmp/threads1.err")"
+$compare "$tmp/straight.h5" "$tmp/run.h5" ||
+  fail "resume_other_threads: checkpointed with 2 threads, resumed with 1, differs"
 
 # 3. --resume without a checkpoint starts from scratch and says so.
 rm -f "$tmp/fresh.h5"
