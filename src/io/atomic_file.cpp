@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -30,6 +31,17 @@ void check_output_path_writable(const std::string& path) {
   if (::access(dir.c_str(), W_OK | X_OK) != 0) {
     throw InputError(prefix + "directory '" + dir.string() + "' is not writable");
   }
+  // access() reads the permission bits, which root bypasses; a read-only or special file system
+  // (sysfs, procfs) refuses only the creation itself. So create a probe file and remove it, or
+  // the refusal would come after the work (twoblock computed, then failed with exit 1).
+  std::string probe = (dir / ".vibro-write-probe-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    throw InputError(prefix + "directory '" + dir.string() + "' is not writable (" +
+                     std::strerror(errno) + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
   if (!file.has_filename() || fs::is_directory(file, ec)) {
     throw InputError(prefix + "is a directory, expected a file name");
   }
@@ -63,9 +75,23 @@ void check_output_is_not_input(const std::string& output, const std::string& out
 
 std::string partial_path_for(const std::string& final_path) { return final_path + ".partial"; }
 
+namespace {
+// Test hook (tests/cli/hardening_cli.sh): VIBRO_FAIL_RENAME=NAME makes the final rename of every
+// output whose file name is NAME fail, as a rename onto a path another process made a directory
+// would. A file-size limit injects the write failures; no limit can make rename(2) fail.
+bool rename_failure_injected(const std::string& final_path) {
+  const char* name = std::getenv("VIBRO_FAIL_RENAME");
+  return name != nullptr && *name != '\0' && fs::path(final_path).filename() == name;
+}
+}  // namespace
+
 void commit_partial(const std::string& partial_path, const std::string& final_path) {
+  if (rename_failure_injected(final_path)) {
+    throw RuntimeFailure("cannot rename '" + partial_path + "' to '" + final_path +
+                         "': failure injected by VIBRO_FAIL_RENAME");
+  }
   // No fsync: the contract is about failed runs, not power loss, and syncing a multi-GB
-  // trajectory would cost seconds per run.
+  // trajectory would cost seconds per run. rename(2) also moves a directory onto an empty one.
   if (std::rename(partial_path.c_str(), final_path.c_str()) != 0) {
     throw RuntimeFailure("cannot rename '" + partial_path + "' to '" + final_path +
                          "': " + std::strerror(errno));

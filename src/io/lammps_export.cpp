@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "scenes/rheometer.hpp"
 
 namespace vibro::io {
@@ -375,9 +376,7 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
     finish_text_file(r, partial / "README.txt");
   }
   if (fs::exists(final_dir, ec)) fs::remove(final_dir, ec);  // an empty directory
-  fs::rename(partial, final_dir, ec);
-  if (ec) throw RuntimeFailure("cannot rename '" + partial.string() + "' onto '" + dir + "': " +
-                               ec.message());
+  commit_partial(partial.string(), dir);
   cleanup.armed = false;
   return info;
 }

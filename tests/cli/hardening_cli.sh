@@ -7,6 +7,7 @@
 # Usage: bash tests/cli/hardening_cli.sh PATH_TO_VIBRO
 set -u
 vibro=$(realpath "${1:?usage: hardening_cli.sh PATH_TO_VIBRO}")
+here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
@@ -234,6 +235,28 @@ rheo_with pack.csv | sed 's/observe_every: 10/observe_every: 1000/' >rheo_few.ya
 run rheometer_few_samples_no_nan 0 "" -- "$vibro" dem rheo_few.yaml --out rheo2.h5
 grep -q "K = n/a" rheometer_few_samples_no_nan.stderr || fail "rheometer_few_samples_no_nan: K not n/a"
 
+# A packing job's run (workflow/scripts/dem_config.py: transient = measure = dt, 2 steps):
+# nothing is measured, every summary value is printed as n/a, and /summary holds no NaN.
+rheo_with pack.csv 'time: {dt: 1.0e-5, transient: 1.0e-5, measure: 1.0e-5}' >rheo_two_steps.yaml
+run packing_run_two_steps_no_nan 0 "" -- "$vibro" dem rheo_two_steps.yaml --out rheo3.h5
+grep -q "K = n/a +- n/a J (container frame n/a J), Kbar = n/a" packing_run_two_steps_no_nan.stderr ||
+  fail "packing_run_two_steps_no_nan: summary line: $(cat packing_run_two_steps_no_nan.stderr)"
+/usr/bin/python3 - rheo3.h5 <<'EOF' || fail "packing_run_two_steps_no_nan: non-finite value in the file"
+import sys, h5py, numpy as np
+bad = []
+def visit(name, obj):
+    for k, v in obj.attrs.items():
+        a = np.asarray(v)
+        if a.dtype.kind == "f" and not np.all(np.isfinite(a)):
+            bad.append(f"{name}@{k}")
+    if isinstance(obj, h5py.Dataset) and obj.dtype.kind == "f" and not np.all(np.isfinite(obj[()])):
+        bad.append(name)
+with h5py.File(sys.argv[1], "r") as f:
+    visit("/", f)
+    f.visititems(visit)
+assert not bad, bad
+EOF
+
 # --- outputs that clobber their inputs ----------------------------------------------------------
 cp two.yaml self.yaml
 run out_is_config 2 "is the config file" -- "$vibro" dem self.yaml --out self.yaml
@@ -290,10 +313,15 @@ measure_periods: 40
 tolerance: 1.0e-9
 EOF
 mkdir ro && chmod a-w ro
-if [ ! -w ro ]; then  # root writes anywhere: then the case cannot be posed
-  start=$(date +%s.%N)
+if [ ! -w ro ]; then  # root bypasses permission bits: then the case cannot be posed
   run twoblock_unwritable_out 2 "is not writable" ro/out.csv -- "$vibro" twoblock tb.yaml --out ro/out.csv
 fi
+# A directory that refuses file creation to root as well (procfs): was exit 1 after computing,
+# because access(2) said yes to root; refused before computing since the check creates a probe.
+run twoblock_uncreatable_out 2 "directory '/proc' is not writable" -- \
+  "$vibro" twoblock tb.yaml --out /proc/vibro_out.csv
+run dem_uncreatable_out 2 "directory '/proc' is not writable" -- \
+  "$vibro" dem two.yaml --out /proc/vibro_out.h5
 run twoblock_missing_dir 2 "does not exist" nodir/out.h5 -- "$vibro" twoblock tb.yaml --out nodir/out.h5
 cat >tb_energy.yaml <<'EOF'
 model: {kind: one_particle, beta: 1.5, gamma0: 1.0e300}
@@ -331,6 +359,12 @@ done
 # The final state is written after the trajectory: the CSV (16 KiB cap, 2 rows) fits, the HDF5
 # file does not; neither may be left.
 limited efbig_final_state 16 "" fs.h5 fs.csv -- "$vibro" dem long.yaml --out fs.h5 --final-state fs.csv
+# The checkpoint itself (200 grains: 55 KB of state; the spool at the first checkpoint holds
+# frame 0 and two observations, 17 KB, so a 32 KiB cap fails the checkpoint, not the spool).
+sed 's/count: 20/count: 200/; s/radius: 0.012/radius: 0.03/; s/radius: 0.0125/radius: 0.031/; s/zmax: 0.02/zmax: 0.04/; s/every: 50,/every: 100000,/' \
+  box.yaml >ckbox.yaml
+limited efbig_checkpoint_file 32 "cannot write checkpoint 'cb.h5.ckpt.partial'" cb.h5 cb.h5.ckpt \
+  cb.h5.spool -- "$vibro" dem ckbox.yaml --out cb.h5 --checkpoint-every 20
 limited efbig_twoblock_h5 1 "" tb.h5 -- "$vibro" twoblock tb.yaml --out tb.h5
 cat >tb_many.yaml <<'EOF'
 model: {beta: 1, k1: 1, k2: 1, gamma: 5, l0: 1, mass: 1}
@@ -344,6 +378,32 @@ limited efbig_twoblock_csv 1 "" tb.csv -- "$vibro" twoblock tb_many.yaml --out t
 sed 's/count: 20/count: 200/; s/radius: 0.012/radius: 0.03/; s/radius: 0.0125/radius: 0.031/; s/zmax: 0.02/zmax: 0.04/' box.yaml >box200.yaml
 limited efbig_lammps_export 4 "cannot write" lmp -- "$vibro" lammps-export box200.yaml --dir lmp
 [ ! -e lmp.partial ] || fail "efbig_lammps_export: lmp.partial left behind"
+
+# --- the final rename fails (test hook VIBRO_FAIL_RENAME=NAME; no file-size limit can) ----------
+run rename_fail_trajectory 1 "failure injected by VIBRO_FAIL_RENAME" rn.h5 -- \
+  env VIBRO_FAIL_RENAME=rn.h5 "$vibro" dem two.yaml --out rn.h5
+run rename_fail_final_state 1 "failure injected by VIBRO_FAIL_RENAME" rn.h5 rn.csv -- \
+  env VIBRO_FAIL_RENAME=rn.csv "$vibro" dem two.yaml --out rn.h5 --final-state rn.csv
+run rename_fail_checkpoint 1 "failure injected by VIBRO_FAIL_RENAME" rc.h5 rc.h5.ckpt rc.h5.spool -- \
+  env VIBRO_FAIL_RENAME=rc.h5.ckpt "$vibro" dem ckbox.yaml --out rc.h5 --checkpoint-every 20
+# A checkpointed run whose final rename fails keeps checkpoint and spool; --resume completes it,
+# equal bit for bit to an uninterrupted run.
+run rename_fail_spooled_run 1 "failure injected by VIBRO_FAIL_RENAME" rs.h5 -- \
+  env VIBRO_FAIL_RENAME=rs.h5 "$vibro" dem ckbox.yaml --out rs.h5 --checkpoint-every 20
+if [ -s rs.h5.ckpt ] && [ -s rs.h5.spool ]; then
+  run rename_fail_spooled_run_resumes 0 "" -- "$vibro" dem ckbox.yaml --out rs.h5 --resume
+  run rename_fail_reference_run 0 "" -- "$vibro" dem ckbox.yaml --out rs_ref.h5
+  /usr/bin/python3 "$here/compare_h5.py" rs_ref.h5 rs.h5 >/dev/null ||
+    fail "rename_fail_spooled_run_resumes: the resumed file differs from an uninterrupted run"
+else
+  fail "rename_fail_spooled_run: checkpoint or spool was not kept for --resume"
+fi
+run rename_fail_twoblock_csv 1 "failure injected by VIBRO_FAIL_RENAME" rn_tb.csv -- \
+  env VIBRO_FAIL_RENAME=rn_tb.csv "$vibro" twoblock tb.yaml --out rn_tb.csv
+run rename_fail_twoblock_h5 1 "failure injected by VIBRO_FAIL_RENAME" rn_tb.h5 -- \
+  env VIBRO_FAIL_RENAME=rn_tb.h5 "$vibro" twoblock tb.yaml --out rn_tb.h5
+run rename_fail_lammps_export 1 "failure injected by VIBRO_FAIL_RENAME" rn_lmp -- \
+  env VIBRO_FAIL_RENAME=rn_lmp "$vibro" lammps-export box.yaml --dir rn_lmp
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -131,6 +132,39 @@ TEST_F(AtomicFileTest, UnwritableDirectoryIsInputError) {
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   }
   EXPECT_TRUE(fs::is_empty(locked));
+}
+
+// procfs refuses to create files for every user, root included, although access(2) grants root
+// write permission: the check must try the creation (it was exit 1 after the work, issue 12).
+TEST_F(AtomicFileTest, DirectoryRefusingCreationIsInputErrorEvenForRoot) {
+  const std::string message = refusal("/proc/vibro_table.csv");
+  EXPECT_NE(message.find("directory '/proc' is not writable"), std::string::npos) << message;
+}
+
+TEST_F(AtomicFileTest, WritabilityProbeLeavesNothingBehind) {
+  EXPECT_EQ(refusal(path("table.csv")), "");
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// The test hook VIBRO_FAIL_RENAME=NAME fails the final rename of outputs named NAME, and only
+// those: a RuntimeFailure, and neither the file nor its partial stays.
+TEST_F(AtomicFileTest, InjectedRenameFailureLeavesNoFile) {
+  const std::string file = path("table.csv");
+  ASSERT_EQ(::setenv("VIBRO_FAIL_RENAME", "table.csv", 1), 0);
+  {
+    AtomicOutputFile out(file);
+    out.stream() << "a,b\n";
+    EXPECT_THROW(out.commit(), RuntimeFailure);
+  }
+  {
+    AtomicOutputFile other(path("other.csv"));
+    other.stream() << "a,b\n";
+    other.commit();
+  }
+  ::unsetenv("VIBRO_FAIL_RENAME");
+  EXPECT_FALSE(fs::exists(file));
+  EXPECT_FALSE(fs::exists(file + ".partial"));
+  EXPECT_EQ(contents(path("other.csv")), "a,b\n");
 }
 
 TEST_F(AtomicFileTest, GuardRemovesUnlessReleased) {
