@@ -195,6 +195,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     out.metrics = measure_packing(spec, out.grains, out.lid_z_m, plate);
   }
   const YAML::Node prep = root["prepared_with"];
+  // Only a record (the lid pressure of the preparation), but a sidecar holds finite numbers.
+  if (prep && prep["pressure"]) number(prep, "pressure");
   if (prep && prep["pour_shake"]) {
     PreparationRecord& pr = out.preparation;
     pr.known = true;
