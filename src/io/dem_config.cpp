@@ -373,6 +373,19 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
   }
 
   c.gravity = top.vec3("gravity", Vec3(0.0, 0.0, -9.81));
+  // Gravity adds |g| dt to a grain's speed in every step: more than time.max_impact_velocity in
+  // one step and a grain resting on a wall strikes it faster than dt was checked for. (Found by
+  // the fuzzer: |g| = 1e300 overflowed |g|^2, giving a NaN runaway bound in `dem` and "inf" in
+  // the LAMMPS export with exit 0; |g| = 1e10 m/s^2 pushed grains through the walls.)
+  const double gravity_step_m_s =
+      std::hypot(c.gravity.x(), c.gravity.y(), c.gravity.z()) * c.dt_s;
+  if (!(gravity_step_m_s <= c.max_impact_velocity_m_s)) {
+    std::ostringstream s;
+    s << "config key 'gravity': |g| dt = " << gravity_step_m_s
+      << " m/s (the speed gravity adds in one step), expected at most time.max_impact_velocity = "
+      << c.max_impact_velocity_m_s << " m/s (the speed dt is checked for)";
+    throw InputError(s.str());
+  }
 
   YamlMap drive = top.map("drive");
   c.drive.amplitude_m = drive.non_negative("amplitude", 0.0);

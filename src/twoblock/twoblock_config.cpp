@@ -198,6 +198,20 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
   c.sweep_values =
       has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
 
+  if (c.kind == ModelKind::kTwoBlock) {
+    // The same stiffness as in the one-particle model below: the integration time grows about
+    // linearly with gamma (0.2 s at the seed's 5, 1.5 s at 2000 for the fuzz seed), and a fuzzed
+    // gamma = 9.2e18 never finished. The bound is 80 times the seed's value.
+    const auto& m = c.two_block;
+    const double limit = 200.0 * 2.0 * std::sqrt(std::max(m.k1, m.k2) * m.mass);
+    if (!(m.gamma <= limit)) {
+      std::ostringstream msg;
+      msg << "config key 'model.gamma' is " << m.gamma << ", expected at most " << limit
+          << " (200 times critical damping 2 sqrt(max(k1, k2) mass)); the model is not "
+             "integrated that far into the overdamped regime";
+      throw InputError(msg.str());
+    }
+  }
   if (c.kind == ModelKind::kOneParticle) {
     // gamma = gamma0 f^alpha far above critical damping makes the ODE stiff: the explicit
     // integrator then needs ~gamma/omega steps per period and a case runs for minutes (a fuzzed

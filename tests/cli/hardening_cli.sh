@@ -340,6 +340,19 @@ run twoblock_soft_spring 2 "model.gamma0" s.csv -- "$vibro" twoblock tb_soft.yam
 sed 's/gamma0: 1.0e300}/gamma0: 5000}/' tb_energy.yaml >tb_stiff.yaml
 run twoblock_overdamped 2 "model.gamma0" st.csv -- "$vibro" twoblock tb_stiff.yaml --out st.csv
 
+# Found by the 20000-case fuzz run (seed 1012): two-block gamma = 9.2e18 never finished (case
+# 1239); now bounded like gamma0 of the one-particle model.
+sed 's/gamma: 5,/gamma: 9.2e18,/' tb.yaml >tb_gamma.yaml
+run twoblock_huge_gamma 2 "config key 'model.gamma' is 9.2e+18" g.csv -- "$vibro" twoblock tb_gamma.yaml --out g.csv
+
+# Found by the 20000-case fuzz run (case 635): gravity [1e300, 0, -9.81] overflowed |g|^2:
+# lammps-export wrote "gravity inf" with exit 0, dem a NaN runaway bound. Gravity may add at
+# most time.max_impact_velocity to a speed in one step.
+sed 's/^time:/gravity: [1.0e300, 0, -9.81]\ntime:/' two.yaml >huge_gravity.yaml
+run huge_gravity_lammps_export 2 "config key 'gravity': |g| dt = 1e+295 m/s" hg_lmp -- \
+  "$vibro" lammps-export huge_gravity.yaml --dir hg_lmp
+run huge_gravity_dem 2 "config key 'gravity'" out.h5 -- "$vibro" dem huge_gravity.yaml --out out.h5
+
 # --- write failures: a file-size limit at each output stage --------------------------------------
 # limited NAME KIB EXPECTED_FRAGMENT OUTPUT... -- COMMAND...: the command under ulimit -f KIB.
 limited() {
