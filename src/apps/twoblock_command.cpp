@@ -15,6 +15,7 @@
 #include <string>
 
 #include "apps/commands.hpp"
+#include "apps/work_budget.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/h5_handle.hpp"
@@ -156,6 +157,7 @@ void register_twoblock_command(CLI::App& root) {
                 "For each (A, F_P): minimise <mu> over f (rows A, F_P, f_min, Gamma_min, mu_min)");
   sub->callback([]() {
     const auto config = twoblock::load_twoblock_config(config_path);
+    check_work_budget(config);
     enum class Format { kStdout, kCsv, kH5 } format = Format::kStdout;
     if (!out_path.empty()) {
       const std::string ext = std::filesystem::path(out_path).extension().string();

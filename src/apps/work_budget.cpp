@@ -38,4 +38,25 @@ void check_work_budget(const io::DemConfig& c) {
   }
 }
 
+void check_work_budget(const twoblock::TwoBlockConfig& c) {
+  const char* env = std::getenv("VIBRO_MAX_TWOBLOCK_PERIODS");
+  if (env == nullptr || *env == '\0') return;
+  const double budget = std::strtod(env, nullptr);
+  const bool one_particle = c.kind == twoblock::ModelKind::kOneParticle;
+  const std::size_t per_point =
+      one_particle ? c.gamma0_values.size() : std::max<std::size_t>(1, c.forces.size());
+  const double cases = static_cast<double>(c.sweep_values.size()) *
+                       static_cast<double>(c.amplitudes.size()) * static_cast<double>(per_point);
+  const int periods = one_particle ? c.energy.transient_periods + c.energy.measure_periods
+                                   : c.measure.transient_periods + c.measure.measure_periods;
+  const double work = cases * periods;
+  if (!(work <= budget)) {
+    std::ostringstream s;
+    s << "the job needs " << work << " drive periods (" << cases << " cases x " << periods
+      << " periods), above VIBRO_MAX_TWOBLOCK_PERIODS = " << budget
+      << " (a test budget; unset it for real runs)";
+    throw InputError(s.str());
+  }
+}
+
 }  // namespace vibro::apps

@@ -345,6 +345,13 @@ run twoblock_overdamped 2 "model.gamma0" st.csv -- "$vibro" twoblock tb_stiff.ya
 sed 's/gamma: 5,/gamma: 9.2e18,/' tb.yaml >tb_gamma.yaml
 run twoblock_huge_gamma 2 "config key 'model.gamma' is 9.2e+18" g.csv -- "$vibro" twoblock tb_gamma.yaml --out g.csv
 
+# The fuzzer's work budget for twoblock (src/apps/work_budget.hpp): case 4456 swept 2000
+# frequencies, a valid job of 7 s CPU that the loaded VM stretched past the fuzzer's 30 s wall
+# limit (a false hang); the budget refuses it before any work, and is off unless set.
+printf 'model: {kind: one_particle, beta: 1.5, gamma0: 5}\ndrive: {A: 0.1}\nsweep: {f: {min: 0.5, max: 1.0, n: 2000}}\ntransient_periods: 5\nmeasure_periods: 5\n' >tb_long.yaml
+run twoblock_work_budget 2 "the job needs 20000 drive periods" wb.csv -- \
+  env VIBRO_MAX_TWOBLOCK_PERIODS=2000 "$vibro" twoblock tb_long.yaml --out wb.csv
+
 # Found by the 20000-case fuzz run (case 635): gravity [1e300, 0, -9.81] overflowed |g|^2:
 # lammps-export wrote "gravity inf" with exit 0, dem a NaN runaway bound. Gravity may add at
 # most time.max_impact_velocity to a speed in one step.

@@ -8,7 +8,8 @@ mutations that know the input's structure (a deleted key, a wrong type, NaN/inf/
 zero values, an unknown or duplicated key, a second YAML document, truncation, bit flips, an extra
 CSV field, a wrong path, a shortened or NaN-filled HDF5 dataset, a bad CLI option) and runs the
 subcommand under a time and memory limit. It asserts, for every case:
-  no signal (crash), no timeout (hang), exit code in {0, 1, 2}, a message on stderr for 1 and 2,
+  no signal (crash), no timeout (hang: over --timeout seconds of CPU time, or 4 times that of
+  wall time), exit code in {0, 1, 2}, a message on stderr for 1 and 2,
   no NaN in any output of an exit-0 run, no output (nor .partial, nor an orphan spool) after a
   failure, no sanitizer report.
 The cases are a function of --seed and the case number only: `--case N` reruns one of them and
@@ -459,12 +460,16 @@ def leftovers(case_dir, outputs):
     return left
 
 
-def limits(memory_bytes):
+def limits(memory_bytes, cpu_s):
     def apply():
         os.setsid()
         if memory_bytes:
             resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+        # A hang is a case that keeps computing: CPU time, unlike wall time, does not depend on
+        # what else the (shared) machine runs. SIGXCPU at the soft limit, SIGKILL at the hard.
+        cpu = max(1, math.ceil(cpu_s))
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 5))
     return apply
 
 
@@ -474,15 +479,18 @@ def run_case(index, opts, ctx):
     case_dir = os.path.join(opts.work, f"case{index:06d}")
     os.makedirs(case_dir)
     args, outputs, classes = TARGETS[target](rng, case_dir, ctx)
-    # The work budget (src/apps/work_budget.hpp) refuses valid-but-long runs (a deleted time key
-    # falls back to the seed's 46 s) with exit 2, so that a timeout means a hang.
-    env = dict(os.environ, OMP_NUM_THREADS="1", VIBRO_MAX_PARTICLE_STEPS=str(opts.budget))
+    # The work budgets (src/apps/work_budget.hpp) refuse valid-but-long runs (a deleted time key
+    # falls back to the seed's 46 s; a sweep of 2000 frequencies) with exit 2, so that a timeout
+    # means a hang.
+    env = dict(os.environ, OMP_NUM_THREADS="1", VIBRO_MAX_PARTICLE_STEPS=str(opts.budget),
+               VIBRO_MAX_TWOBLOCK_PERIODS=str(opts.twoblock_budget))
     start = time.monotonic()
     proc = subprocess.Popen([opts.vibro] + args, cwd=case_dir, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, preexec_fn=limits(opts.memory), env=env)
+                            stderr=subprocess.PIPE, preexec_fn=limits(opts.memory, opts.timeout),
+                            env=env)
     try:
-        out, err = proc.communicate(timeout=opts.timeout)
-        hang = False
+        out, err = proc.communicate(timeout=4 * opts.timeout)
+        hang = proc.returncode in (-signal.SIGXCPU, -signal.SIGKILL)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
@@ -562,11 +570,15 @@ def main():
     ap.add_argument("--cases", type=int, default=1000)
     ap.add_argument("--seed", type=int, default=12)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=30.0, help="seconds per case")
+    ap.add_argument("--timeout", type=float, default=30.0,
+                    help="CPU seconds per case (and 4 times that of wall time)")
     ap.add_argument("--memory-mib", type=int, default=4096,
                     help="address-space limit per case (0: none, needed under ASan)")
     ap.add_argument("--budget", type=float, default=2e6,
                     help="VIBRO_MAX_PARTICLE_STEPS of every case (a run larger than this is refused)")
+    ap.add_argument("--twoblock-budget", type=float, default=1000,
+                    help="VIBRO_MAX_TWOBLOCK_PERIODS of every case (25 times the seed's 40 periods;"
+                         " at the largest gamma allowed, 16 ms of CPU a period)")
     ap.add_argument("--case", type=int, help="run only this case and keep its directory")
     ap.add_argument("--work", help="directory for the cases (default: a temporary one)")
     ap.add_argument("--keep", action="store_true", help="keep every case directory")
