@@ -42,11 +42,18 @@ set_tests_properties(workflow_smoke PROPERTIES LABELS "workflow;slow" TIMEOUT 18
 # The fuzzer (tests/fuzz/fuzz.py, docs/robustness.md): mutated configs, CSVs, packings,
 # checkpoints and HDF5 files through every subcommand. `fuzz` (1000 cases, a few minutes on 2
 # cores) runs in CI; `fuzz-long` (20000 cases) only with VIBRO_FUZZ_LONG=1 (else skipped).
+# Under VIBRO_SANITIZE no address-space limit (ASan reserves terabytes) and a longer timeout.
+set(vibro_fuzz_limits --memory-mib 4096)
+set(vibro_fuzz_timeout 1200)
+if(VIBRO_SANITIZE)
+  set(vibro_fuzz_limits --memory-mib 0 --timeout 120)
+  set(vibro_fuzz_timeout 3600)
+endif()
 add_test(NAME fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.py
-         --vibro $<TARGET_FILE:vibro> --cases 1000 --jobs 2 --seed 12)
-set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT 1200)
+         --vibro $<TARGET_FILE:vibro> --cases 1000 --jobs 2 --seed 12 ${vibro_fuzz_limits})
+set_tests_properties(fuzz PROPERTIES LABELS fuzz TIMEOUT ${vibro_fuzz_timeout})
 add_test(NAME fuzz_long COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.py
-         --vibro $<TARGET_FILE:vibro> --cases 20000 --jobs 2 --seed 1012
+         --vibro $<TARGET_FILE:vibro> --cases 20000 --jobs 2 --seed 1012 ${vibro_fuzz_limits}
          --skip-unless-env VIBRO_FUZZ_LONG)
 set_tests_properties(fuzz_long PROPERTIES LABELS fuzz-long TIMEOUT 7200 SKIP_RETURN_CODE 77)
 
