@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -55,6 +56,10 @@ void write_csv(const ResultTable& table, std::ostream& out) {
       if (j) out << ",";
       if (cols[j].is_text) {
         out << cols[j].texts[i];
+      } else if (!std::isfinite(cols[j].numbers[i])) {
+        // A value the row does not have (energy_analytic of Hertz springs: no closed form; the
+        // CLI refuses every other non-finite result) is an empty cell, which readers such as
+        // pandas take as missing, rather than the text "nan".
       } else {
         // Shortest text that reads back as the same double.
         char buf[32];

@@ -257,6 +257,16 @@ with h5py.File(sys.argv[1], "r") as f:
 assert not bad, bad
 EOF
 
+# A one-particle Hertz job has no closed-form energy: its energy_analytic cells are empty, not
+# the text "nan" (which a CSV reader cannot tell from a failed computation).
+printf 'model: {kind: one_particle, beta: 1.5, gamma0: 5}\ndrive: {A: 0.1}\nsweep: {f: [0.5, 1.0]}\ntransient_periods: 5\nmeasure_periods: 5\n' >tb_hertz.yaml
+run twoblock_hertz_no_nan_text 0 "" -- "$vibro" twoblock tb_hertz.yaml --out hertz.csv
+if grep -qiw -e nan -e inf hertz.csv; then
+  fail "twoblock_hertz_no_nan_text: hertz.csv has nan/inf text: $(head -3 hertz.csv)"
+fi
+awk -F, 'NR > 1 && $7 != "" {bad = 1} END {exit bad}' hertz.csv ||
+  fail "twoblock_hertz_no_nan_text: energy_analytic is not empty: $(head -3 hertz.csv)"
+
 # --- outputs that clobber their inputs ----------------------------------------------------------
 cp two.yaml self.yaml
 run out_is_config 2 "is the config file" -- "$vibro" dem self.yaml --out self.yaml

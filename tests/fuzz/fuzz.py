@@ -391,7 +391,8 @@ TARGETS = {
 # --- checks -------------------------------------------------------------------------------------
 
 NAN_TOKEN = re.compile(rb"(?<![A-Za-z_])(nan|inf)(?![A-Za-z_])", re.IGNORECASE)
-# Columns that are NaN by design: no closed form for Hertz springs (docs/twoblock.md).
+# HDF5 columns that are NaN by design: no closed form for Hertz springs (docs/twoblock.md). In
+# a CSV such a value is an empty cell, and any "nan" or "inf" text is a violation.
 NAN_ALLOWED_COLUMNS = {"energy_analytic"}
 
 
@@ -419,11 +420,9 @@ def text_has_nan(path):
         lines = data.splitlines()
         if not lines:
             return []
-        header = lines[0].split(b",")
-        skip = {i for i, h in enumerate(header) if h.decode(errors="replace") in NAN_ALLOWED_COLUMNS}
         for line in lines[1:]:
-            for i, cell in enumerate(line.split(b",")):
-                if i not in skip and NAN_TOKEN.fullmatch(cell.strip() or b"x"):
+            for cell in line.split(b","):
+                if NAN_TOKEN.fullmatch(cell.strip() or b"x"):
                     return [path]
         return []
     if path.endswith(".lmp"):
