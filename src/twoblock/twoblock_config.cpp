@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -221,6 +222,22 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
     const double f_max = *std::max_element(c.sweep_values.begin(), c.sweep_values.end());
     const double g0_max = *std::max_element(c.gamma0_values.begin(), c.gamma0_values.end());
     const double gamma_max = g0_max * std::pow(f_max, m.alpha);
+    // A spring far stiffer than the drive makes the integrator follow its fast oscillation,
+    // ~omega_0 / omega steps a drive period (fuzz_long case 16276: k1 = 1e20 did not finish).
+    // omega_0 = sqrt(k_eff / m) with k_eff = beta k1 A^(beta - 1), the stiffness at the drive
+    // amplitude; 1e4 drive periods' worth of oscillations is ~100 times the seed's ratio.
+    const double a_max = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
+    const double f_min = *std::min_element(c.sweep_values.begin(), c.sweep_values.end());
+    const double k_eff = m.beta * m.stiffness * std::pow(a_max, m.beta - 1.0);
+    const double stiffness_ratio = std::sqrt(k_eff / m.mass) / (2.0 * std::numbers::pi * f_min);
+    if (!(stiffness_ratio <= 1e4)) {
+      std::ostringstream msg;
+      msg << "config key 'model.k1' is " << m.stiffness << ": the spring's natural frequency "
+          << "sqrt(beta k1 A^(beta - 1) / mass) is " << stiffness_ratio
+          << " times the lowest drive frequency (A = " << a_max << ", f = " << f_min
+          << "), expected at most 1e4 (the integration follows every oscillation)";
+      throw InputError(msg.str());
+    }
     const double limit = 200.0 * 2.0 * std::sqrt(m.stiffness * m.mass);
     if (!(gamma_max <= limit)) {
       std::ostringstream msg;

@@ -355,6 +355,11 @@ run twoblock_overdamped 2 "model.gamma0" st.csv -- "$vibro" twoblock tb_stiff.ya
 sed 's/gamma: 5,/gamma: 9.2e18,/' tb.yaml >tb_gamma.yaml
 run twoblock_huge_gamma 2 "config key 'model.gamma' is 9.2e+18" g.csv -- "$vibro" twoblock tb_gamma.yaml --out g.csv
 
+# Found by the 20000-case fuzz run (case 16276): a one-particle spring k1 = 1e20 (natural
+# frequency 2e9 times the drive's) did not finish; refused beyond 1e4 times.
+sed 's/gamma0: 1.0e300}/gamma0: 5, k1: 1.0e20}/' tb_energy.yaml >tb_stiffk.yaml
+run twoblock_stiff_spring 2 "config key 'model.k1' is 1e+20" sk.csv -- "$vibro" twoblock tb_stiffk.yaml --out sk.csv
+
 # The fuzzer's work budget for twoblock (src/apps/work_budget.hpp): case 4456 swept 2000
 # frequencies, a valid job of 7 s CPU that the loaded VM stretched past the fuzzer's 30 s wall
 # limit (a false hang); the budget refuses it before any work, and is off unless set.
