@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -198,6 +199,20 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
   c.sweep_values =
       has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
 
+  if (c.kind == ModelKind::kTwoBlock) {
+    // The same stiffness as in the one-particle model below: the integration time grows about
+    // linearly with gamma (0.2 s at the seed's 5, 1.5 s at 2000 for the fuzz seed), and a fuzzed
+    // gamma = 9.2e18 never finished. The bound is 80 times the seed's value.
+    const auto& m = c.two_block;
+    const double limit = 200.0 * 2.0 * std::sqrt(std::max(m.k1, m.k2) * m.mass);
+    if (!(m.gamma <= limit)) {
+      std::ostringstream msg;
+      msg << "config key 'model.gamma' is " << m.gamma << ", expected at most " << limit
+          << " (200 times critical damping 2 sqrt(max(k1, k2) mass)); the model is not "
+             "integrated that far into the overdamped regime";
+      throw InputError(msg.str());
+    }
+  }
   if (c.kind == ModelKind::kOneParticle) {
     // gamma = gamma0 f^alpha far above critical damping makes the ODE stiff: the explicit
     // integrator then needs ~gamma/omega steps per period and a case runs for minutes (a fuzzed
@@ -207,6 +222,22 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
     const double f_max = *std::max_element(c.sweep_values.begin(), c.sweep_values.end());
     const double g0_max = *std::max_element(c.gamma0_values.begin(), c.gamma0_values.end());
     const double gamma_max = g0_max * std::pow(f_max, m.alpha);
+    // A spring far stiffer than the drive makes the integrator follow its fast oscillation,
+    // ~omega_0 / omega steps a drive period (fuzz_long case 16276: k1 = 1e20 did not finish).
+    // omega_0 = sqrt(k_eff / m) with k_eff = beta k1 A^(beta - 1), the stiffness at the drive
+    // amplitude; 1e4 drive periods' worth of oscillations is ~100 times the seed's ratio.
+    const double a_max = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
+    const double f_min = *std::min_element(c.sweep_values.begin(), c.sweep_values.end());
+    const double k_eff = m.beta * m.stiffness * std::pow(a_max, m.beta - 1.0);
+    const double stiffness_ratio = std::sqrt(k_eff / m.mass) / (2.0 * std::numbers::pi * f_min);
+    if (!(stiffness_ratio <= 1e4)) {
+      std::ostringstream msg;
+      msg << "config key 'model.k1' is " << m.stiffness << ": the spring's natural frequency "
+          << "sqrt(beta k1 A^(beta - 1) / mass) is " << stiffness_ratio
+          << " times the lowest drive frequency (A = " << a_max << ", f = " << f_min
+          << "), expected at most 1e4 (the integration follows every oscillation)";
+      throw InputError(msg.str());
+    }
     const double limit = 200.0 * 2.0 * std::sqrt(m.stiffness * m.mass);
     if (!(gamma_max <= limit)) {
       std::ostringstream msg;
