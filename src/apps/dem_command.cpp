@@ -27,7 +27,7 @@ void register_dem_command(CLI::App& root) {
   sub->add_option("--final-state", options->final_state_csv,
                   "Also write the final state as a particles CSV (a packing for later runs)");
   sub->add_option("--threads", options->threads,
-                  "OpenMP threads of the step loop (scene preparation included)")
+                  "Threads of the step loop (scene preparation included); any count gives the same bits")
       ->check(CLI::Range(1, 1024));
   sub->add_flag("--fixed-threads", [options](std::int64_t) { options->adaptive_threads = false; },
                 "Step with --threads throughout (by default the engine times one thread "
