@@ -47,8 +47,8 @@ dem:
   # The seed's t0 = 13 s and T = 33 s, 3 independent packings, SPEC section 5b's grids.
   # The preparation: the compacting shaken pour (1 mm at 50 Hz for 0.5 s, tapered off over 8 s;
   # solid fraction 0.57 against 0.54-0.55 without it). Chosen from the convergence study at the
-  # seed's windows (reference/convergence/README.md): at (26 um, 300 Hz) K differs by 15 %
-  # between the two preparations after 46 s, more than any window effect, and the seed
+  # seed's windows (reference/convergence/README.md): K differs by 15 % (26 um, 300 Hz) and
+  # 7.5 % (26 um, 1000 Hz) between the two preparations after 46 s, and the seed
   # compacts its bed by shaking while pouring. A compacted packing costs about 150-160 s of CPU
   # (7-12 s without the shaking), measured on the 2-core Debian 12 VM (shared).
   pack_overrides:
@@ -66,7 +66,7 @@ dem:
 report:
   speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
   # The study at the seed's windows the report shows and Figures 1 and 3 mark (the parts run so far).
-  convergence: [reference/convergence/seed_windows_26um_300Hz]
+  convergence: [reference/convergence/seed_windows_26um_300Hz, reference/convergence/seed_windows_26um_1000Hz_novane]
 
 # Speed against error (rules/speed.smk): one rheometer point from the first vane packing,
 # rerun with each shortcut; the first dt is the reference of the dt runs.
