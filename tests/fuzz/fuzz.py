@@ -184,22 +184,28 @@ def mutate_csv(rng, text):
 
 # --- HDF5 mutations -----------------------------------------------------------------------------
 
+def damage_bytes(rng, path, max_flips, keep_whole=False):
+    """Truncates the file (keep_whole: possibly to its full length) or flips 1..max_flips of its
+    bits, in place; returns the class. The random draws are those the cases were seeded with."""
+    data = bytearray(open(path, "rb").read())
+    if rng.random() < 0.5:
+        data = data[: rng.randrange(len(data) + (1 if keep_whole else 0))]
+        cls = "truncate"
+    else:
+        for _ in range(rng.randint(1, max_flips)):
+            i = rng.randrange(len(data))
+            data[i] ^= 1 << rng.randrange(8)
+        cls = "bitflip"
+    open(path, "wb").write(bytes(data))
+    return cls
+
+
 def mutate_h5(rng, src, dst):
     """A structural (h5py) or byte-level mutation of an HDF5 file; returns its class."""
     shutil.copy(src, dst)
     r = rng.random()
     if r < 0.35:
-        data = bytearray(open(dst, "rb").read())
-        if rng.random() < 0.5:
-            data = data[: rng.randrange(len(data))]
-            cls = "truncate"
-        else:
-            for _ in range(rng.randint(1, 16)):
-                i = rng.randrange(len(data))
-                data[i] ^= 1 << rng.randrange(8)
-            cls = "bitflip"
-        open(dst, "wb").write(bytes(data))
-        return cls
+        return damage_bytes(rng, dst, 16)
     with h5py.File(dst, "r+") as f:
         datasets = []
         f.visititems(lambda name, obj: datasets.append(name) if isinstance(obj, h5py.Dataset) else None)
@@ -319,16 +325,7 @@ def target_checkpoint(rng, case_dir, ctx):
     shutil.copy(ctx["ckpt"], os.path.join(case_dir, "out.h5.ckpt"))
     shutil.copy(ctx["spool"], os.path.join(case_dir, "out.h5.spool"))
     victim = os.path.join(case_dir, rng.choice(["out.h5.ckpt", "out.h5.spool"]))
-    data = bytearray(open(victim, "rb").read())
-    if rng.random() < 0.5:
-        data = data[: rng.randrange(len(data) + 1)]
-        cls = "truncate"
-    else:
-        for _ in range(rng.randint(1, 8)):
-            i = rng.randrange(len(data))
-            data[i] ^= 1 << rng.randrange(8)
-        cls = "bitflip"
-    open(victim, "wb").write(bytes(data))
+    cls = damage_bytes(rng, victim, 8, keep_whole=True)
     args = ["dem", "shaken_box.yaml", "--out", "out.h5", "--resume"]
     if rng.random() < 0.2:
         args += ["--threads", "2"]

@@ -91,7 +91,7 @@ def test_seed_window_marks_derive_eta_and_gamma(tmp_path):
     sys.path.insert(0, str(SCRIPTS))
     import seed_window_marks as swm
     seed_window_table(tmp_path / "conv.csv")
-    m = swm.load(tmp_path / "conv.csv")
+    m = swm.load([tmp_path / "conv.csv"])
     eta = swm.select(m, "eta", "vane").set_index("prep")
     # eta = T / |<Omega>| whatever the sense of rotation; se = T se_Omega / Omega^2
     assert np.isclose(eta.loc["loose", "value"], 0.006 / 12.0)

@@ -25,6 +25,11 @@ def dem_run_file(pt, ext="h5"):
     return f"{RES}/dem/runs/{pt['variant']}/p{pt['p']}_s{pt['seed']}/A{pt['A']}um_f{pt['f']}Hz.{ext}"
 
 
+def set_args(overrides):
+    """dem_config.py --set arguments for a mapping of dotted vibro keys to values."""
+    return " ".join(f"--set {k}={json_arg(v)}" for k, v in overrides.items())
+
+
 def dem_runtime_min(steps_per_s=2000.0):
     """SLURM runtime request: the run's steps at a conservative 2000 steps/s, plus the load."""
     steps = (DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"]
@@ -54,8 +59,7 @@ rule dem_pack_config:
         lid=lambda w: "plate" if w.kind == "plate" else "spheres",
         packing=lambda w: f"{RES}/dem/packings/{w.kind}_p{w.p}_s{w.seed}.csv",
         # The scale's preparation of the bed (config dem.pack_overrides; reference/convergence).
-        overrides=" ".join(f"--set {k}={json_arg(v)}" for k, v in
-                           DEM.get("pack_overrides", {}).items()),
+        overrides=set_args(DEM.get("pack_overrides", {})),
     shell:
         "{PY} {input.script} pack {input.base} --pressure {wildcards.p} --seed {wildcards.seed}"
         " --vane {params.vane} --lid {params.lid} --packing {params.packing} {params.overrides}"
@@ -97,8 +101,7 @@ rule dem_run_config:
     params:
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
-        overrides=" ".join(f"--set {k}={json_arg(v)}" for k, v in
-                           {"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {})}.items()),
+        overrides=set_args({"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {})}),
     shell:
         "{PY} {input.script} run {input.base} --variant {wildcards.variant}"
         " --amplitude-um {wildcards.A} --frequency {wildcards.f} --pressure {wildcards.p}"

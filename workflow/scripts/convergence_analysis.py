@@ -78,6 +78,7 @@ def main():
     for item in a.runs:
         prep, variant, amp, f, path = item.split(":", 4)
         s = read_summary(path)
+        torque = read_torque(path) if variant == "vane" else math.nan
         for q, (obs, tkey, variants) in QUANTITIES.items():
             if variant not in variants:
                 continue
@@ -98,7 +99,7 @@ def main():
             table_rows.append(dict(
                 key, solid_fraction=s.get("packing_solid_fraction", math.nan),
                 bed_height_m=s.get("packing_bed_height_m", math.nan),
-                torque_N_m=read_torque(path) if variant == "vane" else math.nan,
+                torque_N_m=torque,
                 compare_t0_s=q0, compare_T_s=qT, value_compare=vq, se_compare=eq,
                 t0_s=t0, T_s=T, value_seed=vs, se_seed=es,
                 diff_in_se=difference_in_se(vq, eq, vs, es),

@@ -50,6 +50,13 @@ def _set_path(cfg, dotted, value):
     node[keys[-1]] = value
 
 
+def apply_overrides(cfg, overrides):
+    """KEY=VALUE items (dotted key, YAML value) set into cfg (--set, config dem.*overrides)."""
+    for item in overrides:
+        key, _, text = item.partition("=")
+        _set_path(cfg, key, yaml.safe_load(text))
+
+
 def relative_to_config(path, out):
     """PATH as vibro should read it from the config OUT: relative to OUT's folder."""
     return os.path.relpath(Path(path).resolve(), Path(out).resolve().parent)
@@ -64,9 +71,7 @@ def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None, ov
     cfg["seed"] = int(seed)
     dt = float(cfg["time"]["dt"])
     cfg["time"].update(transient=dt, measure=dt)
-    for item in overrides:   # e.g. the preparation a scale chooses (config dem.pack_overrides)
-        key, _, text = item.partition("=")
-        _set_path(cfg, key, yaml.safe_load(text))
+    apply_overrides(cfg, overrides)   # e.g. the scale's preparation (config dem.pack_overrides)
     return cfg
 
 
@@ -87,9 +92,7 @@ def run_config(base, variant, amplitude_um, frequency, pressure, seed, packing, 
     # One full frame at the run's end (every particle, vane and lid members with body ids):
     # what Figure 2 renders, and a state any run can be looked at in (docs/rheometer.md).
     cfg.setdefault("output", {})["snapshots"] = [round(transient + measure, 12)]
-    for item in overrides:
-        key, _, text = item.partition("=")
-        _set_path(cfg, key, yaml.safe_load(text))
+    apply_overrides(cfg, overrides)
     # The amplitude is written as the decimal text of the job's name (58e-6, not
     # 5.7999999999999995e-05), so the value vibro parses is the one the config states.
     text = yaml.safe_dump(cfg, sort_keys=False, default_flow_style=None)

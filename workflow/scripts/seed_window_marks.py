@@ -2,7 +2,7 @@
 for marking on Figures 1 and 3: where the study ran a point of the figure's grid, the figure
 shows that point's seed-window value beside the scale's own (shorter-window) value.
 
-load(table.csv) -> one row per (preparation, variant, A, f, quantity) with the seed-window
+load([table.csv, ...]) -> one row per (preparation, variant, A, f, quantity) with the seed-window
 value and its block standard error, Gamma = A (2 pi f)^2 / g, and the derived eta = T/|<Omega>|
 of the vane runs (torque from the table's torque_N_m column)."""
 import math
@@ -23,20 +23,17 @@ def read_one(path):
 
 
 def load(paths):
-    """paths: one table.csv or a list of them (the parts of a study run in parts)."""
-    paths = [paths] if isinstance(paths, (str, bytes)) or hasattr(paths, "is_file") else paths
+    """paths: the table.csv of each part of the study (one, or several for a study run in parts)."""
     t = pd.concat([read_one(p) for p in paths], ignore_index=True)
     if "torque_N_m" not in t.columns:
         t["torque_N_m"] = float("nan")
-    rows = t[COLUMNS].rename(columns={"value_seed": "value", "se_seed": "se"}).copy()
-    om = t[(t["quantity"] == "omega_deg_s") & t["torque_N_m"].notna()]
-    if len(om):
-        eta = om[COLUMNS].rename(columns={"value_seed": "value", "se_seed": "se"}).copy()
-        w = om["value_seed"].abs()
-        eta["value"] = om["torque_N_m"] / w
-        eta["se"] = om["torque_N_m"] * om["se_seed"] / (w * w)   # first-order propagation
-        eta["quantity"] = "eta"
-        rows = pd.concat([rows, eta], ignore_index=True)
+    rows = t[COLUMNS + ["torque_N_m"]].rename(columns={"value_seed": "value", "se_seed": "se"})
+    eta = rows[(rows["quantity"] == "omega_deg_s") & rows["torque_N_m"].notna()].copy()
+    w = eta["value"].abs()
+    eta["se"] = eta["torque_N_m"] * eta["se"] / (w * w)   # first-order propagation
+    eta["value"] = eta["torque_N_m"] / w
+    eta["quantity"] = "eta"
+    rows = pd.concat([rows, eta], ignore_index=True).drop(columns="torque_N_m")
     rows["Gamma"] = rows["A_um"] * 1e-6 * (2 * math.pi * rows["f_Hz"]) ** 2 / G
     return rows.reset_index(drop=True)
 
