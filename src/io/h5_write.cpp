@@ -131,22 +131,39 @@ void append_rows(const Handle& dataset, hsize_t rows, hid_t mem_type, const void
         file, "write " + what);
 }
 
-void write_fixed_doubles(hid_t parent, const std::string& name, const std::vector<double>& data,
-                         const std::string& unit, const std::string& file) {
+namespace {
+
+// A time-independent 1-D dataset of `size` values stored as `file_type`, read from `data` as
+// `mem_type`; returns the dataset (its attributes are the caller's).
+Handle write_fixed_1d(hid_t parent, const std::string& name, hid_t file_type, hid_t mem_type,
+                      hsize_t size, const void* data, const std::string& file) {
   const std::string what = "dataset " + name;
-  const hsize_t size = data.size();
   const Handle space(check(H5Screate_simple(1, &size, nullptr), file, "create dataspace"),
                      H5Sclose);
   const Handle dcpl = untimed_plist(H5P_DATASET_CREATE, file);
-  const Handle dataset(check(H5Dcreate2(parent, name.c_str(), H5T_IEEE_F64LE, space.get(),
-                                        H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                             file, "create " + what),
-                       H5Dclose);
+  Handle dataset(check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                  dcpl.get(), H5P_DEFAULT),
+                       file, "create " + what),
+                 H5Dclose);
   if (size > 0) {
-    check(H5Dwrite(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-          file, "write " + what);
+    check(H5Dwrite(dataset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file,
+          "write " + what);
   }
+  return dataset;
+}
+
+}  // namespace
+
+void write_fixed_doubles(hid_t parent, const std::string& name, const std::vector<double>& data,
+                         const std::string& unit, const std::string& file) {
+  const Handle dataset = write_fixed_1d(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                        data.size(), data.data(), file);
   set_string_attribute(dataset.get(), "unit", unit, file);
+}
+
+void write_fixed_int64s(hid_t parent, const std::string& name,
+                        const std::vector<std::int64_t>& data, const std::string& file) {
+  write_fixed_1d(parent, name, H5T_STD_I64LE, H5T_NATIVE_INT64, data.size(), data.data(), file);
 }
 
 }  // namespace vibro::io::h5

@@ -48,4 +48,8 @@ void append_rows(const Handle& dataset, hsize_t rows, hid_t mem_type, const void
 void write_fixed_doubles(hid_t parent, const std::string& name, const std::vector<double>& data,
                          const std::string& unit, const std::string& file);
 
+// A time-independent int64 dataset [n] (ids, species).
+void write_fixed_int64s(hid_t parent, const std::string& name,
+                        const std::vector<std::int64_t>& data, const std::string& file);
+
 }  // namespace vibro::io::h5

@@ -58,22 +58,6 @@ struct TrajectoryGroup {
   std::array<Handle, 3> values;  // position, velocity, angular_velocity
 };
 
-// A time-independent int64 dataset [n].
-void write_fixed_integers(hid_t parent, const std::string& name,
-                          const std::vector<std::int64_t>& data, const std::string& file) {
-  const hsize_t n = data.size();
-  const Handle space(check(H5Screate_simple(1, &n, nullptr), file, "dataspace"), H5Sclose);
-  const Handle dcpl = untimed_plist(H5P_DATASET_CREATE, file);
-  const Handle dataset(check(H5Dcreate2(parent, name.c_str(), H5T_STD_I64LE, space.get(),
-                                        H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-                             file, "create dataset " + name),
-                       H5Dclose);
-  if (n > 0) {
-    check(H5Dwrite(dataset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-          file, "write dataset " + name);
-  }
-}
-
 // Each name's unit as a string attribute of `parent`/units.
 void write_units(hid_t parent, const std::map<std::string, std::string>& units,
                  const std::string& file) {
@@ -456,8 +440,8 @@ void H5mdWriter::write_static_particle_data(const std::vector<double>& radius_m,
     }
     h5::write_fixed_doubles(h5_group.get(), "radius", r, "m", m.final_path);
     h5::write_fixed_doubles(h5_group.get(), "mass", mass, "kg", m.final_path);
-    write_fixed_integers(h5_group.get(), "species", species, m.final_path);
-    write_fixed_integers(h5_group.get(), "id", id, m.final_path);
+    h5::write_fixed_int64s(h5_group.get(), "species", species, m.final_path);
+    h5::write_fixed_int64s(h5_group.get(), "id", id, m.final_path);
   }
   m.static_written = true;
 }
@@ -495,8 +479,8 @@ void H5mdWriter::write_snapshot_static(const std::vector<double>& radius_m,
     species[i] = particle_species(body[i], body_names);
     id[i] = static_cast<std::int64_t>(i) + 1;
   }
-  write_fixed_integers(group.get(), "species", species, m.final_path);
-  write_fixed_integers(group.get(), "id", id, m.final_path);
+  h5::write_fixed_int64s(group.get(), "species", species, m.final_path);
+  h5::write_fixed_int64s(group.get(), "id", id, m.final_path);
   // The body names as one fixed-length string array attribute `names`.
   std::size_t longest = 1;
   for (const auto& name : body_names) longest = std::max(longest, name.size());
