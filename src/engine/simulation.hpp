@@ -196,10 +196,10 @@ class Simulation {
   int requested_threads_ = 1;  // set_threads()
   bool adaptive_threads_ = true;
   // Timing of the thread counts: steps left in the current probe window, its start, and the
-  // seconds per step measured with one thread in the last window.
+  // seconds per step measured with the requested count in the last window.
   std::int64_t probe_left_ = 0, next_probe_step_ = 0;
   int probe_phase_ = 0;
-  double probe_start_s_ = 0.0, serial_s_per_step_ = 0.0;
+  double probe_start_s_ = 0.0, threaded_s_per_step_ = 0.0;
   void activate_threads(int threads);
   void choose_threads();
   std::unique_ptr<ThreadTeam> team_;

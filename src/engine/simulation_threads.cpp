@@ -11,6 +11,22 @@
 
 namespace vibro {
 
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// Steps per timing window, and steps between two timings of the thread counts.
+constexpr std::int64_t kProbeSteps = 400;
+constexpr std::int64_t kProbeEvery = 40000;
+// More threads are kept only when faster by this factor: timing noise must not pick them, as
+// a wrong pick costs more on a loaded machine (threads wait for each other) than a missed gain.
+constexpr double kThreadsMustBeFaster = 0.95;
+
+}  // namespace
+
 void Simulation::set_threads(int threads) {
   if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
   requested_threads_ = threads;
@@ -35,24 +51,15 @@ void Simulation::activate_threads(int threads) {
   if (setup_done_) prune_pairs();
 }
 
-namespace {
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-// Steps per timing window, and steps between two timings of the thread counts.
-constexpr std::int64_t kProbeSteps = 400;
-constexpr std::int64_t kProbeEvery = 40000;
-
-}  // namespace
-
 void Simulation::choose_threads() {
-  // Phase 0: due for a timing; 1: timing one thread; 2: timing the requested count.
+  // Phase 0: due for a timing; 1: timing the requested count; 2: timing one thread. The
+  // requested count goes first: the first window after a start or a resume runs on cold caches
+  // and fresh lists, and that bias must favour one thread, the safe choice. (Timed the other way
+  // round, a one-thread window at the start of the bench scene took 0.214 ms a step against
+  // 0.176 ms later, and two threads, at 0.24 ms a step, were picked for the whole run.)
   if (probe_phase_ == 0) {
     if (step_ < next_probe_step_) return;
-    activate_threads(1);
+    activate_threads(requested_threads_);
     probe_phase_ = 1;
     probe_left_ = kProbeSteps;
     probe_start_s_ = now_s();
@@ -61,15 +68,15 @@ void Simulation::choose_threads() {
   if (--probe_left_ > 0) return;
   const double per_step = (now_s() - probe_start_s_) / static_cast<double>(kProbeSteps);
   if (probe_phase_ == 1) {
-    serial_s_per_step_ = per_step;
-    activate_threads(requested_threads_);
+    threaded_s_per_step_ = per_step;
+    activate_threads(1);
     probe_phase_ = 2;
     probe_left_ = kProbeSteps;
     probe_start_s_ = now_s();
     return;
   }
-  // Keep the requested count only if it was faster than one thread.
-  if (per_step >= serial_s_per_step_) activate_threads(1);
+  // Step with the requested count only if it was clearly faster than one thread.
+  if (threaded_s_per_step_ < kThreadsMustBeFaster * per_step) activate_threads(requested_threads_);
   probe_phase_ = 0;
   next_probe_step_ = step_ + kProbeEvery;
 }
