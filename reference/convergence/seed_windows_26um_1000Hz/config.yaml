@@ -1,0 +1,106 @@
+# One point of the convergence study at the seed's windows, (26 um, 1000 Hz), both preparations,
+# with and without the vane: workflow/config/paper.yaml with convergence.points cut to that point
+# (the run configs are the full study's). See reference/convergence/README.md.
+# Paper scale: the seed's full grids (SPEC section 5b; grids marked "assumed" there are ours).
+# Two-block model: denser grids than the examples in workflow/config/twoblock/ (minutes on 2 cores).
+# DEM (Figures 1-6): the full sweeps with t0 = 13 s and T = 33 s and 3 seeds: a cluster job
+# (`--profile workflow/profiles/slurm`; cost in core-hours in workflow/README.md).
+scale: paper
+vibro: build/vibro
+results: results
+
+twoblock:
+  fig7:
+    base: workflow/config/twoblock/fig7.yaml
+    mu_min: false
+    override:
+      drive: {A: [0.01, 0.03, 0.1, 0.3], F_P: [0.001, 0.01, 0.1]}
+      sweep: {Gamma: {min: 0.003, max: 30.0, n: 120, log: true}}
+  fig8_hertz:
+    base: workflow/config/twoblock/fig8_hertz.yaml
+    mu_min: true
+    override:
+      drive: {A: {min: 0.001, max: 1.0, n: 25, log: true}, F_P: [0.1, 0.01, 0.001]}
+      sweep: {f: {min: 0.03, max: 3.0, n: 60, log: true}}
+  fig8_hooke:
+    base: workflow/config/twoblock/fig8_hooke.yaml
+    mu_min: true
+    override:
+      drive: {A: {min: 0.001, max: 1.0, n: 25, log: true}, F_P: [0.1, 0.01, 0.001]}
+      sweep: {f: {min: 0.03, max: 3.0, n: 60, log: true}}
+  one_particle_energy:
+    base: workflow/config/twoblock/one_particle_energy.yaml
+    mu_min: false
+    override:
+      sweep: {f: {min: 0.01, max: 3.0, n: 200, log: true}}
+
+crosscheck:
+  tests:
+    two_body: build/tests/lammps_two_body_test
+    shaken_bed: build/tests/lammps_shaken_bed_test
+
+experiment:
+  fig3a: reference/experiment/fig3a_eta_vs_gamma.csv
+
+dem:
+  enabled: true
+  base: workflow/config/dem/rheometer.yaml
+  threads: 1
+  checkpoint_every: 500000   # steps; a killed run resumes from its last checkpoint
+  # The seed's t0 = 13 s and T = 33 s, 3 independent packings, SPEC section 5b's grids.
+  # The preparation: the compacting shaken pour (1 mm at 50 Hz for 0.5 s, tapered off over 8 s;
+  # solid fraction 0.57 against 0.54-0.55 without it). Chosen from the convergence study at the
+  # seed's windows (reference/convergence/README.md): K differs by 15 % (26 um, 300 Hz) and
+  # 7.5 % (26 um, 1000 Hz) between the two preparations after 46 s, and the seed
+  # compacts its bed by shaking while pouring. A compacted packing costs about 150-160 s of CPU
+  # (7-12 s without the shaking), measured on the 2-core Debian 12 VM (shared).
+  pack_overrides:
+    scene.prepare.pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}
+  time: {dt: 1.0e-5, transient: 13.0, measure: 33.0}
+  snapshot: {variant: vane, amplitude_m: 58.0e-6, frequency_Hz: 100, pressure_Pa: 92}
+  studies:
+    fig1_K_map: {variant: novane, amplitudes_m: [6.0e-6, 10.0e-6, 14.0e-6, 20.0e-6, 26.0e-6, 40.0e-6, 58.0e-6], frequencies_Hz: [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000], pressures_Pa: [92], seeds: 3}
+    fig3_eta_gamma: {variant: vane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000], pressures_Pa: [92], seeds: 3}
+    fig3_K_gamma: {variant: novane, amplitudes_m: [14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000], pressures_Pa: [92], seeds: 3}
+    fig4_eta_pressure: {variant: vane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000], pressures_Pa: [31, 92, 308, 924], seeds: 3}
+    fig5_K_pressure: {variant: novane, amplitudes_m: [6.0e-6, 14.0e-6, 26.0e-6, 58.0e-6], frequencies_Hz: [400], pressures_Pa: [31, 92, 308, 924], seeds: 3}
+    fig6_wall_power: {variant: wallpower, amplitudes_m: [26.0e-6], frequencies_Hz: [20, 30, 50, 70, 100, 150, 200, 300, 400, 500, 700, 1000], pressures_Pa: [92], seeds: 3}
+
+report:
+  speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
+  # The study at the seed's windows the report shows and Figures 1 and 3 mark (the parts run so far).
+  convergence: [reference/convergence/seed_windows_26um_300Hz, reference/convergence/seed_windows_26um_1000Hz_novane]
+
+# Speed against error (rules/speed.smk): one rheometer point from the first vane packing,
+# rerun with each shortcut; the first dt is the reference of the dt runs.
+speed:
+  point: {amplitude_m: 58.0e-6, frequency_Hz: 100, pressure_Pa: 92}
+  time: {transient: 2.0, measure: 10.0}
+  dt_s: [5.0e-6, 1.0e-5, 2.0e-5]
+  skin_m: [5.0e-4, 1.0e-3, 2.0e-3]
+  lid: [spheres, plate]
+  impact_speeds_m_s: [0.1, 1.0]
+
+# Convergence of the windows (rules/convergence.smk, target `convergence`; issue 10): one run
+# per (preparation, variant, point) over the seed's full window, t = 0 to t0 + T; the quick
+# scale's 0.5 + 1.5 s is the compared window. The same study at every scale but smoke.
+convergence:
+  base: workflow/config/dem/rheometer.yaml
+  threads: 1
+  seed: 1
+  checkpoint_every: 500000
+  pressure_Pa: 92
+  points: [[26.0e-6, 1000]]
+  variants: [vane, novane]
+  time: {dt: 1.0e-5, transient: 13.0, measure: 33.0}
+  compare_window: {transient: 0.5, measure: 1.5}
+  window_s: 1.0
+  grid_points: 66
+  targets: {K: 0.05, omega: 0.10}
+  preparations:
+    # loose: today's protocol (vibro's defaults, no shaken pour; solid fraction 0.541 measured).
+    # compacted: the densest shaken pour measured (docs/packing.md: 1 mm at 50 Hz, Gamma = 10,
+    # for 0.5 s, then tapered off over 8 s; solid fraction 0.570; a 4 s taper gave 0.562 and
+    # 0.569 for two seeds, so beyond 4 s the gain is within the seed-to-seed spread).
+    loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0, taper: 0.0}}
+    compacted: {pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}}
