@@ -30,8 +30,8 @@ void register_dem_command(CLI::App& root) {
                   "Threads of the step loop (scene preparation included); any count gives the same bits")
       ->check(CLI::Range(1, 1024));
   sub->add_flag("--fixed-threads", [options](std::int64_t) { options->adaptive_threads = false; },
-                "Step with --threads throughout (by default the engine times one thread "
-                "against N now and then and uses the faster; results are the same bits)");
+                "Step with --threads throughout (by default the engine times N against one "
+                "thread now and then and keeps N only when 5 % faster; results are the same bits)");
   sub->add_option("--checkpoint-every", options->checkpoint_every,
                   "Write a checkpoint (RUN.h5.ckpt, with the output so far in RUN.h5.spool) "
                   "every N steps of the measuring run")

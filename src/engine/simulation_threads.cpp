@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
+#include "engine/thread_choice.hpp"
 
 namespace vibro {
 
@@ -21,9 +22,6 @@ double now_s() {
 // Steps per timing window, and steps between two timings of the thread counts.
 constexpr std::int64_t kProbeSteps = 400;
 constexpr std::int64_t kProbeEvery = 40000;
-// More threads are kept only when faster by this factor: timing noise must not pick them, as
-// a wrong pick costs more on a loaded machine (threads wait for each other) than a missed gain.
-constexpr double kThreadsMustBeFaster = 0.95;
 
 }  // namespace
 
@@ -75,8 +73,7 @@ void Simulation::choose_threads() {
     probe_start_s_ = now_s();
     return;
   }
-  // Step with the requested count only if it was clearly faster than one thread.
-  if (threaded_s_per_step_ < kThreadsMustBeFaster * per_step) activate_threads(requested_threads_);
+  if (more_threads_pay(threaded_s_per_step_, per_step)) activate_threads(requested_threads_);
   probe_phase_ = 0;
   next_probe_step_ = step_ + kProbeEvery;
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/thread_choice.hpp"
 #include "io/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
@@ -30,6 +31,15 @@ std::unique_ptr<Simulation> make(int threads) {
   sim->set_threads(threads);
   sim->set_adaptive_threads(false);  // really step with `threads`
   return sim;
+}
+
+TEST(Threads, MoreThreadsAreKeptOnlyWhenClearlyFaster) {
+  EXPECT_TRUE(more_threads_pay(0.90e-4, 1.0e-4));
+  EXPECT_FALSE(more_threads_pay(0.96e-4, 1.0e-4));  // within the 5 % margin: timing noise
+  EXPECT_FALSE(more_threads_pay(1.0e-4, 1.0e-4));
+  EXPECT_FALSE(more_threads_pay(2.6e-4, 1.5e-4));   // the bench scene's measured probe
+  EXPECT_FALSE(more_threads_pay(std::nan(""), 1.0e-4));
+  EXPECT_FALSE(more_threads_pay(1.0e-4, std::nan("")));
 }
 
 TEST(Threads, FixedThreadCountIsBitwiseReproducible) {
