@@ -58,13 +58,40 @@ def test_scale_cost_is_cpu_per_step_times_steps(tmp_path):
     row = pd.read_csv(out).iloc[0]
     dem = yaml.safe_load(cfg.read_text())["dem"]
     steps = (dem["time"]["transient"] + dem["time"]["measure"]) / dem["time"]["dt"]
-    # Speed runs of the smoke config: dt 5e-6, 1e-5, 2e-5 (skin 1e-3, glued lid), skin 5e-4 and
-    # 2e-3 (dt 1e-5), the plate (dt 1e-5, skin 1e-3): 6 runs of 0.04 s = 8000 + 5 x 4000 - 2000
-    # steps (the 2e-5 run has 2000) = 26000 steps; packings: the studies' 4 and the plate's.
-    speed_steps = 8000 + 4000 + 2000 + 4000 + 4000 + 4000
+    # Speed runs of the smoke config, 0.04 s each: dt 5e-6, 1e-5, 2e-5, 2.5e-5 (skin 1e-3, glued
+    # lid; 8000, 4000, 2000, 1600 steps), skin 5e-4 and 2e-3 (dt 1e-5; 4000 each), the plate (dt
+    # 1e-5; 4000) and the fast mode (dt 2.5e-5, plate; 1600): 8 runs; packings: the studies' 4
+    # and the plate's.
+    speed_steps = 8000 + 4000 + 2000 + 1600 + 4000 + 4000 + 4000 + 1600
     expect = (len(all_points(dem)) * steps * 2e-3 + speed_steps * 2e-3 + 5 * 10.0) / 3600
     assert abs(row["core_hours"] - expect) < 1e-3 * expect  # CSV keeps 4 digits
-    assert row["runs"] == len(all_points(dem)) and row["speed_runs"] == 6 and row["packings"] == 5
+    assert row["runs"] == len(all_points(dem)) and row["speed_runs"] == 8 and row["packings"] == 5
+    assert "core_hours_fast" not in row  # no --mode-runs: no fast-mode column
+
+
+def test_fast_mode_cost_scales_the_study_runs_only(tmp_path):
+    # Default-mode speed run 5 CPU s, fast-mode run 2 s over the same window: the study runs
+    # cost 0.4 times as much in the fast mode; speed runs and packings are unchanged.
+    def tsv(name, cpu):
+        f = tmp_path / name
+        pd.DataFrame({"s": [1.0], "cpu_time": [cpu]}).to_csv(f, sep="\t", index=False)
+        return str(f)
+    run, pack = tsv("run.tsv", 2.0), tsv("pack.tsv", 10.0)
+    out = tmp_path / "cost.csv"
+    cfg = REPO / "workflow/config/smoke.yaml"
+    r = subprocess.run([sys.executable, str(REPO / "workflow/scripts/scale_cost.py"),
+                        "--steps-per-run", "1000", "--runs", f"vane:{run}", "--packs", pack,
+                        "--configs", str(cfg), "--measured-scale", "test",
+                        "--mode-runs", tsv("default.tsv", 5.0), tsv("fast.tsv", 2.0),
+                        "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    row = pd.read_csv(out).iloc[0]
+    dem = yaml.safe_load(cfg.read_text())["dem"]
+    steps = (dem["time"]["transient"] + dem["time"]["measure"]) / dem["time"]["dt"]
+    study_h = len(all_points(dem)) * steps * 2e-3 / 3600
+    assert abs(row["fast_cost_ratio"] - 0.4) < 1e-3
+    # Same total less 60 % of the study runs (4 significant digits in the CSV).
+    assert abs(row["core_hours"] - row["core_hours_fast"] - 0.6 * study_h) < 2e-3 * row["core_hours"]
 
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")

@@ -250,3 +250,16 @@ def test_generated_convergence_and_packing_tables_compile(tmp_path):
            str(tmp_path / "doc.pdf"), "--log", str(tmp_path / "doc.log")]
     res = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stderr
+
+
+def test_cost_table_gains_the_fast_mode_columns_only_when_measured():
+    base = dict(scale="paper", runs=2020, packings=33, steps_per_run=4600000, core_hours=245.0,
+                wall_hours_2_cores=122.5, wall_hours_64_cores=3.83)
+    plain = ri.cost_tex(pd.DataFrame([base]))
+    assert "fast" not in plain
+    fast = ri.cost_tex(pd.DataFrame([dict(base, core_hours_fast=98.0, wall_hours_2_cores_fast=49.0)]))
+    header = next(line for line in fast.splitlines() if "core-hours, fast" in line)
+    assert "hours on 2 cores, fast" in header
+    # The fast columns follow the default mode's, in the same row.
+    row = next(line for line in fast.splitlines() if line.startswith("paper"))
+    assert row.split("&")[-2].strip() == "98" and row.split("&")[-1].strip(" \\") == "49"

@@ -73,9 +73,12 @@ report:
 speed:
   point: {amplitude_m: 58.0e-6, frequency_Hz: 100, pressure_Pa: 92}
   time: {transient: 2.0, measure: 10.0}
-  dt_s: [5.0e-6, 1.0e-5, 2.0e-5]
+  dt_s: [5.0e-6, 1.0e-5, 2.0e-5, 2.5e-5]
   skin_m: [5.0e-4, 1.0e-3, 2.0e-3]
   lid: [spheres, plate]
+  # The fast mode: the plate lid and the largest dt the engine admits (10 steps per Hertz contact
+  # at 1 m/s: dt <= 2.8e-5 s) together, against the default mode (production dt, glued lid).
+  fast: {dt_s: 2.5e-5, lid: plate}
   impact_speeds_m_s: [0.1, 1.0]
 
 # Convergence of the windows (rules/convergence.smk, target `convergence`; issue 10): one run

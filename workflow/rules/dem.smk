@@ -169,6 +169,9 @@ rule dem_cost:
         runs=[dem_run_file(pt, "benchmark.tsv") for pt in all_points(DEM)],
         packs=[f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)],
         configs=[f"workflow/config/{s}.yaml" for s in ("smoke", "quick", "paper")],
+        # The fast mode's cost against the default mode's: the speed study's pair of runs
+        # (rules/speed.smk, defined after this file: hence the functions).
+        modes=lambda w: fast_mode_benchmarks(),
         script="workflow/scripts/scale_cost.py",
         lib="workflow/scripts/dem_points.py",
     output:
@@ -177,6 +180,9 @@ rule dem_cost:
         runs=" ".join(f"{pt['variant']}:{dem_run_file(pt, 'benchmark.tsv')}" for pt in all_points(DEM)),
         packs=" ".join(f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)),
         steps=int(round((DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"])),
+        modes=lambda w: (f"--mode-runs {' '.join(fast_mode_benchmarks())}"
+                         if fast_mode_benchmarks() else ""),
     shell:
         "{PY} {input.script} --steps-per-run {params.steps} --runs {params.runs}"
-        " --packs {params.packs} --configs {input.configs} --measured-scale {SCALE} --out {output}"
+        " --packs {params.packs} --configs {input.configs} --measured-scale {SCALE}"
+        " {params.modes} --out {output}"

@@ -55,7 +55,8 @@ REPORT_FIGURES = [
      "Cost of a run (CPU time) against the error it makes in $K$, $\\langle\\Omega\\rangle$ "
      "and the lid height, for each numerical knob: (a) the time step, against the finest; (b) "
      "the Verlet skin, against the production time step's run; (c) the plate lid against the "
-     "glued spheres; (d) restitution and peak stored energy of a two-grain impact against the "
+     "glued spheres, and the fast mode (plate lid and the larger time step together) against "
+     "the default mode; lid heights compared at the lid's underside; (d) restitution and peak stored energy of a two-grain impact against the "
      "finest time step (cost in steps). Bars: standard errors of the difference of two chaotic "
      "runs."),
     ("fig7_twoblock_mu", False,

@@ -1,5 +1,6 @@
 # Speed against error (SPEC section 7): one rheometer point rerun with each shortcut the engine
-# offers (time step, Verlet skin, plate lid instead of glued spheres) from the same packing, and
+# offers (time step, Verlet skin, plate lid instead of glued spheres) from the same packing, the
+# fast mode (speed.fast: the plate lid and a larger dt together) against the default mode, and
 # two-grain impacts at several time steps; errors against the finest/full setting, cost = the
 # job's CPU time (benchmark files). Config section `speed`.
 import yaml
@@ -9,9 +10,10 @@ SPEED = config["speed"]
 
 def speed_cases():
     """(knob, value text) of every scene run. References: the first (finest) dt for the dt
-    runs, the production dt's run for the skin runs, the first lid model for the lid runs."""
+    runs, the production dt's run for the skin runs, the first lid model for the lid runs, the
+    production setting (the default mode) for the fast mode's run."""
     return ([("dt", f"{v:g}") for v in SPEED["dt_s"]] + [("skin", f"{v:g}") for v in SPEED["skin_m"]]
-            + [("lid", v) for v in SPEED["lid"]])
+            + [("lid", v) for v in SPEED["lid"]] + ([("mode", "fast")] if "fast" in SPEED else []))
 
 
 # A case changes one knob; the others keep the production setting (the workflow's dt, the base
@@ -21,10 +23,22 @@ SPEED_BASE_SKIN = float(yaml.safe_load(open(DEM["base"]))["neighbor"]["skin"])
 
 
 def speed_run_file(knob, value, ext="h5"):
+    if knob == "mode":  # the fast mode: its shortcuts together (config speed.fast)
+        dt, skin, lid = float(SPEED["fast"]["dt_s"]), SPEED_BASE_SKIN, SPEED["fast"]["lid"]
+        return f"{RES}/speed/runs/dt{dt:g}_skin{skin:g}_{lid}.{ext}"
     dt = float(value) if knob == "dt" else float(DEM["time"]["dt"])
     skin = float(value) if knob == "skin" else SPEED_BASE_SKIN
     lid = value if knob == "lid" else "spheres"
     return f"{RES}/speed/runs/dt{dt:g}_skin{skin:g}_{lid}.{ext}"
+
+
+def fast_mode_benchmarks():
+    """Benchmark files of the default mode's and the fast mode's speed runs (same point, same
+    simulated window), or none when the config has no speed.fast."""
+    if "fast" not in SPEED:
+        return []
+    return [speed_run_file("dt", f"{float(DEM['time']['dt']):g}", "benchmark.tsv"),
+            speed_run_file("mode", "fast", "benchmark.tsv")]
 
 
 def speed_packing(lid):

@@ -304,4 +304,12 @@ properties:
         minItems: 1
         items: {enum: [spheres, plate]}
         description: "lid models; the first is the reference"
+      fast:
+        type: object
+        additionalProperties: false
+        required: [dt_s, lid]
+        description: "the fast mode's shortcuts, run together and compared with the default mode"
+        properties:
+          dt_s: {$ref: "#/definitions/positive_number"}
+          lid: {enum: [spheres, plate]}
       impact_speeds_m_s: {$ref: "#/definitions/positive_list"}

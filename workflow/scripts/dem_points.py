@@ -44,7 +44,8 @@ def speed_packings(cfg):
     if not sp:
         return []
     p = dem_num(sp["point"]["pressure_Pa"])
-    return sorted({("plate" if lid == "plate" else "vane", p, 1) for lid in sp["lid"]})
+    lids = set(sp["lid"]) | ({sp["fast"]["lid"]} if "fast" in sp else set())
+    return sorted({("plate" if lid == "plate" else "vane", p, 1) for lid in lids})
 
 
 def all_packings(cfg):

@@ -201,12 +201,18 @@ def speed_tex(df):
 
 
 def cost_tex(df):
-    """Cost of the scales (dem_cost): runs, steps and core-hours from the measured CPU time."""
+    """Cost of the scales (dem_cost): runs, steps and core-hours from the measured CPU time;
+    with the fast mode's columns (core_hours_fast), its core-hours and hours on 2 cores too."""
+    fast = "core_hours_fast" in df.columns
     rows = [[escape(r.scale), str(int(r.runs)), str(int(r.packings)), number(float(r.steps_per_run)),
              number(float(r.core_hours)), number(float(r.wall_hours_2_cores)),
-             number(float(r.wall_hours_64_cores))] for r in df.itertuples()]
-    return tabular("lrrrrrr", ["scale", "runs", "packings", "steps per run", "core-hours",
-                               "hours on 2 cores", "hours on 64 cores"], rows)
+             number(float(r.wall_hours_64_cores))]
+            + ([number(float(r.core_hours_fast)), number(float(r.wall_hours_2_cores_fast))]
+               if fast else []) for r in df.itertuples()]
+    return tabular("lrrrrrr" + ("rr" if fast else ""),
+                   ["scale", "runs", "packings", "steps per run", "core-hours",
+                    "hours on 2 cores", "hours on 64 cores"]
+                   + (["core-hours, fast", "hours on 2 cores, fast"] if fast else []), rows)
 
 
 PACKING_COLUMNS = ["variant", "p_Pa", "seed", "packing_solid_fraction", "packing_bed_height_m",
@@ -428,6 +434,12 @@ def main(argv=None):
         values.append(("cost:measured_at", escape(str(cost["measured_at"].iloc[0]))))
         for r in cost.itertuples():
             values.append((f"cost:{r.scale}:core_hours", number(float(r.core_hours))))
+            if "core_hours_fast" in cost.columns:
+                values.append((f"cost:{r.scale}:core_hours_fast", number(float(r.core_hours_fast))))
+                values.append((f"cost:{r.scale}:wall_hours_2_cores_fast",
+                               number(float(r.wall_hours_2_cores_fast))))
+        if "fast_cost_ratio" in cost.columns:
+            values.append(("cost:fast_ratio", number(float(cost["fast_cost_ratio"].iloc[0]), 2)))
     packs = packings_table(a.packings) if a.packings else None
     if packs is not None:
         values += [("packing:phi:range", value_range(packs["packing_solid_fraction"])),
@@ -442,6 +454,7 @@ def main(argv=None):
                                   for t in a.convergence_answers], ignore_index=True)
         values += convergence_macros(conv)
     switches = {"dem": bool(dem.get("enabled")), "speed": speed is not None, "cost": cost is not None,
+                "costfast": cost is not None and "core_hours_fast" in cost.columns,
                 "smoke": scale == "smoke", "packings": packs is not None,
                 "convergence": conv is not None}
 

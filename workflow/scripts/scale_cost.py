@@ -5,8 +5,13 @@ runs and packings each scale's config asks for.
   scale_cost.py --steps-per-run N --runs VARIANT:BENCH.tsv ... --packs BENCH.tsv ...
                 --configs smoke.yaml quick.yaml paper.yaml --measured-scale S --out OUT.csv
 
+  [--mode-runs DEFAULT.tsv FAST.tsv]
+
 The DEM part only (study runs, speed-against-error runs, packings of both): the two-block and
-cross-check jobs take minutes at every scale. Per-step
+cross-check jobs take minutes at every scale. With --mode-runs (the speed study's runs of the
+default mode and of the fast mode, same point and simulated window), core_hours_fast is the
+cost with the study runs in the fast mode: their CPU time times the measured ratio fast/default
+(speed and packing jobs unchanged). Per-step
 costs do not depend on the window length, so a smoke or quick measurement scales to the paper.
 """
 import argparse
@@ -32,8 +37,11 @@ def main():
     ap.add_argument("--packs", nargs="+", required=True)
     ap.add_argument("--configs", nargs="+", required=True)
     ap.add_argument("--measured-scale", required=True)
+    ap.add_argument("--mode-runs", nargs=2, metavar=("DEFAULT_TSV", "FAST_TSV"))
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
+    fast_ratio = (cpu_seconds(a.mode_runs[1]) / cpu_seconds(a.mode_runs[0]) if a.mode_runs
+                  else None)
     per_step = {}
     for item in a.runs:
         variant, path = item.split(":", 1)
@@ -58,16 +66,24 @@ def main():
             skin0 = float(yaml.safe_load(base.read_text())["neighbor"]["skin"])
             settings = ({(float(v), skin0, "spheres") for v in sp["dt_s"]}
                         | {(dt0, float(v), "spheres") for v in sp["skin_m"]}
-                        | {(dt0, skin0, lid) for lid in sp["lid"]})
+                        | {(dt0, skin0, lid) for lid in sp["lid"]}
+                        | ({(float(sp["fast"]["dt_s"]), skin0, sp["fast"]["lid"])}
+                           if "fast" in sp else set()))
             window = sp["time"]["transient"] + sp["time"]["measure"]
             speed_steps = sum(window / dt for dt, _, _ in settings)
-        run_s += per_step.get("vane", fallback) * speed_steps
+        speed_s = per_step.get("vane", fallback) * speed_steps
         packs = len(all_packings(cfg))
-        total_h = (run_s + packs * pack_s) / 3600
+        total_h = (run_s + speed_s + packs * pack_s) / 3600
+        fast = {}
+        if fast_ratio is not None:
+            fast_h = (run_s * fast_ratio + speed_s + packs * pack_s) / 3600
+            fast = dict(core_hours_fast=fast_h, wall_hours_2_cores_fast=fast_h / 2,
+                        fast_cost_ratio=fast_ratio)
         rows.append(dict(scale=cfg["scale"], runs=len(pts), packings=packs,
                          speed_runs=len(settings) if sp else 0,
                          steps_per_run=int(round(steps)), core_hours=total_h,
                          wall_hours_2_cores=total_h / 2, wall_hours_64_cores=total_h / 64,
+                         **fast,
                          measured_at=a.measured_scale,
                          **{f"cpu_ms_per_step_{v}": 1e3 * c for v, c in sorted(per_step.items())},
                          cpu_s_per_packing=pack_s))

@@ -1,11 +1,16 @@
 """Speed against error table: rheometer runs with one shortcut each, against the reference
 run (the finest dt for dt; the production dt's run for the skin; the first lid model, the
-glued spheres, for the lid), plus the impact table.
+glued spheres, for the lid; the production setting, the default mode, for the fast mode's run,
+knob `mode`), plus the impact table.
 
   speed_table.py --impact impact.csv --production-dt DT --out speed_vs_error.csv \
       KNOB:VALUE:RUN.h5:BENCHMARK.tsv ...
 
 cost_s is the job's CPU time (Snakemake benchmark file: loading the packing included).
+
+The lid height of runs with different lid models is compared at the lid's underside: the
+plate's z is its underside, the glued lid's z its members' centres, one lid radius higher (the
+radius from the packing's sidecar, `lid.radius`).
 
 For K and <Omega> the "error" is |x - x_ref| / |x_ref| with its standard error from the two
 runs' block-average errors: runs that differ in dt follow different chaotic trajectories, so an
@@ -18,6 +23,7 @@ from pathlib import Path
 
 import h5py
 import pandas as pd
+import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from wfio import write_csv_atomic  # noqa: E402
@@ -29,6 +35,20 @@ QUANTITIES = [("K", "K", "K_stderr"), ("Omega", "mean_omega_deg_s", "mean_omega_
 def summary(path):
     with h5py.File(path, "r") as f:
         return {k: v for k, v in f["summary"].attrs.items() if not isinstance(v, bytes)}
+
+
+def lid_underside_offset(run_h5):
+    """How far the lid's underside sits below the z its run reports (0 for the plate, the lid
+    radius for the glued spheres), from the run's config (RUN.yaml beside RUN.h5) and its
+    packing's sidecar."""
+    cfg_path = Path(run_h5).with_suffix(".yaml")
+    scene = yaml.safe_load(cfg_path.read_text())["scene"]
+    if scene.get("lid", {}).get("model", "spheres") == "plate":
+        return 0.0
+    side = (cfg_path.parent / scene["packing"]).with_name(Path(scene["packing"]).name
+                                                           + ".geometry.yaml")
+    geometry = yaml.safe_load(side.read_text())["geometry"]
+    return float(geometry["lid.radius"])
 
 
 def main():
@@ -43,6 +63,9 @@ def main():
     for item in a.runs:
         knob, value, path, bench = item.split(":", 3)
         runs[(knob, value)] = summary(path)
+        runs[(knob, value)]["lid_underside_z"] = (float(runs[(knob, value)]["lid_z_mean"])
+                                                  - lid_underside_offset(path))
+        runs[(knob, value)]["lid_underside_stderr"] = runs[(knob, value)]["lid_z_stderr"]
         runs[(knob, value)]["cpu_s"] = float(pd.read_csv(bench, sep="\t")["cpu_time"].iloc[0])
         order.append((knob, value))
     dt_ref = next(k for k in order if k[0] == "dt")
@@ -50,22 +73,24 @@ def main():
     if ("dt", a.production_dt) not in runs:
         raise SystemExit(f"speed_table: the dt list lacks the production dt {a.production_dt}: "
                          "the skin runs have no reference (config speed.dt_s)")
-    refs = {"dt": runs[dt_ref], "skin": runs[("dt", a.production_dt)], "lid": runs[lid_ref]}
+    refs = {"dt": runs[dt_ref], "skin": runs[("dt", a.production_dt)], "lid": runs[lid_ref],
+            "mode": runs[("dt", a.production_dt)]}
     rows = []
     for knob, value in order:
         ref = refs[knob]
         s = runs[(knob, value)]
         for q, key, err in QUANTITIES:
+            if q == "lid_z" and knob in ("lid", "mode"):
+                # Lid models differ: compare the underside (the bed's top).
+                key, err = "lid_underside_z", "lid_underside_stderr"
             if key not in s or key not in ref:
                 continue
-            if knob == "lid" and q == "lid_z":
-                continue  # the plate's z is its underside, the glued lid's its members' centres
             x, r = float(s[key]), float(ref[key])
             same = s is ref
             e = 0.0 if same else abs(x - r) / abs(r)
             ee = 0.0 if same else math.hypot(float(s[err]), float(ref[err])) / abs(r)
             rows.append(dict(study="rheometer", knob=knob,
-                             value=float(value) if knob != "lid" else value, quantity=q,
+                             value=float(value) if knob in ("dt", "skin") else value, quantity=q,
                              result=x, reference=r, error=e, error_err=ee,
                              cost_s=float(s["cpu_s"]),
                              loop_wall_time_s=float(s["loop_wall_time_s"]),

@@ -1,6 +1,6 @@
 """Speed against error (SPEC section 7): relative error of each quantity against the reference
-setting, over the cost of the run, one panel per shortcut (time step, Verlet skin, lid model)
-and one for the contact-level impacts. Errors with their standard error (rheometer runs);
+setting, over the cost of the run, one panel per shortcut (time step, Verlet skin, lid model
+with the fast mode beside it) and one for the contact-level impacts. Errors with their standard error (rheometer runs);
 points at exactly zero error (the reference itself, or a bit-identical result) cannot sit on a
 log axis: they are drawn as open triangles on the panel's bottom edge and the legend says so."""
 import sys
@@ -36,24 +36,27 @@ def main():
     args = p.parse_args()
     figlib.use_style()
     df = pd.read_csv(args.table)
-    panels = [("rheometer", "dt", "(a) time step"), ("rheometer", "skin", "(b) Verlet skin"),
-              ("rheometer", "lid", "(c) lid model"), ("impact", "dt", "(d) two-grain impact, dt")]
+    # The fast mode (knob `mode`: the plate lid and a larger dt together, against the default
+    # mode) shares the lid's panel: both are against the glued lid at the production dt.
+    panels = [("rheometer", ("dt",), "(a) time step"), ("rheometer", ("skin",), "(b) Verlet skin"),
+              ("rheometer", ("lid", "mode"), "(c) lid model; fast mode"),
+              ("impact", ("dt",), "(d) two-grain impact, dt")]
     fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.8), sharey=True)
     fig.subplots_adjust(left=0.06, right=0.99, bottom=0.16, top=0.88, wspace=0.08)
     for ax, (study, knob, title) in zip(axes, panels):
-        sel = df[(df["knob"] == knob) & (df["study"].str.startswith(study))]
+        sel = df[df["knob"].isin(knob) & (df["study"].str.startswith(study))]
         # A two-grain impact costs milliseconds, below the process start-up: its cost axis is
         # the number of steps instead.
         xcol = "steps" if study == "impact" else "cost_s"
         # Exact zeros go on the bottom edge (x in data, y in axes coordinates).
         edge = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
         labelled = {}
-        for (st, q), g in sel.groupby(["study", "quantity"]):
+        for (st, kn, q), g in sel.groupby(["study", "knob", "quantity"]):
             g = g.sort_values(xcol)
             err = g["error"].to_numpy(float)
             sig = g["error_err"].fillna(0).to_numpy(float)
             nz = err > 0
-            label = q if study == "rheometer" else f"{st[7:]}: {q}"
+            label = (q if len(knob) == 1 else f"{kn}: {q}") if study == "rheometer" else f"{st[7:]}: {q}"
             # Lower bars clipped just above zero: a bar reaching zero has no log position.
             lower = np.minimum(sig[nz], err[nz] * 0.999)
             line = ax.errorbar(g[xcol].to_numpy()[nz], err[nz], yerr=[lower, sig[nz]], fmt="o-",
