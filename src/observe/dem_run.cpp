@@ -39,6 +39,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double cpu_seconds_since(std::clock_t start) {
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -431,6 +435,9 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   }
   const std::int64_t kill_after = stop_after_steps();
   const auto start = Clock::now();
+  // Process CPU time (all threads) beside the wall clock: the cost of a run when other jobs
+  // share the cores (Snakemake's benchmark files sample it and miss up to 30 s of a job).
+  const std::clock_t start_cpu = std::clock();
   const std::string start_utc = utc_now();
   const std::string ckpt_path = checkpoint_path_for(options.out_path);
   const std::string spool_path = spool_path_for(options.out_path);
@@ -482,6 +489,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
                                  : std::map<std::string, double>{};
   if (restored) sim->restore_checkpoint(restored->state);
   const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const double prepare_cpu_s = cpu_seconds_since(start_cpu);
 
   // From here the run is valid input. A fresh run invalidates whatever an earlier run of this
   // output left (an old file would look like this run's result if this one were killed).
@@ -677,6 +685,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
       config.snapshot_steps.begin());
   ProgressLine progress(options.progress_to_terminal, config.steps);
   const auto loop_start = Clock::now();
+  const std::clock_t loop_start_cpu = std::clock();
   for (std::int64_t k = first_step + 1; k <= config.steps; ++k) {
     sim->step();
     if (k % config.observe_every == 0) observe();
@@ -693,6 +702,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     if (k == kill_after) std::raise(SIGKILL);
   }
   const double loop_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  const double loop_cpu_s = cpu_seconds_since(loop_start_cpu);
   const double steps_here = static_cast<double>(config.steps - first_step);
 
   DemRunSummary summary;
@@ -710,6 +720,8 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   // Wall-clock values of this process (a resumed run: of its part only).
   v["loop_wall_time_s"] = loop_s;
   v["prepare_wall_time_s"] = prepare_s;  // scene building: pouring and settling included
+  v["loop_cpu_time_s"] = loop_cpu_s;      // process CPU time, all threads
+  v["prepare_cpu_time_s"] = prepare_cpu_s;
   v["particle_steps_per_s"] = loop_s > 0 ? n * steps_here / loop_s : 0.0;
   if (config.track_energy) {
     v["work_walls_injected"] = sim->ledger().work_walls_injected;

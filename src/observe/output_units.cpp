@@ -57,6 +57,8 @@ std::string summary_unit(const std::string& key) {
       {"neighbor_builds", "1"},
       {"loop_wall_time_s", "s"},
       {"prepare_wall_time_s", "s"},
+      {"loop_cpu_time_s", "s"},
+      {"prepare_cpu_time_s", "s"},
       {"particle_steps_per_s", "s-1"},
       {"work_walls_injected", "J"},
       {"dissipated_energy", "J"},

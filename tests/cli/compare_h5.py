@@ -1,6 +1,6 @@
 """Bitwise comparison of two vibro H5MD files: every group, dataset and attribute must be equal
 (same names, shapes, dtypes and bytes; NaN equals NaN only through identical bits), except the
-wall-clock and provenance attributes a resumed run cannot reproduce (docs/rheometer.md,
+wall-clock, CPU-time and provenance attributes a resumed run cannot reproduce (docs/rheometer.md,
 "Checkpoints and resume"). Usage: compare_h5.py A.h5 B.h5 [--ignore OBJECT@ATTR ...]; exit 1 with
 the differences. --ignore adds an attribute the two processes set differently on purpose (e.g.
 /provenance@threads for a run resumed with another thread count); it must still exist in both."""
@@ -9,11 +9,13 @@ import sys
 import h5py
 import numpy as np
 
-# Attributes that record the process, not the run: wall-clock times, the host, and whether it
+# Attributes that record the process, not the run: wall-clock and CPU times, the host, and whether it
 # was resumed.
 EXCLUDED = {
     ("/summary", "loop_wall_time_s"),
     ("/summary", "prepare_wall_time_s"),
+    ("/summary", "loop_cpu_time_s"),
+    ("/summary", "prepare_cpu_time_s"),
     ("/summary", "particle_steps_per_s"),
     ("/provenance", "wall_time_s"),
     ("/provenance", "start_time_utc"),

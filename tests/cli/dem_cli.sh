@@ -78,6 +78,12 @@ import sys, h5py
 with h5py.File(sys.argv[1], "r") as f:
     assert "K" in f["summary"].attrs, "no /summary attribute K"
     assert f["summary"].attrs["steps"] == 100, f["summary"].attrs["steps"]
+    # CPU time of one thread: positive and at most its wall time (plus the two clocks'
+    # granularity, 10 ms: the kernel accounts CPU time per tick on some systems).
+    for part in ("loop", "prepare"):
+        cpu = f["summary"].attrs[f"{part}_cpu_time_s"]
+        wall = f["summary"].attrs[f"{part}_wall_time_s"]
+        assert 0.0 <= cpu <= wall + 0.01, (part, cpu, wall)
     ke = f["observables/kinetic_energy"]
     assert ke is not None
     # observe_every = 10 over 100 steps: 11 samples (step 0 included).

@@ -108,3 +108,35 @@ def test_cost_table_counts_what_the_dry_run_makes(scale):
     jobs = [rule for rule, _ in plan.parse_dry_run(r.stdout + r.stderr)]
     assert jobs.count("dem_pack") == len(all_packings(cfg))
     assert jobs.count("dem_run") == len(all_points(cfg["dem"]))
+
+
+def test_scale_cost_reads_the_cpu_time_vibro_records(tmp_path):
+    # A run's CPU time is /summary loop_cpu_time_s + prepare_cpu_time_s (1.5 + 0.5 s here), not
+    # its benchmark file's sampled value (0.9 s, as Snakemake reads a job it last sampled early);
+    # a result file without those attributes (an older vibro) falls back to its benchmark file
+    # and says so.
+    import h5py
+
+    def run(name, attrs, bench_cpu):
+        with h5py.File(tmp_path / f"{name}.h5", "w") as f:
+            g = f.create_group("summary")
+            for k, v in attrs.items():
+                g.attrs[k] = v
+        pd.DataFrame({"s": [1.0], "cpu_time": [bench_cpu]}).to_csv(
+            tmp_path / f"{name}.benchmark.tsv", sep="\t", index=False)
+        return str(tmp_path / f"{name}.h5")
+
+    new = run("new", {"loop_cpu_time_s": 1.5, "prepare_cpu_time_s": 0.5}, 0.9)
+    old = run("old", {"loop_wall_time_s": 7.0}, 2.0)
+    pack = tmp_path / "pack.tsv"
+    pd.DataFrame({"s": [12.0], "cpu_time": [10.0]}).to_csv(pack, sep="\t", index=False)
+    out = tmp_path / "cost.csv"
+    cfg = REPO / "workflow/config/smoke.yaml"
+    r = subprocess.run([sys.executable, str(REPO / "workflow/scripts/scale_cost.py"),
+                        "--steps-per-run", "1000", "--runs", f"vane:{new}", f"vane:{old}",
+                        "--packs", str(pack), "--configs", str(cfg), "--measured-scale", "test",
+                        "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "old.h5 has no loop_cpu_time_s" in r.stderr and "new.h5" not in r.stderr
+    row = pd.read_csv(out).iloc[0]
+    assert abs(row["cpu_ms_per_step_vane"] - 2.0) < 1e-3  # both runs 2.0 s over 1000 steps

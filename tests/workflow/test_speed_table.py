@@ -26,10 +26,12 @@ def write_run(folder, name, lid, K, omega, lid_z, cpu_s=1.0):
         s = f.create_group("summary")
         for k, v in dict(K=K, K_stderr=0.01 * K, mean_omega_deg_s=omega,
                          mean_omega_stderr_deg_s=0.1 * omega, lid_z_mean=lid_z,
-                         lid_z_stderr=1e-5, loop_wall_time_s=cpu_s, steps=1000).items():
+                         lid_z_stderr=1e-5, loop_wall_time_s=cpu_s, steps=1000,
+                         loop_cpu_time_s=0.8 * cpu_s, prepare_cpu_time_s=0.2 * cpu_s).items():
             s.attrs[k] = v
-    pd.DataFrame({"s": [cpu_s], "cpu_time": [cpu_s]}).to_csv(folder / f"{name}.benchmark.tsv",
-                                                             sep="\t", index=False)
+    # The benchmark file's CPU time as Snakemake samples it, short of the job's: not the cost.
+    pd.DataFrame({"s": [cpu_s], "cpu_time": [cpu_s / 3]}).to_csv(
+        folder / f"{name}.benchmark.tsv", sep="\t", index=False)
     return f"{folder / name}.h5:{folder / name}.benchmark.tsv"
 
 
@@ -74,7 +76,7 @@ def test_fast_mode_against_the_default_mode(table):
     assert om.error == pytest.approx(10.0 / 50.0)
     # Error of the error: the two runs' standard errors in quadrature, over the reference.
     assert om.error_err == pytest.approx((6.0 ** 2 + 5.0 ** 2) ** 0.5 / 50.0)
-    assert k.cost_s == pytest.approx(0.4)
+    assert k.cost_s == pytest.approx(0.4)  # vibro's CPU time (loop + preparation)
 
 
 def test_lid_height_at_the_underside_across_lid_models(table):

@@ -166,22 +166,22 @@ rule dem_summarize:
 rule dem_cost:
     """Cost of every scale in core-hours, from this scale's measured CPU time per step."""
     input:
-        runs=[dem_run_file(pt, "benchmark.tsv") for pt in all_points(DEM)],
+        runs=[dem_run_file(pt) for pt in all_points(DEM)],
         packs=[f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)],
         configs=[f"workflow/config/{s}.yaml" for s in ("smoke", "quick", "paper")],
         # The fast mode's cost against the default mode's: the speed study's pair of runs
         # (rules/speed.smk, defined after this file: hence the functions).
-        modes=lambda w: fast_mode_benchmarks(),
+        modes=lambda w: fast_mode_runs(),
         script="workflow/scripts/scale_cost.py",
         lib="workflow/scripts/dem_points.py",
     output:
         f"{RES}/cost/scales.csv",
     params:
-        runs=" ".join(f"{pt['variant']}:{dem_run_file(pt, 'benchmark.tsv')}" for pt in all_points(DEM)),
+        runs=" ".join(f"{pt['variant']}:{dem_run_file(pt)}" for pt in all_points(DEM)),
         packs=" ".join(f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)),
         steps=int(round((DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"])),
-        modes=lambda w: (f"--mode-runs {' '.join(fast_mode_benchmarks())}"
-                         if fast_mode_benchmarks() else ""),
+        modes=lambda w: (f"--mode-runs {' '.join(fast_mode_runs())}"
+                         if fast_mode_runs() else ""),
     shell:
         "{PY} {input.script} --steps-per-run {params.steps} --runs {params.runs}"
         " --packs {params.packs} --configs {input.configs} --measured-scale {SCALE}"

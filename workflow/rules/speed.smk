@@ -32,13 +32,12 @@ def speed_run_file(knob, value, ext="h5"):
     return f"{RES}/speed/runs/dt{dt:g}_skin{skin:g}_{lid}.{ext}"
 
 
-def fast_mode_benchmarks():
-    """Benchmark files of the default mode's and the fast mode's speed runs (same point, same
-    simulated window), or none when the config has no speed.fast."""
+def fast_mode_runs():
+    """Result files of the default mode's and the fast mode's speed runs (same point, same
+    simulated window; their /summary holds the CPU time), or none without speed.fast."""
     if "fast" not in SPEED:
         return []
-    return [speed_run_file("dt", f"{float(DEM['time']['dt']):g}", "benchmark.tsv"),
-            speed_run_file("mode", "fast", "benchmark.tsv")]
+    return [speed_run_file("dt", f"{float(DEM['time']['dt']):g}"), speed_run_file("mode", "fast")]
 
 
 def speed_packing(lid):

@@ -37,9 +37,11 @@ def main():
                          "one study has one seed window and one compared window")
     t0 = float(windows["t0_s"][0])
     q0, qT = float(windows["compare_t0_s"][0]), float(windows["compare_T_s"][0])
-    fig, axes = plt.subplots(len(points), 3, figsize=(11, 2.6 * len(points) + 0.6), squeeze=False)
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08 + 0.12 / len(points), top=0.93,
-                        wspace=0.32, hspace=0.45)
+    height = 2.6 * len(points) + 0.9
+    fig, axes = plt.subplots(len(points), 3, figsize=(11, height), squeeze=False)
+    # The legend goes in a strip above the panels (0.45 in), where it covers no curve.
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.08 + 0.12 / len(points),
+                        top=1.0 - 0.75 / height, wspace=0.32, hspace=0.45)
     for i, (a, f) in enumerate(points):
         for j, (q, variants, label) in enumerate(COLUMNS):
             ax = axes[i][j]
@@ -65,7 +67,9 @@ def main():
                 ax.set_xlabel("t [s]")
     with_lines = [ax for row in axes for ax in row if ax.get_legend_handles_labels()[0]]
     if with_lines:
-        with_lines[0].legend(fontsize=6.5, loc="best")
+        handles, labels = with_lines[0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=7, loc="upper center", ncol=len(labels),
+                   frameon=False, bbox_to_anchor=(0.5, 1.0))
     fig.text(0.01, 0.005, f"scale {args.scale}; dashed: t0 = {t0:g} s; grey: the compared window "
              f"({q0:g} + {qT:g} s); bands: +-1 block s.e.", fontsize=8, va="bottom")
     figlib.finish(fig, args, args.series + args.table)

@@ -1,11 +1,16 @@
-"""What each scale costs, from the CPU time measured at the scale that ran (Snakemake's
-benchmark files of its DEM jobs): CPU seconds per step per variant, and per packing, times the
-runs and packings each scale's config asks for.
+"""What each scale costs, from the CPU time measured at the scale that ran: CPU seconds per
+step per variant, and per packing, times the runs and packings each scale's config asks for.
 
-  scale_cost.py --steps-per-run N --runs VARIANT:BENCH.tsv ... --packs BENCH.tsv ...
+  scale_cost.py --steps-per-run N --runs VARIANT:RUN.h5 ... --packs BENCH.tsv ...
                 --configs smoke.yaml quick.yaml paper.yaml --measured-scale S --out OUT.csv
+                [--mode-runs DEFAULT.h5 FAST.h5]
 
-  [--mode-runs DEFAULT.tsv FAST.tsv]
+A run's CPU time is the one vibro records (/summary loop_cpu_time_s + prepare_cpu_time_s).
+Snakemake's benchmark files sample a job's CPU time every 0.5 s for 15 s and then every 30 s,
+so they miss up to 30 s at the end of a job (a quick-scale run of ~55 s read ~40 s); they are
+used only for the packings (no result file of theirs is kept: CPU time low by at most 30 s a
+packing) and for runs written before vibro recorded its CPU time (a warning says so). A path
+ending in .tsv is read as a benchmark file.
 
 The DEM part only (study runs, speed-against-error runs, packings of both): the two-block and
 cross-check jobs take minutes at every scale. With --mode-runs (the speed study's runs of the
@@ -18,6 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
+import h5py
 import pandas as pd
 import yaml
 
@@ -27,6 +33,18 @@ from wfio import REPO, write_csv_atomic  # noqa: E402
 
 
 def cpu_seconds(path):
+    """CPU seconds of a job: from a vibro result file (RUN.h5) or a benchmark file (.tsv)."""
+    path = Path(path)
+    if path.suffix == ".h5":
+        with h5py.File(path, "r") as f:
+            a = f["summary"].attrs
+            if "loop_cpu_time_s" in a:
+                return float(a["loop_cpu_time_s"]) + float(a["prepare_cpu_time_s"])
+        bench = path.with_suffix(".benchmark.tsv")
+        print(f"scale_cost: warning: {path} has no loop_cpu_time_s (written by an older vibro); "
+              f"using its benchmark file {bench}, which misses up to 30 s of the job",
+              file=sys.stderr)
+        path = bench
     return float(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0])
 
 
@@ -37,7 +55,7 @@ def main():
     ap.add_argument("--packs", nargs="+", required=True)
     ap.add_argument("--configs", nargs="+", required=True)
     ap.add_argument("--measured-scale", required=True)
-    ap.add_argument("--mode-runs", nargs=2, metavar=("DEFAULT_TSV", "FAST_TSV"))
+    ap.add_argument("--mode-runs", nargs=2, metavar=("DEFAULT_RUN", "FAST_RUN"))
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     fast_ratio = (cpu_seconds(a.mode_runs[1]) / cpu_seconds(a.mode_runs[0]) if a.mode_runs

@@ -6,7 +6,10 @@ knob `mode`), plus the impact table.
   speed_table.py --impact impact.csv --production-dt DT --out speed_vs_error.csv \
       KNOB:VALUE:RUN.h5:BENCHMARK.tsv ...
 
-cost_s is the job's CPU time (Snakemake benchmark file: loading the packing included).
+cost_s is the run's CPU time as vibro records it (/summary loop_cpu_time_s +
+prepare_cpu_time_s: loading the packing included); for a run written before vibro recorded it,
+the Snakemake benchmark file's, which misses up to 30 s at the end of a job (it samples every
+30 s after the first 15 s).
 
 The lid height of runs with different lid models is compared at the lid's underside: the
 plate's z is its underside, the glued lid's z its members' centres, one lid radius higher (the
@@ -66,7 +69,10 @@ def main():
         runs[(knob, value)]["lid_underside_z"] = (float(runs[(knob, value)]["lid_z_mean"])
                                                   - lid_underside_offset(path))
         runs[(knob, value)]["lid_underside_stderr"] = runs[(knob, value)]["lid_z_stderr"]
-        runs[(knob, value)]["cpu_s"] = float(pd.read_csv(bench, sep="\t")["cpu_time"].iloc[0])
+        sm = runs[(knob, value)]
+        sm["cpu_s"] = (float(sm["loop_cpu_time_s"]) + float(sm["prepare_cpu_time_s"])
+                       if "loop_cpu_time_s" in sm
+                       else float(pd.read_csv(bench, sep="\t")["cpu_time"].iloc[0]))
         order.append((knob, value))
     dt_ref = next(k for k in order if k[0] == "dt")
     lid_ref = next(k for k in order if k[0] == "lid")
