@@ -60,8 +60,8 @@ dem:
 
 report:
   speed_table: true    # true: the report includes {RES}/speed/speed_vs_error.csv (knob, value, cost_s, quantity, error)
-  # The study at the seed's windows the report shows and Figures 1 and 3 mark (the parts run so far).
-  convergence: [reference/convergence/seed_windows_26um_300Hz, reference/convergence/seed_windows_26um_1000Hz_novane]
+  # The study at the seed's windows the report shows and Figures 1 and 3 mark (all 12 runs).
+  convergence: reference/convergence/seed_windows
 
 # Speed against error (rules/speed.smk): one rheometer point from the first vane packing,
 # rerun with each shortcut; the first dt is the reference of the dt runs.

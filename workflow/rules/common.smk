@@ -25,7 +25,7 @@ DEM_ENABLED = config["dem"]["enabled"]
 # out, with a note in the report, while the folder holds no study.
 # `report.convergence` is one folder or a list of them (a study run in parts, each part the
 # target at a cut config); `null` turns it off (the smoke scale: another apparatus).
-_conv = config.get("report", {}).get("convergence", "reference/convergence")
+_conv = config.get("report", {}).get("convergence", "reference/convergence/seed_windows")
 REPORT_CONVERGENCE = [_conv] if isinstance(_conv, str) else list(_conv or [])
 REPORT_CONVERGENCE_FILES = {k: [f"{d}/{k}.csv" for d in REPORT_CONVERGENCE]
                             for k in ("table", "answers", "running_means")}

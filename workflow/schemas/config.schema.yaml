@@ -157,7 +157,7 @@ properties:
       convergence:
         type: [string, array, "null"]
         items: {type: string}
-        default: reference/convergence
+        default: reference/convergence/seed_windows
         description: >-
           folder, or list of folders (a study run in parts), of a convergence study at the
           seed's windows (table.csv, answers.csv, running_means.csv of the target
