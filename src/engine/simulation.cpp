@@ -22,6 +22,8 @@ std::string where(std::int64_t step, double t) {
 
 }  // namespace
 
+double prune_margin_for(double dt_s) { return std::max(5e-5, 5.0 * dt_s); }
+
 Simulation::Simulation(SimulationSetup s)
     : p_(std::move(s.particles)),
       walls_(std::move(s.walls)),
@@ -30,7 +32,8 @@ Simulation::Simulation(SimulationSetup s)
       gravity_(s.gravity),
       dt_(s.dt_s),
       skin_(s.skin_m),
-      prune_margin_(std::min(s.prune_margin_m, s.skin_m)),
+      prune_margin_(std::min(s.prune_margin_m > 0.0 ? s.prune_margin_m : prune_margin_for(s.dt_s),
+                             s.skin_m)),
       track_energy_(s.track_energy),
       max_overlap_ratio_(s.max_overlap_ratio),
       block_(std::make_unique<ContactBlock>()) {

@@ -38,13 +38,20 @@ struct SimulationSetup {
   double skin_m = 1e-3;
   // Pairs farther apart than this (beyond contact) are left out of the force loop until some
   // particle has moved half of it; exact (see neighbor/pruned_pair_list.hpp), only a speed knob.
-  double prune_margin_m = 5e-5;
+  // 0: automatic, prune_margin_for(dt_s).
+  double prune_margin_m = 0.0;
   bool track_energy = true;
   // A contact whose overlap exceeds this fraction of the smaller radius stops the run.
   double max_overlap_ratio = 0.5;
   // Rigid clumps whose members are entries of `particles` (see bodies/rigid_body.hpp).
   std::vector<std::shared_ptr<RigidBody>> bodies;
 };
+
+// The automatic prune margin: 50 um up to dt = 1e-5 s, then growing with dt (5 m/s x dt), so
+// that the steps between prunes stay about as many at a larger step; measured at dt = 2.5e-5 s
+// (fast mode): 125 um ran 5 % faster than 50 um, the extra candidates costing less than the
+// prunes saved (bench/NOTES.md).
+double prune_margin_for(double dt_s);
 
 class Simulation {
  public:

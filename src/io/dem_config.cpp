@@ -435,6 +435,12 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
 
   YamlMap nb = top.map("neighbor");
   c.skin_m = nb.positive("skin", 1e-3);
+  // Optional and exact (a pair left out cannot touch): only the speed changes with it.
+  c.prune_margin_m = nb.has("prune_margin") ? nb.positive("prune_margin") : 0.0;
+  if (nb.has("prune_margin") && c.prune_margin_m > c.skin_m) {
+    nb.fail("prune_margin", "expected at most neighbor.skin (" + std::to_string(c.skin_m) +
+                                " m): the pruned list is taken from the Verlet list");
+  }
   nb.finish();
 
   YamlMap out = top.map("output");

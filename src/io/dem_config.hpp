@@ -114,6 +114,7 @@ struct DemConfig {
   double max_impact_velocity_m_s = 1.0;  // for the time-step check
 
   double skin_m = 1e-3;
+  double prune_margin_m = 0.0;  // neighbor.prune_margin; 0: automatic (prune_margin_for(dt))
   double max_overlap_ratio = 0.5;
 
   std::int64_t output_every = 1000;     // trajectory frames

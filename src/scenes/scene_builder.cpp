@@ -110,6 +110,7 @@ SimulationSetup common_setup(const io::DemConfig& c) {
   s.gravity = c.gravity;
   s.dt_s = c.dt_s;
   s.skin_m = c.skin_m;
+  s.prune_margin_m = c.prune_margin_m;
   s.track_energy = c.track_energy;
   s.max_overlap_ratio = c.max_overlap_ratio;
   return s;
