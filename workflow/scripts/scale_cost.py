@@ -7,7 +7,7 @@ step per variant, and per packing, times the runs and packings each scale's conf
 
 A run's CPU time is the one vibro records (/summary loop_cpu_time_s + prepare_cpu_time_s).
 Snakemake's benchmark files sample a job's CPU time every 0.5 s for 15 s and then every 30 s,
-so they miss up to 30 s at the end of a job (a quick-scale run of ~55 s read ~40 s); they are
+so they miss up to 30 s at the end of a job (the quick speed runs, 23-43 s of CPU, all read about 15 s); they are
 used only for the packings (no result file of theirs is kept: CPU time low by at most 30 s a
 packing) and for runs written before vibro recorded its CPU time (a warning says so). A path
 ending in .tsv is read as a benchmark file.
