@@ -192,6 +192,12 @@ properties:
       overrides:
         type: object
         description: "dotted vibro config keys set in every run config (e.g. output.observe_every)"
+      lid:
+        enum: [spheres, plate]
+        default: spheres
+        description: >-
+          the lid of the lidded variants (vane, novane) and the lid their packings settle
+          under; plate with time.dt = 2.5e-5 is the fast mode (docs/rheometer.md, "Fast mode")
       pack_overrides:
         type: object
         description: >-

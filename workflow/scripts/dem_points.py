@@ -9,10 +9,14 @@ def dem_num(x):
     return f"{round(float(x), 9):g}"
 
 
-def packing_kind(variant):
+def packing_kind(variant, lid="spheres"):
     """Grains poured around the vane under the glued-sphere lid ('vane'), without the vane
-    ('novane'), or around the vane under the plate lid ('plate': vibro refuses to put a lid on
-    a bed that settled under the other lid model)."""
+    ('novane'), or under the plate lid, with the vane ('plate') or without ('novaneplate'):
+    vibro refuses to put a lid on a bed that settled under the other lid model. `lid` is the
+    scale's lid (config dem.lid): with 'plate' (the fast mode) every study settles under the
+    plate; the lid-less wall-power runs then start from the plate's bed without the vane."""
+    if lid == "plate":
+        return {"novane": "novaneplate", "wallpower": "novaneplate"}.get(variant, "plate")
     return {"novane": "novane", "wallpower": "novane", "plate": "plate"}.get(variant, "vane")
 
 
@@ -34,7 +38,8 @@ def all_points(dem):
 
 def packings(dem):
     """(kind, p, seed) of every packing the runs start from."""
-    return sorted({(packing_kind(pt["variant"]), pt["p"], pt["seed"]) for pt in all_points(dem)})
+    lid = dem.get("lid", "spheres")
+    return sorted({(packing_kind(pt["variant"], lid), pt["p"], pt["seed"]) for pt in all_points(dem)})
 
 
 def speed_packings(cfg):

@@ -1,0 +1,59 @@
+"""The workflow's fast mode (config dem.lid = plate with dem.time.dt = 2.5e-5 s): the lidded
+studies run under the plate from packings settled under it, the lid-less wall-power runs keep
+no lid, and the speed study keeps its glued-lid reference."""
+import re
+import shutil
+import subprocess
+
+import pytest
+import yaml
+
+from conftest import REPO, SNAKEMAKE
+from dem_points import packing_kind, packings
+
+
+def test_packing_kinds_follow_the_lid():
+    assert [packing_kind(v) for v in ("vane", "novane", "wallpower", "plate")] == [
+        "vane", "novane", "novane", "plate"]
+    assert [packing_kind(v, "plate") for v in ("vane", "novane", "wallpower", "plate")] == [
+        "plate", "novaneplate", "novaneplate", "plate"]
+
+
+def test_no_glued_lid_packing_for_the_studies_in_the_fast_mode():
+    dem = yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())["dem"]
+    default_kinds = {k for k, _, _ in packings(dem)}
+    fast_kinds = {k for k, _, _ in packings(dict(dem, lid="plate"))}
+    assert default_kinds == {"vane", "novane"}
+    assert fast_kinds == {"plate", "novaneplate"}
+
+
+@pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
+def test_fast_mode_run_configs(tmp_path):
+    cfg = yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())
+    cfg["results"] = str(tmp_path / "results")  # empty: every job is planned
+    cfg["dem"]["lid"] = "plate"
+    cfg["dem"]["time"]["dt"] = 2.5e-5
+    f = tmp_path / "fast.yaml"
+    f.write_text(yaml.safe_dump(cfg))
+    out = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "-p", "--nolock",
+                          "--configfile", str(f)], cwd=REPO, capture_output=True, text=True,
+                         timeout=180)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text
+    run_cmds = [line for line in text.splitlines()
+                if "dem_config.py run" in line and "/dem/runs/" in line]
+    assert run_cmds, text
+    for line in run_cmds:
+        variant = re.search(r"--variant (\w+)", line).group(1)
+        assert "--set time.dt=2.5e-05" in line, line
+        # The plate for the lidded variants, from a plate packing; wall power stays lid-less.
+        assert ("--set scene.lid.model=" in line) == (variant in ("vane", "novane")), line
+        kind = re.search(r"/dem/packings/(\w+)_p", line).group(1)
+        assert kind == ("plate" if variant == "vane" else "novaneplate"), line
+    pack_cmds = [line for line in text.splitlines() if "dem_config.py pack" in line]
+    made = {re.search(r"/dem/packings/(\w+)_p[0-9.]+_s\d+\.csv", line).group(1): line
+            for line in pack_cmds}
+    assert "--lid plate" in made["novaneplate"] and "--vane 0" in made["novaneplate"]
+    assert "--lid plate" in made["plate"] and "--vane 1" in made["plate"]
+    # The speed study still compares against the glued lid: its sphere-lid packing stays.
+    assert "--lid spheres" in made["vane"] and "novane" not in made
