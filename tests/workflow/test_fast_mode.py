@@ -1,6 +1,7 @@
 """The workflow's fast mode (config dem.lid = plate with dem.time.dt = 2.5e-5 s): the lidded
 studies run under the plate from packings settled under it, the lid-less wall-power runs keep
-no lid, and the speed study keeps its glued-lid reference."""
+no lid (and the glued lid's packing, the only one vibro takes for a lid-less run), and the speed
+study keeps its glued-lid reference."""
 import re
 import shutil
 import subprocess
@@ -16,7 +17,7 @@ def test_packing_kinds_follow_the_lid():
     assert [packing_kind(v) for v in ("vane", "novane", "wallpower", "plate")] == [
         "vane", "novane", "novane", "plate"]
     assert [packing_kind(v, "plate") for v in ("vane", "novane", "wallpower", "plate")] == [
-        "plate", "novaneplate", "novaneplate", "plate"]
+        "plate", "novaneplate", "novane", "plate"]
 
 
 def test_no_glued_lid_packing_for_the_studies_in_the_fast_mode():
@@ -24,7 +25,8 @@ def test_no_glued_lid_packing_for_the_studies_in_the_fast_mode():
     default_kinds = {k for k, _, _ in packings(dem)}
     fast_kinds = {k for k, _, _ in packings(dict(dem, lid="plate"))}
     assert default_kinds == {"vane", "novane"}
-    assert fast_kinds == {"plate", "novaneplate"}
+    # The wall-power study has no lid: its packing settles under the glued lid in both modes.
+    assert fast_kinds == {"plate", "novaneplate", "novane"}
 
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
@@ -49,11 +51,11 @@ def test_fast_mode_run_configs(tmp_path):
         # The plate for the lidded variants, from a plate packing; wall power stays lid-less.
         assert ("--set scene.lid.model=" in line) == (variant in ("vane", "novane")), line
         kind = re.search(r"/dem/packings/(\w+)_p", line).group(1)
-        assert kind == ("plate" if variant == "vane" else "novaneplate"), line
+        assert kind == {"vane": "plate", "novane": "novaneplate", "wallpower": "novane"}[variant], line
     pack_cmds = [line for line in text.splitlines() if "dem_config.py pack" in line]
     made = {re.search(r"/dem/packings/(\w+)_p[0-9.]+_s\d+\.csv", line).group(1): line
             for line in pack_cmds}
     assert "--lid plate" in made["novaneplate"] and "--vane 0" in made["novaneplate"]
     assert "--lid plate" in made["plate"] and "--vane 1" in made["plate"]
     # The speed study still compares against the glued lid: its sphere-lid packing stays.
-    assert "--lid spheres" in made["vane"] and "novane" not in made
+    assert "--lid spheres" in made["vane"] and "--lid spheres" in made["novane"]

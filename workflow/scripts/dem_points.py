@@ -13,10 +13,11 @@ def packing_kind(variant, lid="spheres"):
     """Grains poured around the vane under the glued-sphere lid ('vane'), without the vane
     ('novane'), or under the plate lid, with the vane ('plate') or without ('novaneplate'):
     vibro refuses to put a lid on a bed that settled under the other lid model. `lid` is the
-    scale's lid (config dem.lid): with 'plate' (the fast mode) every study settles under the
-    plate; the lid-less wall-power runs then start from the plate's bed without the vane."""
+    scale's lid (config dem.lid): with 'plate' (the fast mode) the lidded studies settle under
+    the plate; the lid-less wall-power runs keep the glued lid's bed without the vane (vibro
+    takes a lid-less run's packing only from under the glued lid)."""
     if lid == "plate":
-        return {"novane": "novaneplate", "wallpower": "novaneplate"}.get(variant, "plate")
+        return {"novane": "novaneplate", "wallpower": "novane"}.get(variant, "plate")
     return {"novane": "novane", "wallpower": "novane", "plate": "plate"}.get(variant, "vane")
 
 
