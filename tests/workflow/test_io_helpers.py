@@ -57,3 +57,31 @@ def test_figure_writes_png_pdf_and_sidecar(tmp_path):
     assert not [p for p in tmp_path.iterdir() if ".partial" in p.name]
     subprocess.run(cmd, check=True, cwd=REPO)
     assert (tmp_path / "figX_test.pdf").read_bytes() == first    # byte-reproducible PDF
+
+
+def test_error_bars_that_are_all_nan_are_left_out(tmp_path):
+    # A window too short for block errors leaves every error NaN; matplotlib 3.6's errorbar
+    # stops with StopIteration on such bars, so figlib.bars drops them and the figure is made
+    # (Figure 6 of a fast-mode smoke run did stop there).
+    import math
+
+    import numpy as np
+    import pandas as pd
+
+    import figlib
+    assert figlib.bars(None) is None
+    assert figlib.bars(pd.Series([math.nan, math.nan])) is None
+    partial = pd.Series([math.nan, 0.1])
+    assert figlib.bars(partial) is partial
+    two_sided = np.vstack([[0.1, math.nan], [0.2, math.nan]])
+    assert figlib.bars(two_sided) is two_sided
+    table = tmp_path / "fig6.csv"
+    pd.DataFrame(dict(A_um=[26, 26], f_Hz=[50, 150], Gamma=[0.26, 2.35], w_d=[2.6e-7, 3.1e-5],
+                      w_d_err=[math.nan, math.nan], K=[7.8e-9, 5.4e-8],
+                      w_d_over_K=[32.8, 572.0], w_d_over_K_err=[math.nan, math.nan])).to_csv(
+        table, index=False)
+    out = subprocess.run([sys.executable, str(SCRIPTS / "fig6_wall_power.py"), "--table",
+                          str(table), "--out", str(tmp_path / "fig6"), "--scale", "test"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert (tmp_path / "fig6.png").stat().st_size > 0

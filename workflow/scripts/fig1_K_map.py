@@ -45,7 +45,7 @@ def main():
     colors = plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("f_Hz")
-        ax1.errorbar(g["f_Hz"], g["K"], yerr=g["K_err"], fmt="o-", color=c, ms=4, capsize=2,
+        ax1.errorbar(g["f_Hz"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4, capsize=2,
                      label=rf"A = {a:g} $\mu$m")
         f1 = float((g["f_Hz"] / np.sqrt(g["Gamma"])).iloc[0])  # Gamma grows as f^2: Gamma(f1) = 1
         if freqs[0] <= f1 <= freqs[-1]:

@@ -56,7 +56,7 @@ def main():
         if missing:
             raise SystemExit(f"fig3: experimental file {exp} lacks column(s) {sorted(missing)}; "
                              "expected Gamma, eta and optionally eta_err")
-        ax_a.errorbar(e["Gamma"], e["eta"], yerr=e["eta_err"] if "eta_err" in e else None,
+        ax_a.errorbar(e["Gamma"], e["eta"], yerr=figlib.bars(e["eta_err"]) if "eta_err" in e else None,
                       fmt="ks", ms=4, capsize=2)
         ax_a.set_xscale("log")
         ax_a.set_yscale("log")
@@ -80,19 +80,19 @@ def main():
     for a, g in eta.groupby("A_um"):
         g = g.sort_values("Gamma")
         bars = spread_bars(g, "eta")
-        ax_b.errorbar(g["Gamma"], g["eta"], yerr=bars, fmt="o-", ms=4,
+        ax_b.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(bars), fmt="o-", ms=4,
                       capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
         drawn[ax_b].append((g["Gamma"], g["eta"], bars, colors[a]))
     pairs = fig3_pairs(eta, kk)
     for a, g in pairs.groupby(pairs["A_m"] * 1e6):
         a = min(amps, key=lambda v: abs(v - a))
-        ax_d.errorbar(g["K"], g["eta"], xerr=g["K_err"], yerr=g["eta_err"], fmt="o", ms=4,
+        ax_d.errorbar(g["K"], g["eta"], xerr=figlib.bars(g["K_err"]), yerr=figlib.bars(g["eta_err"]), fmt="o", ms=4,
                       capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
         drawn[ax_d].append((g["K"], g["eta"], g["eta_err"], colors[a]))
     for a, g in kk.groupby("A_um"):
         g = g.sort_values("Gamma")
         bars = spread_bars(g, "K")
-        ax_c.errorbar(g["Gamma"], g["K"], yerr=bars, fmt="o-", ms=4, capsize=2,
+        ax_c.errorbar(g["Gamma"], g["K"], yerr=figlib.bars(bars), fmt="o-", ms=4, capsize=2,
                       color=colors[a], label=rf"A = {a:g} $\mu$m")
         drawn[ax_c].append((g["Gamma"], g["K"], bars, colors[a]))
     ns = int(eta["n_seeds"].max())

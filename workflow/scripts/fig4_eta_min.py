@@ -39,7 +39,7 @@ def main():
     drawn_a = []
     for a, pp in [(amps[0], ps[-1]), (amps[-1], ps[0])]:
         g = df[(df["A_um"] == a) & (df["p_Pa"] == pp)].sort_values("Gamma")
-        line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=g["eta_err"], fmt="o-", ms=4, capsize=2,
+        line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(g["eta_err"]), fmt="o-", ms=4, capsize=2,
                              label=rf"A = {a:g} $\mu$m, p = {pp:g} Pa")
         drawn_a.append((g["Gamma"], g["eta"], g["eta_err"], line[0].get_color()))
         m = mins[(np.isclose(mins["A_m"], a * 1e-6)) & (mins["p_Pa"] == pp)]
@@ -64,9 +64,9 @@ def main():
     branch = df[[row.Gamma >= gm.get((row.A_m, row.p_Pa), np.inf) for row in df.itertuples()]]
     for (a, pp), g in branch.groupby(["A_um", "p_Pa"]):
         x = g["A_m"] ** 2 / g["p_Pa"]
-        ax_c.errorbar(x, g["eta"], yerr=g["eta_err"], fmt=marks[a], color=pcol[pp], ms=4,
+        ax_c.errorbar(x, g["eta"], yerr=figlib.bars(g["eta_err"]), fmt=marks[a], color=pcol[pp], ms=4,
                       capsize=1.5)
-        ax_d.errorbar(g["Kbar"], g["eta"], xerr=g["Kbar_err"], yerr=g["eta_err"], fmt=marks[a],
+        ax_d.errorbar(g["Kbar"], g["eta"], xerr=figlib.bars(g["Kbar_err"]), yerr=figlib.bars(g["eta_err"]), fmt=marks[a],
                       color=pcol[pp], ms=4, capsize=1.5)
     for a in amps:
         ax_c.plot([], [], marks[a], color="0.4", label=rf"A = {a:g} $\mu$m")

@@ -23,7 +23,7 @@ def main():
     colors = plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("p_Pa")
-        ax.errorbar(g["p_Pa"], g["K"], yerr=g["K_err"], fmt="o-", color=c, ms=4, capsize=2,
+        ax.errorbar(g["p_Pa"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4, capsize=2,
                     label=rf"A = {a:g} $\mu$m")
     ps = np.array(sorted(df["p_Pa"].unique()))
     kp = df.drop_duplicates("p_Pa").sort_values("p_Pa")["Kp"]

@@ -20,7 +20,7 @@ def main():
     fig, ax = plt.subplots(figsize=(5.4, 4.1))
     fig.subplots_adjust(left=0.15, right=0.97, bottom=0.13, top=0.9)
     for a, g in df.groupby("A_um"):
-        ax.errorbar(g["Gamma"], g["w_d_over_K"], yerr=g["w_d_over_K_err"], fmt="o-", ms=4,
+        ax.errorbar(g["Gamma"], g["w_d_over_K"], yerr=figlib.bars(g["w_d_over_K_err"]), fmt="o-", ms=4,
                     capsize=2, label=rf"A = {a:g} $\mu$m")
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -32,7 +32,7 @@ def main():
     ax.legend(loc="upper left")
     ins = ax.inset_axes([0.60, 0.16, 0.36, 0.28])
     for a, g in df.groupby("A_um"):
-        ins.errorbar(g["f_Hz"], g["w_d"], yerr=g["w_d_err"], fmt="o-", ms=3, capsize=1.5)
+        ins.errorbar(g["f_Hz"], g["w_d"], yerr=figlib.bars(g["w_d_err"]), fmt="o-", ms=3, capsize=1.5)
     ins.set_xscale("log")
     ins.set_yscale("log")
     ins.set_xlabel("f [Hz]", fontsize=8)

@@ -40,6 +40,17 @@ def use_style():
     plt.rcParams.update(STYLE)
 
 
+
+def bars(err):
+    """Error bars for errorbar(): None when not one value is finite. matplotlib 3.6 stops with
+    StopIteration on bars that are all NaN, which a run too short for block errors gives (e.g.
+    the smoke scale at a larger dt: fewer samples than blocks); the points are drawn without
+    bars then."""
+    if err is None:
+        return None
+    import numpy as np
+    return err if np.isfinite(np.asarray(err, dtype=float)).any() else None
+
 def figure_parser(description):
     """Arguments every figure script takes; scripts add their own inputs."""
     p = argparse.ArgumentParser(description=description)
