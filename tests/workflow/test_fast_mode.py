@@ -29,6 +29,20 @@ def test_no_glued_lid_packing_for_the_studies_in_the_fast_mode():
     assert fast_kinds == {"plate", "novaneplate", "novane"}
 
 
+@pytest.mark.parametrize("lid, expected", [
+    ("spheres", {"vane": "spheres", "novane": "spheres", "wallpower": "none", "plate": "plate"}),
+    ("plate", {"vane": "plate", "novane": "plate", "wallpower": "none", "plate": "plate"})])
+def test_run_config_puts_the_plate_where_there_is_a_lid(lid, expected):
+    # The fast mode's plate replaces the glued lid of the vane and no-vane runs; the lid-less
+    # wall-power runs stay without one.
+    import dem_config
+    base = yaml.safe_load((REPO / "workflow/config/dem/rheometer.yaml").read_text())
+    for variant, model in expected.items():
+        text = dem_config.run_config(base, variant, "58", 100.0, 92.0, 1, None, 0.01, 0.02,
+                                     lid=lid)
+        assert yaml.safe_load(text)["scene"]["lid"] == {"model": model}, (lid, variant)
+
+
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
 def test_fast_mode_run_configs(tmp_path):
     cfg = yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())
@@ -48,8 +62,9 @@ def test_fast_mode_run_configs(tmp_path):
     for line in run_cmds:
         variant = re.search(r"--variant (\w+)", line).group(1)
         assert "--set time.dt=2.5e-05" in line, line
-        # The plate for the lidded variants, from a plate packing; wall power stays lid-less.
-        assert ("--set scene.lid.model=" in line) == (variant in ("vane", "novane")), line
+        # Every run config gets the scale's lid; dem_config.py puts the plate only where the
+        # variant has a lid (test_run_config_puts_the_plate_where_there_is_a_lid).
+        assert "--lid plate" in line, line
         kind = re.search(r"/dem/packings/(\w+)_p", line).group(1)
         assert kind == {"vane": "plate", "novane": "novaneplate", "wallpower": "novane"}[variant], line
     pack_cmds = [line for line in text.splitlines() if "dem_config.py pack" in line]

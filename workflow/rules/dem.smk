@@ -6,8 +6,8 @@ DEM = config["dem"]
 
 
 sys.path.insert(0, "workflow/scripts")
-from dem_points import (all_points, dem_num, packing_kind as _packing_kind,  # noqa: E402
-                        packings, study_points)
+from dem_points import (PACKING_KINDS, all_points, dem_num,  # noqa: E402
+                        packing_kind as _packing_kind, packings, study_points)
 
 # The scale's lid (config dem.lid): `plate` with dem.time.dt = 2.5e-5 s is the fast mode
 # (docs/rheometer.md, "Fast mode"): lidded variants run under the plate, from plate packings.
@@ -16,13 +16,6 @@ DEM_LID = DEM.get("lid", "spheres")
 
 def dem_packing_kind(variant):
     return _packing_kind(variant, DEM_LID)
-
-
-def dem_run_overrides(variant):
-    """vibro keys a run config gets beyond the base: the scale's dt and overrides, and with
-    dem.lid = plate the plate for the variants that have a lid (wall power has none)."""
-    lid = {"scene.lid.model": "plate"} if DEM_LID == "plate" and variant in ("vane", "novane") else {}
-    return {"time.dt": DEM["time"]["dt"], **lid, **DEM.get("overrides", {})}
 
 
 def dem_study_points(name):
@@ -53,7 +46,7 @@ def dem_runtime_min(steps_per_s=2000.0):
 
 wildcard_constraints:
     variant="vane|novane|wallpower|plate",
-    kind="vane|novane|plate|novaneplate",
+    kind="|".join(PACKING_KINDS),
     A="[0-9.]+",
     f="[0-9.]+",
     p="[0-9.]+",
@@ -70,8 +63,8 @@ rule dem_pack_config:
     output:
         f"{RES}/dem/packings/{{kind}}_p{{p}}_s{{seed}}.yaml",
     params:
-        vane=lambda w: int(w.kind not in ("novane", "novaneplate")),
-        lid=lambda w: "plate" if w.kind in ("plate", "novaneplate") else "spheres",
+        vane=lambda w: int(PACKING_KINDS[w.kind][0]),
+        lid=lambda w: PACKING_KINDS[w.kind][1],
         packing=lambda w: f"{RES}/dem/packings/{w.kind}_p{w.p}_s{w.seed}.csv",
         # The scale's preparation of the bed (config dem.pack_overrides; reference/convergence).
         overrides=set_args(DEM.get("pack_overrides", {})),
@@ -116,9 +109,11 @@ rule dem_run_config:
     params:
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
-        overrides=lambda w: set_args(dem_run_overrides(w.variant)),
+        overrides=set_args({"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {})}),
+        # dem.lid = plate: the plate replaces the glued lid of the variants that have one.
+        lid=DEM_LID,
     shell:
-        "{PY} {input.script} run {input.base} --variant {wildcards.variant}"
+        "{PY} {input.script} run {input.base} --variant {wildcards.variant} --lid {params.lid}"
         " --amplitude-um {wildcards.A} --frequency {wildcards.f} --pressure {wildcards.p}"
         " --seed {wildcards.seed} --packing {input.packing} --transient {params.t0}"
         " --measure {params.T} {params.overrides} --out {output}"

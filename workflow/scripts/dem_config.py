@@ -3,7 +3,8 @@
   dem_config.py pack BASE.yaml --pressure P --seed S --vane {0,1} [--lid {spheres,plate}]
                      --packing OUT.csv --out OUT.yaml
   dem_config.py run  BASE.yaml --variant V --amplitude-um A --frequency F --pressure P --seed S
-                     [--packing PACK.csv] --transient T0 --measure T --out OUT.yaml [--set KEY=VALUE]
+                     [--packing PACK.csv] --transient T0 --measure T [--lid {spheres,plate}]
+                     --out OUT.yaml [--set KEY=VALUE]
 
 `vibro dem` on a pack config pours, compacts, drops the lid and saves OUT.csv (plus its geometry
 sidecar). A run config without --packing makes vibro pour its own bed first (same seed, same
@@ -16,6 +17,8 @@ Variants (SPEC section 3; seed Appendix B):
   novane     no vane, lid (K-only studies)
   wallpower  no vane, no lid, walls without tangential force (wall power w_d)
   plate      like vane, but the lid is the analytic plate (speed against error)
+`run --lid plate` puts the plate in place of a variant's glued-sphere lid (the fast mode, config
+dem.lid); a variant without a lid keeps none.
 A pack job prepares the packing (pour, compact, lid drop) and runs one step of measurement.
 """
 import argparse
@@ -76,7 +79,7 @@ def pack_config(base, pressure, seed, vane, packing, lid="spheres", out=None, ov
 
 
 def run_config(base, variant, amplitude_um, frequency, pressure, seed, packing, transient,
-               measure, overrides=(), out=None):
+               measure, overrides=(), out=None, lid="spheres"):
     if variant not in VARIANTS:
         raise SystemExit(f"dem_config: variant '{variant}' is not one of {sorted(VARIANTS)}")
     v = VARIANTS[variant]
@@ -85,7 +88,7 @@ def run_config(base, variant, amplitude_um, frequency, pressure, seed, packing, 
     sc.update(pressure=pressure, vane=v["vane"], frequency=frequency)
     if packing is not None:
         sc["packing"] = relative_to_config(packing, out) if out else str(Path(packing).resolve())
-    sc["lid"] = {"model": v["lid"]}
+    sc["lid"] = {"model": "plate" if lid == "plate" and v["lid"] == "spheres" else v["lid"]}
     sc.setdefault("container", {})["friction"] = v["wall_friction"]
     cfg["seed"] = int(seed)
     cfg["time"].update(transient=transient, measure=measure)
@@ -110,7 +113,8 @@ def main():
                    "(omit it to let vibro pour a bed first)")
     p.add_argument("--vane", type=int, choices=[0, 1])
     p.add_argument("--lid", choices=["spheres", "plate"], default="spheres",
-                   help="pack: the lid model the bed settles under")
+                   help="pack: the lid model the bed settles under; run: plate replaces the "
+                   "variant's glued-sphere lid")
     p.add_argument("--variant")
     p.add_argument("--amplitude-um")
     p.add_argument("--frequency", type=float)
@@ -140,7 +144,7 @@ def main():
                     "config, or omit --packing and vibro pours a bed first)")
         text = "# vibro run job (workflow/scripts/dem_config.py)\n" + run_config(
             base, a.variant, a.amplitude_um, a.frequency, a.pressure, a.seed, a.packing,
-            a.transient, a.measure, a.set, a.out)
+            a.transient, a.measure, a.set, a.out, a.lid)
     write_text_atomic(a.out, text)
 
 

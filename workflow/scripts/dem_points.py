@@ -9,6 +9,11 @@ def dem_num(x):
     return f"{round(float(x), 9):g}"
 
 
+# Packing kinds: kind -> (grains poured around the vane, lid model the bed settles under).
+PACKING_KINDS = {"vane": (True, "spheres"), "novane": (False, "spheres"),
+                 "plate": (True, "plate"), "novaneplate": (False, "plate")}
+
+
 def packing_kind(variant, lid="spheres"):
     """Grains poured around the vane under the glued-sphere lid ('vane'), without the vane
     ('novane'), or under the plate lid, with the vane ('plate') or without ('novaneplate'):

@@ -5,12 +5,10 @@ step per variant, and per packing, times the runs and packings each scale's conf
                 --configs smoke.yaml quick.yaml paper.yaml --measured-scale S --out OUT.csv
                 [--mode-runs DEFAULT.h5 FAST.h5]
 
-A run's CPU time is the one vibro records (/summary loop_cpu_time_s + prepare_cpu_time_s).
-Snakemake's benchmark files sample a job's CPU time every 0.5 s for 15 s and then every 30 s,
-so they miss up to 30 s at the end of a job (the quick speed runs, 23-43 s of CPU, all read about 15 s); they are
-used only for the packings (no result file of theirs is kept: CPU time low by at most 30 s a
-packing) and for runs written before vibro recorded its CPU time (a warning says so). A path
-ending in .tsv is read as a benchmark file.
+A run's CPU time is the one vibro records (wfio.job_cpu_seconds); Snakemake's benchmark files,
+which miss up to 30 s at the end of a job, are used only for the packings (no result file of
+theirs is kept: CPU time low by at most 30 s a packing) and for runs written before vibro
+recorded its CPU time (a warning says so). A path ending in .tsv is read as a benchmark file.
 
 The DEM part only (study runs, speed-against-error runs, packings of both): the two-block and
 cross-check jobs take minutes at every scale. With --mode-runs (the speed study's runs of the
@@ -23,29 +21,12 @@ import argparse
 import sys
 from pathlib import Path
 
-import h5py
 import pandas as pd
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from dem_points import all_packings, all_points  # noqa: E402
-from wfio import REPO, write_csv_atomic  # noqa: E402
-
-
-def cpu_seconds(path):
-    """CPU seconds of a job: from a vibro result file (RUN.h5) or a benchmark file (.tsv)."""
-    path = Path(path)
-    if path.suffix == ".h5":
-        with h5py.File(path, "r") as f:
-            a = f["summary"].attrs
-            if "loop_cpu_time_s" in a:
-                return float(a["loop_cpu_time_s"]) + float(a["prepare_cpu_time_s"])
-        bench = path.with_suffix(".benchmark.tsv")
-        print(f"scale_cost: warning: {path} has no loop_cpu_time_s (written by an older vibro); "
-              f"using its benchmark file {bench}, which misses up to 30 s of the job",
-              file=sys.stderr)
-        path = bench
-    return float(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0])
+from wfio import REPO, job_cpu_seconds as cpu_seconds, write_csv_atomic  # noqa: E402
 
 
 def main():

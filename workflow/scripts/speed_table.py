@@ -6,10 +6,9 @@ knob `mode`), plus the impact table.
   speed_table.py --impact impact.csv --production-dt DT --out speed_vs_error.csv \
       KNOB:VALUE:RUN.h5:BENCHMARK.tsv ...
 
-cost_s is the run's CPU time as vibro records it (/summary loop_cpu_time_s +
-prepare_cpu_time_s: loading the packing included); for a run written before vibro recorded it,
-the Snakemake benchmark file's, which misses up to 30 s at the end of a job (it samples every
-30 s after the first 15 s).
+cost_s is the run's CPU time as vibro records it (wfio.job_cpu_seconds: loading the packing
+included); for a run written before vibro recorded it, the Snakemake benchmark file's, which
+misses up to 30 s at the end of a job.
 
 The lid height of runs with different lid models is compared at the lid's underside: the
 plate's z is its underside, the glued lid's z its members' centres, one lid radius higher (the
@@ -29,7 +28,7 @@ import pandas as pd
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wfio import write_csv_atomic  # noqa: E402
+from wfio import job_cpu_seconds, write_csv_atomic  # noqa: E402
 
 QUANTITIES = [("K", "K", "K_stderr"), ("Omega", "mean_omega_deg_s", "mean_omega_stderr_deg_s"),
               ("lid_z", "lid_z_mean", "lid_z_stderr")]
@@ -69,10 +68,7 @@ def main():
         runs[(knob, value)]["lid_underside_z"] = (float(runs[(knob, value)]["lid_z_mean"])
                                                   - lid_underside_offset(path))
         runs[(knob, value)]["lid_underside_stderr"] = runs[(knob, value)]["lid_z_stderr"]
-        sm = runs[(knob, value)]
-        sm["cpu_s"] = (float(sm["loop_cpu_time_s"]) + float(sm["prepare_cpu_time_s"])
-                       if "loop_cpu_time_s" in sm
-                       else float(pd.read_csv(bench, sep="\t")["cpu_time"].iloc[0]))
+        runs[(knob, value)]["cpu_s"] = job_cpu_seconds(path, bench)
         order.append((knob, value))
     dt_ref = next(k for k in order if k[0] == "dt")
     lid_ref = next(k for k in order if k[0] == "lid")

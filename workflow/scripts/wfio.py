@@ -1,4 +1,5 @@
-"""Small I/O helpers shared by the workflow scripts: atomic writes, sha256, git describe.
+"""Small I/O helpers shared by the workflow scripts: atomic writes, sha256, git describe, the CPU
+time of a job.
 
 An output is written under a hidden temporary name in its own folder and renamed onto its final
 name only when complete, so an interrupted job never leaves a file that looks finished.
@@ -7,6 +8,7 @@ import contextlib
 import hashlib
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
@@ -60,3 +62,26 @@ def write_text_atomic(path, text):
 def write_csv_atomic(df, path, **kwargs):
     with atomic_output(path) as tmp:
         df.to_csv(tmp, index=False, **kwargs)
+
+
+def job_cpu_seconds(path, benchmark=None):
+    """CPU seconds of a DEM job: from its vibro result file (RUN.h5: /summary loop_cpu_time_s +
+    prepare_cpu_time_s) or, for a path ending in .tsv, a Snakemake benchmark file. Benchmark
+    files sample a job's CPU time every 0.5 s for 15 s and then every 30 s, so they miss up to
+    30 s at the end of a job (the quick speed runs, 23-43 s of CPU, all read about 15 s); a
+    result file written before vibro recorded its CPU time falls back to its benchmark file
+    (`benchmark`, by default RUN.benchmark.tsv beside it), with a warning."""
+    import h5py
+    import pandas as pd
+    path = Path(path)
+    if path.suffix == ".h5":
+        with h5py.File(path, "r") as f:
+            a = f["summary"].attrs
+            if "loop_cpu_time_s" in a:
+                return float(a["loop_cpu_time_s"]) + float(a["prepare_cpu_time_s"])
+        bench = Path(benchmark) if benchmark else path.with_suffix(".benchmark.tsv")
+        print(f"{Path(sys.argv[0]).stem}: warning: {path} has no loop_cpu_time_s (written by an "
+              f"older vibro); using its benchmark file {bench}, which misses up to 30 s of the "
+              "job", file=sys.stderr)
+        path = bench
+    return float(pd.read_csv(path, sep="\t")["cpu_time"].iloc[0])
