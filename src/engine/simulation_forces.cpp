@@ -10,6 +10,7 @@
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
+#include "neighbor/touching_pairs.hpp"
 
 namespace vibro {
 
@@ -95,94 +96,88 @@ void Simulation::pair_range_to_entries(std::size_t i_begin, std::size_t i_end,
 
 void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
                                  ContactBlock& b, OverlapStats& stats, bool to_entries) {
-  // Touching pairs are gathered into blocks of arrays, the contact law runs vectorised over a
-  // block, and the forces are scattered back in list order: the same sums in the same order as
-  // a contact-by-contact loop, so the results are identical.
-  // With `to_entries` (threads) the forces go to per-entry arrays instead, and
+  // The candidates are tested in chunks (split_touching: branch-free), the touching ones are
+  // gathered into blocks of arrays, the contact law runs vectorised over a block, and the
+  // forces are scattered back in list order: the same sums in the same order as a
+  // contact-by-contact loop, so the results are identical. A pair that does not touch gets its
+  // history zeroed. With `to_entries` (threads) the forces go to per-entry arrays instead, and
   // gather_pair_forces() forms the same per-grain sums.
-  int slot_i[ContactBlock::kSize], slot_j[ContactBlock::kSize], slot_k[ContactBlock::kSize];
-  int slot_e[ContactBlock::kSize];
-  std::size_t n = 0;
+  constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
   Vec3* __restrict f = direct_forces() ? p_.f.data() : f_pair_.data();
   Vec3* __restrict t = direct_forces() ? p_.torque.data() : t_pair_.data();
-  const double* radius = p_.radius.data();
-  auto flush = [&]() {
-    hertz_history_block(mat_, dt_, update_history, n, b);
-    for (std::size_t m = 0; m < n; ++m) {
-      const int i = slot_i[m], j = slot_j[m];
+  const double* __restrict radius = p_.radius.data();
+  const Vec3* __restrict x = p_.x.data();
+  const Vec3* __restrict v = p_.v.data();
+  const Vec3* __restrict w = p_.omega.data();
+  const int* __restrict owner = pruned_.owners();
+  const int* __restrict partner = pruned_.partners();
+  const int* __restrict slot = pruned_.slots();
+  const double* __restrict radsum = pruned_.radsums();
+  const double* __restrict reff = pruned_.reffs();
+  const double* __restrict meff = pruned_.meffs();
+  Vec3* __restrict shear = pairs_.shear_data();
+  // Touching entries waiting for a block (fewer than kBlock between chunks, so a chunk of
+  // kBlock candidates fits), and the open entries of the current chunk.
+  int listed_e[2 * kBlock];
+  int open_e[kBlock];
+  int listed = 0;
+  auto gather_and_flush = [&](int n) {
+    for (int q = 0; q < n; ++q) {
+      const int e = listed_e[q];
+      const int i = owner[e], j = partner[e];
+      const Vec3 del = x[i] - x[j];
+      const Vec3 vr = v[i] - v[j];
+      const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
+      const Vec3& sh = shear[slot[e]];
+      b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
+      b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
+      b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
+      b.wx[q] = ws.x(), b.wy[q] = ws.y(), b.wz[q] = ws.z();
+      b.sx[q] = sh.x(), b.sy[q] = sh.y(), b.sz[q] = sh.z();
+      b.radsum[q] = radsum[e];
+      b.reff[q] = reff[e];
+      b.meff[q] = meff[e];
+    }
+    hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(n), b);
+    for (int m = 0; m < n; ++m) {
+      const int e = listed_e[m];
+      const int i = owner[e], j = partner[e];
       const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
       const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
       if (to_entries) {
-        entry_force_[slot_e[m]] = force;
-        entry_ncft_[slot_e[m]] = g;
+        entry_force_[e] = force;
+        entry_ncft_[e] = g;
       } else {
         f[i] += force;
         f[j] -= force;
         t[i] -= radius[i] * g;
         t[j] -= radius[j] * g;
       }
-      pairs_.shear(slot_k[m]) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
+      shear[slot[e]] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
     }
-    n = 0;
   };
-  const Vec3* x = p_.x.data();
-  const Vec3* v = p_.v.data();
-  const Vec3* w = p_.omega.data();
-  // Two passes per block: the contact test over the candidates, compacting the touching ones
-  // without a branch (about half touch, in no pattern the CPU could predict), then the gather
-  // of their kinematics into the block. A pair that does not touch gets its history zeroed.
-  int list_e[ContactBlock::kSize], list_i[ContactBlock::kSize];
-  int listed = 0;
-  auto gather_and_flush = [&]() {
-    for (int q = 0; q < listed; ++q) {
-      const int e = list_e[q], i = list_i[q];
-      const int j = pruned_.partner(e);
-      const int k = pruned_.slot(e);
-      const Vec3 del = x[i] - x[j];
-      const Vec3 vr = v[i] - v[j];
-      const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
-      const Vec3& sh = pairs_.shear(k);
-      b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
-      b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
-      b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
-      b.wx[q] = ws.x(), b.wy[q] = ws.y(), b.wz[q] = ws.z();
-      b.sx[q] = sh.x(), b.sy[q] = sh.y(), b.sz[q] = sh.z();
-      b.radsum[q] = pruned_.radsum(e);
-      b.reff[q] = pruned_.reff(e);
-      b.meff[q] = pruned_.meff(e);
-      slot_i[q] = i;
-      slot_j[q] = j;
-      slot_k[q] = k;
-      slot_e[q] = e;
-    }
-    n = static_cast<std::size_t>(listed);
-    listed = 0;
-    flush();
-  };
+  const int e_end = pruned_.begin(i_end);
   int touching = 0;
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    const Vec3 xi = x[i];
-    for (int e = pruned_.begin(i); e < pruned_.end(i); ++e) {
-      const int j = pruned_.partner(e);
-      const double rsq = (xi - x[j]).squaredNorm();
-      const double radsum = pruned_.radsum(e);
-      const bool touch = rsq < radsum * radsum;
-      if (to_entries) entry_touching_[e] = touch;
-      Vec3& shear = pairs_.shear(pruned_.slot(e));
-      // Contact open: history dropped (a touching pair's is rewritten by the flush).
-      shear.x() = touch ? shear.x() : 0.0;
-      shear.y() = touch ? shear.y() : 0.0;
-      shear.z() = touch ? shear.z() : 0.0;
-      list_e[listed] = e;
-      list_i[listed] = static_cast<int>(i);
-      listed += touch;
-      touching += touch;
-      if (listed == static_cast<int>(ContactBlock::kSize)) gather_and_flush();
+  for (int e0 = pruned_.begin(i_begin); e0 < e_end; e0 += kBlock) {
+    const int e1 = std::min(e0 + kBlock, e_end);
+    const TouchingSplit split = split_touching(e0, e1, owner, partner, radsum, x->data(),
+                                               listed_e + listed, open_e);
+    for (int q = 0; q < split.open; ++q) shear[slot[open_e[q]]].setZero();  // contact open
+    if (to_entries) {
+      for (int q = 0; q < split.open; ++q) entry_touching_[open_e[q]] = 0;
+      for (int q = 0; q < split.touching; ++q) entry_touching_[listed_e[listed + q]] = 1;
+    }
+    listed += split.touching;
+    touching += split.touching;
+    if (listed >= kBlock) {
+      gather_and_flush(kBlock);
+      listed -= kBlock;
+      std::copy(listed_e + kBlock, listed_e + kBlock + listed, listed_e);
     }
   }
+  if (listed > 0) gather_and_flush(listed);
   stats.touching += touching;
-  gather_and_flush();
 }
 
 void Simulation::gather_pair_forces(std::size_t i_begin, std::size_t i_end) {
@@ -280,8 +275,11 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
     }
     n = 0;
   };
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (wall_list_.begin(i) == wall_list_.end(i)) continue;
+  const std::vector<int>& grains = wall_list_.grains();
+  const auto g_begin = std::lower_bound(grains.begin(), grains.end(), static_cast<int>(i_begin));
+  const auto g_end = std::lower_bound(g_begin, grains.end(), static_cast<int>(i_end));
+  for (auto g = g_begin; g != g_end; ++g) {
+    const std::size_t i = static_cast<std::size_t>(*g);
     const double ri = p_.radius[i];
     f_wall_[i].setZero();
     t_wall_[i].setZero();
@@ -318,8 +316,8 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
   }
   flush();
   if (direct_forces()) {
-    for (std::size_t i = i_begin; i < i_end; ++i) {
-      if (wall_list_.begin(i) == wall_list_.end(i)) continue;
+    for (auto g = g_begin; g != g_end; ++g) {
+      const std::size_t i = static_cast<std::size_t>(*g);
       p_.f[i] += f_wall_[i];
       p_.torque[i] += t_wall_[i];
     }

@@ -8,6 +8,7 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
                            bool with_incoming) {
   const std::size_t n = x.size();
   offsets_.assign(n + 1, 0);
+  owner_.clear();
   partner_.clear();
   slot_.clear();
   radsum_.clear();
@@ -22,6 +23,7 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
       const double rj = radius[j];
       const double cut = ri + rj + margin_m;
       if ((xi - x[j]).squaredNorm() < cut * cut) {
+        owner_.push_back(static_cast<int>(i));
         partner_.push_back(j);
         slot_.push_back(k);
         const double radsum = ri + rj;

@@ -29,12 +29,21 @@ class PrunedPairList {
   std::size_t size() const { return slot_.size(); }
   int begin(std::size_t i) const { return offsets_[i]; }
   int end(std::size_t i) const { return offsets_[i + 1]; }
+  int owner(int m) const { return owner_[m]; }  // the entry's i (entries are sorted by it)
   int partner(int m) const { return partner_[m]; }
   int slot(int m) const { return slot_[m]; }  // the entry's index in the Verlet list
   // Per-pair constants of the contact law, computed once per pruning with the law's formulas.
   double radsum(int m) const { return radsum_[m]; }  // r_i + r_j [m]
   double reff(int m) const { return reff_[m]; }      // R* = r_i r_j / (r_i + r_j) [m]
   double meff(int m) const { return meff_[m]; }      // m* = m_i m_j / (m_i + m_j) [kg]
+
+  // Raw arrays for the force loop (indexed by entry).
+  const int* owners() const { return owner_.data(); }
+  const int* partners() const { return partner_.data(); }
+  const int* slots() const { return slot_.data(); }
+  const double* radsums() const { return radsum_.data(); }
+  const double* reffs() const { return reff_.data(); }
+  const double* meffs() const { return meff_.data(); }
 
   // Entries m whose partner is j, by increasing owner.
   int incoming_begin(std::size_t j) const { return in_offsets_[j]; }
@@ -43,7 +52,7 @@ class PrunedPairList {
 
  private:
   std::vector<int> offsets_{0};
-  std::vector<int> partner_, slot_;
+  std::vector<int> owner_, partner_, slot_;
   std::vector<double> radsum_, reff_, meff_;
   std::vector<int> in_offsets_, in_entry_, in_fill_;
 };

@@ -24,6 +24,7 @@ class VerletList {
   int partner(int k) const { return partner_[k]; }
   Vec3& shear(int k) { return shear_[k]; }
   const Vec3& shear(int k) const { return shear_[k]; }
+  Vec3* shear_data() { return shear_.data(); }
   std::int64_t build_count() const { return builds_; }
 
   // Raw access for checkpointing.

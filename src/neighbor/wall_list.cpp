@@ -33,6 +33,14 @@ void WallList::build(const std::vector<Vec3>& x, const std::vector<double>& radi
   offsets_.swap(new_offsets_);
   wall_.swap(new_wall_);
   shear_.swap(new_shear_);
+  find_grains();
+}
+
+void WallList::find_grains() {
+  grains_.clear();
+  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+    if (offsets_[i + 1] > offsets_[i]) grains_.push_back(static_cast<int>(i));
+  }
 }
 
 void WallList::restore(std::vector<int> offsets, std::vector<int> walls,
@@ -40,6 +48,7 @@ void WallList::restore(std::vector<int> offsets, std::vector<int> walls,
   offsets_ = std::move(offsets);
   wall_ = std::move(walls);
   shear_ = std::move(shears);
+  find_grains();
 }
 
 }  // namespace vibro

@@ -22,6 +22,9 @@ class WallList {
   int begin(std::size_t i) const { return offsets_[i]; }
   int end(std::size_t i) const { return offsets_[i + 1]; }
   int wall(int k) const { return wall_[k]; }
+  // The grains with at least one entry, increasing: the force loop visits only these (about a
+  // sixth of the grains in the rheometer, scattered through the arrays).
+  const std::vector<int>& grains() const { return grains_; }
   Vec3& shear(int k) { return shear_[k]; }
   const Vec3& shear(int k) const { return shear_[k]; }
 
@@ -34,7 +37,9 @@ class WallList {
   std::vector<int> offsets_{0};
   std::vector<int> wall_;
   std::vector<Vec3> shear_;
+  std::vector<int> grains_;
   std::vector<int> new_offsets_, new_wall_;
+  void find_grains();
   std::vector<Vec3> new_shear_;
 };
 

@@ -1,0 +1,19 @@
+#pragma once
+// The contact test of the force loop: which candidate entries [e_begin, e_end) of a pruned pair
+// list touch now (|x_i - x_j|^2 < (r_i + r_j)^2, |delta|^2 formed as (dx^2 + dy^2) + dz^2, the
+// order the contact law's caller uses). Entry indices are compacted without branches (about
+// half the candidates touch, in no pattern a branch predictor could learn): the touching ones
+// to `touching`, the others to `open`, each in increasing order.
+namespace vibro {
+
+struct TouchingSplit {
+  int touching = 0;  // entries written to `touching`
+  int open = 0;      // entries written to `open`
+};
+
+// x: positions as 3 doubles per particle. `touching` and `open` need room for e_end - e_begin
+// entries each.
+TouchingSplit split_touching(int e_begin, int e_end, const int* owner, const int* partner,
+                             const double* radsum, const double* x, int* touching, int* open);
+
+}  // namespace vibro
