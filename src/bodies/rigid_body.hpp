@@ -35,6 +35,10 @@ class RigidBody {
   virtual void place_members(ParticleState& p, double t_s) const = 0;
   // Reads the members' forces at setup (no kick) so that the first half kick has them.
   virtual void setup_forces(const ParticleState& p, double t_s) = 0;
+  // The largest |v|^2 of the members as initial_integrate() left them [m^2/s^2], for the
+  // engine's bound on displacements (a body whose members share one velocity says so without
+  // visiting them).
+  virtual double max_member_speed_sq(const ParticleState& p) const;
   // Kinetic energy of the body's constrained motion [J].
   virtual double kinetic_energy() const = 0;
   // Power of the body's own external loads (its weight, an applied torque) at the current

@@ -111,21 +111,24 @@ void VerticalSlider::setup_forces(const ParticleState& p, double /*t_s*/) {
   fz_contacts_ = members_force_z(p);
 }
 
-void VerticalSlider::initial_integrate(ParticleState& p, double dt, double t_s) {
+void VerticalSlider::initial_integrate(ParticleState& p, double dt, double /*t_s*/) {
   if (!locked_) {
     vz_ += 0.5 * dt * (fz_contacts_ + mass_ * gz_) / mass_;
     z_ += dt * vz_;
   }
-  place_members(p, t_s);
+  // Only z and vz change: x, y, vx, vy and omega keep what place_members() gave them (nothing
+  // else writes a member's state), which spares 7 of 9 stores per member and step.
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    const int i = members_[k];
+    p.x[i].z() = z_ + offsets_[k].z();
+    p.v[i].z() = vz_;
+  }
 }
 
 void VerticalSlider::final_integrate(ParticleState& p, double dt, double /*t_s*/) {
   fz_contacts_ = members_force_z(p);
   if (!locked_) vz_ += 0.5 * dt * (fz_contacts_ + mass_ * gz_) / mass_;
-  for (int i : members_) {
-    p.v[i] = Vec3(0.0, 0.0, vz_);
-    p.omega[i].setZero();
-  }
+  for (int i : members_) p.v[i].z() = vz_;  // vx, vy, omega stay 0 (as initial_integrate)
 }
 
 void VerticalSlider::load_state(const std::vector<double>& s) {

@@ -36,6 +36,8 @@ class VerticalSlider : public Lid {
   void initial_integrate(ParticleState& p, double dt, double t_s) override;
   void final_integrate(ParticleState& p, double dt, double t_s) override;
   void place_members(ParticleState& p, double t_s) const override;
+  // Every member moves at (0, 0, vz).
+  double max_member_speed_sq(const ParticleState&) const override { return vz_ * vz_; }
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * mass_ * vz_ * vz_; }
   double external_power() const override { return mass_ * gz_ * vz_; }

@@ -215,7 +215,7 @@ void Simulation::update_lists(double max_speed_sq) {
   // This step moved every particle by at most dt |v|max (members: their body's velocity at
   // the member, set by initial_integrate); the sum of these bounds since a build or pruning
   // bounds the displacement since then (with slack for the rounding of x += dt v).
-  for (int i : members_) max_speed_sq = std::max(max_speed_sq, p_.v[i].squaredNorm());
+  for (const auto& b : bodies_) max_speed_sq = std::max(max_speed_sq, b->max_member_speed_sq(p_));
   const double step_bound = dt_ * std::sqrt(max_speed_sq) * (1.0 + 1e-9) + 1e-15;
   if (!(step_bound <= 1e300)) check_finite();
   moved_since_build_ += step_bound;

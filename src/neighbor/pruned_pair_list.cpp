@@ -7,35 +7,47 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
                            const std::vector<double>& contact_mass, double margin_m,
                            bool with_incoming) {
   const std::size_t n = x.size();
-  offsets_.assign(n + 1, 0);
-  owner_.clear();
-  partner_.clear();
-  slot_.clear();
-  radsum_.clear();
-  reff_.clear();
-  meff_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = x[i];
-    const double ri = radius[i];
-    const double mi = contact_mass[i];
-    for (int k = list.begin(i); k < list.end(i); ++k) {
-      const int j = list.partner(k);
-      const double rj = radius[j];
-      const double cut = ri + rj + margin_m;
-      if ((xi - x[j]).squaredNorm() < cut * cut) {
-        owner_.push_back(static_cast<int>(i));
-        partner_.push_back(j);
-        slot_.push_back(k);
-        const double radsum = ri + rj;
-        radsum_.push_back(radsum);
-        reff_.push_back(ri * rj / radsum);
-        meff_.push_back(mi * contact_mass[j] / (mi + contact_mass[j]));
-      } else {
-        list.shear(k).setZero();
-      }
-    }
-    offsets_[i + 1] = static_cast<int>(slot_.size());
+  const int count = static_cast<int>(list.pair_count());
+  // One flat pass over the list, keeping entries without branches (as split_touching), then the
+  // kept entries' constants in a second, vectorisable pass.
+  slot_.resize(static_cast<std::size_t>(count));
+  dropped_.resize(static_cast<std::size_t>(count));
+  const int* __restrict list_owner = list.owners().data();
+  const int* __restrict list_partner = list.partners().data();
+  const double* __restrict xs = x.data()->data();
+  const double* __restrict r = radius.data();
+  int kept = 0, dropped = 0;
+  for (int k = 0; k < count; ++k) {
+    const int i3 = 3 * list_owner[k], j3 = 3 * list_partner[k];
+    const double dx = xs[i3] - xs[j3], dy = xs[i3 + 1] - xs[j3 + 1], dz = xs[i3 + 2] - xs[j3 + 2];
+    const double cut = r[list_owner[k]] + r[list_partner[k]] + margin_m;
+    const int keep = (dx * dx + dy * dy) + dz * dz < cut * cut;
+    slot_[kept] = k;
+    dropped_[dropped] = k;
+    kept += keep;
+    dropped += 1 - keep;
   }
+  for (int q = 0; q < dropped; ++q) list.shear(dropped_[q]).setZero();
+  slot_.resize(static_cast<std::size_t>(kept));
+  owner_.resize(slot_.size());
+  partner_.resize(slot_.size());
+  radsum_.resize(slot_.size());
+  reff_.resize(slot_.size());
+  meff_.resize(slot_.size());
+  const double* __restrict mass = contact_mass.data();
+  for (int e = 0; e < kept; ++e) {
+    const int i = list_owner[slot_[e]], j = list_partner[slot_[e]];
+    owner_[e] = i;
+    partner_[e] = j;
+    const double ri = r[i], rj = r[j];
+    const double radsum = ri + rj;
+    radsum_[e] = radsum;
+    reff_[e] = ri * rj / radsum;
+    meff_[e] = mass[i] * mass[j] / (mass[i] + mass[j]);
+  }
+  offsets_.assign(n + 1, 0);
+  for (int e = 0; e < kept; ++e) ++offsets_[owner_[e] + 1];
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   if (!with_incoming) {
     in_offsets_.clear();
     in_entry_.clear();

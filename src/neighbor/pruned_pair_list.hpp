@@ -55,6 +55,7 @@ class PrunedPairList {
   std::vector<int> owner_, partner_, slot_;
   std::vector<double> radsum_, reff_, meff_;
   std::vector<int> in_offsets_, in_entry_, in_fill_;
+  std::vector<int> dropped_;  // scratch of prune()
 };
 
 }  // namespace vibro

@@ -17,6 +17,7 @@ void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& ra
     offsets_ = new_offsets_;
     partner_.clear();
     shear_.clear();
+    owner_.clear();
     return;
   }
 
@@ -93,6 +94,14 @@ void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& ra
   offsets_.swap(new_offsets_);
   partner_.swap(new_partner_);
   shear_.swap(new_shear_);
+  find_owners();
+}
+
+void VerletList::find_owners() {
+  owner_.resize(partner_.size());
+  for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+    for (int k = offsets_[i]; k < offsets_[i + 1]; ++k) owner_[k] = static_cast<int>(i);
+  }
 }
 
 void VerletList::restore(std::vector<int> offsets, std::vector<int> partners,
@@ -101,6 +110,7 @@ void VerletList::restore(std::vector<int> offsets, std::vector<int> partners,
   offsets_ = std::move(offsets);
   partner_ = std::move(partners);
   shear_ = std::move(shears);
+  find_owners();
 }
 
 }  // namespace vibro

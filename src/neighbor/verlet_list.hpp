@@ -22,6 +22,7 @@ class VerletList {
   int begin(std::size_t i) const { return offsets_[i]; }
   int end(std::size_t i) const { return offsets_[i + 1]; }
   int partner(int k) const { return partner_[k]; }
+  const std::vector<int>& owners() const { return owner_; }  // per entry: its i
   Vec3& shear(int k) { return shear_[k]; }
   const Vec3& shear(int k) const { return shear_[k]; }
   Vec3* shear_data() { return shear_.data(); }
@@ -36,8 +37,9 @@ class VerletList {
 
  private:
   std::vector<int> offsets_{0};
-  std::vector<int> partner_;
+  std::vector<int> owner_, partner_;
   std::vector<Vec3> shear_;
+  void find_owners();
   // Scratch reused between builds.
   std::vector<int> cell_head_, cell_next_;
   std::vector<int> new_offsets_, new_partner_;
