@@ -46,4 +46,17 @@ inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 ==
   return bad;
 }
 
+[[gnu::target_clones("avx512f", "avx2", "default")]] double max_speed_sq_flat(
+    std::size_t n, const double* __restrict v, double floor) {
+  // A maximum's order is free, so the loop runs as vector code with partial maxima.
+  double m = floor;
+#pragma omp simd reduction(max : m)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* c = v + 3 * i;
+    const double s = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    m = s > m ? s : m;
+  }
+  return m;
+}
+
 }  // namespace vibro

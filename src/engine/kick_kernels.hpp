@@ -18,4 +18,7 @@ unsigned kick_drift_flat(std::size_t count, double* v, double* w, const double* 
                          const double* t, const double* kv, const double* kw, double* x,
                          double dt, double* v_prev, double* w_prev);
 
+// The largest (vx^2 + vy^2) + vz^2 of `n` particles (v: 3 doubles each), or `floor` if larger.
+double max_speed_sq_flat(std::size_t n, const double* v, double floor);
+
 }  // namespace vibro

@@ -190,14 +190,7 @@ bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_
       p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
       p_.x.data()->data() + c, dt_, save ? v_prev_.data()->data() + c : nullptr,
       save ? w_prev_.data()->data() + c : nullptr);
-  // Four running maxima so that the comparisons do not chain (a maximum's order is free).
-  double ms[4] = {max_speed_sq, 0.0, 0.0, 0.0};
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    const double speed_sq = p_.v[i].squaredNorm();
-    const std::size_t l = i & 3;
-    ms[l] = speed_sq > ms[l] ? speed_sq : ms[l];
-  }
-  max_speed_sq = std::max(std::max(ms[0], ms[1]), std::max(ms[2], ms[3]));
+  max_speed_sq = max_speed_sq_flat(i_end - i_begin, p_.v.data()->data() + c, max_speed_sq);
   return bad == 0;
 }
 
