@@ -8,42 +8,75 @@ namespace {
 // the loop free of branches.
 inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 == 0.0)); }
 
-}  // namespace
+// Factor of component k: per component, or one for all (the branch is outside the loops).
+struct PerComponent {
+  const double* __restrict kv;
+  const double* __restrict kw;
+  double v(std::size_t k) const { return kv[k]; }
+  double w(std::size_t k) const { return kw[k]; }
+};
+struct Uniform {
+  double kv, kw;
+  double v(std::size_t) const { return kv; }
+  double w(std::size_t) const { return kw; }
+};
 
-[[gnu::target_clones("avx512f", "avx2", "default")]] unsigned half_kick_flat(
-    std::size_t count, double* __restrict v, double* __restrict w, double* __restrict f,
-    const double* __restrict t, const double* __restrict kv, const double* __restrict kw,
-    const double* __restrict gravity) {
+template <class Factors>
+[[gnu::always_inline]] inline unsigned half_kick_body(std::size_t count, double* __restrict v,
+                                                      double* __restrict w,
+                                                      double* __restrict f,
+                                                      const double* __restrict t, Factors k,
+                                                      const double* __restrict gravity) {
   unsigned bad = 0;
   if (gravity) {
-    for (std::size_t k = 0; k < count; ++k) f[k] += gravity[k];
+    for (std::size_t c = 0; c < count; ++c) f[c] += gravity[c];
   }
-  for (std::size_t k = 0; k < count; ++k) {
-    v[k] += kv[k] * f[k];
-    w[k] += kw[k] * t[k];
-    bad |= not_finite(v[k]) | not_finite(w[k]);
+  for (std::size_t c = 0; c < count; ++c) {
+    v[c] += k.v(c) * f[c];
+    w[c] += k.w(c) * t[c];
+    bad |= not_finite(v[c]) | not_finite(w[c]);
   }
   return bad;
 }
 
-[[gnu::target_clones("avx512f", "avx2", "default")]] unsigned kick_drift_flat(
+template <class Factors>
+[[gnu::always_inline]] inline unsigned kick_drift_body(
     std::size_t count, double* __restrict v, double* __restrict w, const double* __restrict f,
-    const double* __restrict t, const double* __restrict kv, const double* __restrict kw,
-    double* __restrict x, double dt, double* __restrict v_prev, double* __restrict w_prev) {
+    const double* __restrict t, Factors k, double* __restrict x, double dt,
+    double* __restrict v_prev, double* __restrict w_prev) {
   if (v_prev) {
-    for (std::size_t k = 0; k < count; ++k) {
-      v_prev[k] = v[k];
-      w_prev[k] = w[k];
+    for (std::size_t c = 0; c < count; ++c) {
+      v_prev[c] = v[c];
+      w_prev[c] = w[c];
     }
   }
   unsigned bad = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    v[k] += kv[k] * f[k];
-    w[k] += kw[k] * t[k];
-    x[k] += dt * v[k];
-    bad |= not_finite(v[k]) | not_finite(w[k]);
+  for (std::size_t c = 0; c < count; ++c) {
+    v[c] += k.v(c) * f[c];
+    w[c] += k.w(c) * t[c];
+    x[c] += dt * v[c];
+    bad |= not_finite(v[c]) | not_finite(w[c]);
   }
   return bad;
+}
+
+}  // namespace
+
+[[gnu::target_clones("avx512f", "avx2", "default")]] unsigned half_kick_flat(
+    std::size_t count, double* v, double* w, double* f, const double* t, const KickFactors& k,
+    const double* gravity) {
+  if (!k.kv) return half_kick_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, gravity);
+  return half_kick_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, gravity);
+}
+
+[[gnu::target_clones("avx512f", "avx2", "default")]] unsigned kick_drift_flat(
+    std::size_t count, double* v, double* w, const double* f, const double* t,
+    const KickFactors& k, double* x, double dt, double* v_prev, double* w_prev) {
+  if (!k.kv) {
+    return kick_drift_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, x, dt, v_prev,
+                           w_prev);
+  }
+  return kick_drift_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, x, dt, v_prev, w_prev);
 }
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] double max_speed_sq_flat(

@@ -179,6 +179,16 @@ void Simulation::precompute_kicks() {
       gravity3_[3 * i + d] = gravity_mass_[i] * gravity_[d];
     }
   }
+  // One grain kind (the rheometer's): the kicks use the two factors as scalars.
+  kick_uniform_ = kick_count_ > 0;
+  for (std::size_t c = 0; c < 3 * kick_count_; ++c) {
+    kick_uniform_ = kick_uniform_ && kick_v3_[c] == kick_v3_[0] && kick_w3_[c] == kick_w3_[0];
+  }
+}
+
+KickFactors Simulation::kick_factors(std::size_t c) const {
+  if (kick_uniform_) return KickFactors{nullptr, nullptr, kick_v3_[0], kick_w3_[0]};
+  return KickFactors{kick_v3_.data() + c, kick_w3_.data() + c, 0.0, 0.0};
 }
 
 
@@ -187,8 +197,7 @@ bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_
   const bool save = track_energy_;
   const unsigned bad = kick_drift_flat(
       count, p_.v.data()->data() + c, p_.omega.data()->data() + c, p_.f.data()->data() + c,
-      p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
-      p_.x.data()->data() + c, dt_, save ? v_prev_.data()->data() + c : nullptr,
+      p_.torque.data()->data() + c, kick_factors(c), p_.x.data()->data() + c, dt_, save ? v_prev_.data()->data() + c : nullptr,
       save ? w_prev_.data()->data() + c : nullptr);
   max_speed_sq = max_speed_sq_flat(i_end - i_begin, p_.v.data()->data() + c, max_speed_sq);
   return bad == 0;
@@ -234,8 +243,7 @@ bool Simulation::half_kick(std::size_t i_begin, std::size_t i_end) {
   const std::size_t c = 3 * i_begin;
   return half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c,
                         p_.omega.data()->data() + c, p_.f.data()->data() + c,
-                        p_.torque.data()->data() + c, kick_v3_.data() + c, kick_w3_.data() + c,
-                        direct_forces() ? gravity3_.data() + c : nullptr) == 0;
+                        p_.torque.data()->data() + c, kick_factors(c), direct_forces() ? gravity3_.data() + c : nullptr) == 0;
 }
 
 void Simulation::ledger_terms(std::size_t i, double terms[3]) const {

@@ -18,6 +18,7 @@
 #include "contact/material.hpp"
 #include "engine/checkpoint_state.hpp"
 #include "engine/energy_ledger.hpp"
+#include "engine/kick_kernels.hpp"
 #include "engine/particle_state.hpp"
 #include "engine/thread_team.hpp"
 #include "geometry/wall.hpp"
@@ -136,6 +137,8 @@ class Simulation {
   void update_wall_offsets();  // wall_shift_now_, wall_vz_now_ at the current state
   double wall_offset(std::size_t w) const;
   void precompute_kicks();
+  // The kick factors from component c on (scalars when every kicked grain has the same).
+  KickFactors kick_factors(std::size_t c) const;
   // First half kick and drift of the particles the kicks visit (v^n saved for the ledger);
   // returns false if a velocity or position became non-finite.
   bool kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq);
@@ -228,6 +231,7 @@ class Simulation {
   std::vector<unsigned char> entry_touching_;
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
   std::vector<double> kick_v3_, kick_w3_, gravity3_;
+  bool kick_uniform_ = false;
   // Per-grain force parts (the ledger needs them separately) and the previous step's (swapped,
   // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
