@@ -82,6 +82,7 @@ Simulation::Simulation(SimulationSetup s)
 }
 
 void Simulation::build_lists() {
+  pruned_.release_history(pairs_);  // the build carries the history over
   pairs_.build(p_.x, p_.radius, skin_, bodies_.empty() ? nullptr : &body_of_);
   shift_at_build_ = wall_shift();
   update_wall_offsets();
@@ -353,7 +354,7 @@ CheckpointState Simulation::save_checkpoint() const {
   c.torque = p_.torque;
   c.pair_offsets = pairs_.offsets();
   c.pair_partners = pairs_.partners();
-  c.pair_shears = pairs_.shears();
+  c.pair_shears = pruned_.merged_history(pairs_);
   c.pair_builds = pairs_.build_count();
   c.wall_offsets = wall_list_.offsets();
   c.wall_indices = wall_list_.walls();
@@ -399,6 +400,7 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   p_.omega = c.omega;
   p_.f = c.f;
   p_.torque = c.torque;
+  pruned_.discard_history();
   pairs_.restore(c.pair_offsets, c.pair_partners, c.pair_shears, c.pair_builds);
   wall_list_.restore(c.wall_offsets, c.wall_indices, c.wall_shears);
   x_at_build_ = c.x_at_build;
@@ -471,7 +473,7 @@ double Simulation::elastic_energy() const {
       const double radsum = p_.radius[i] + p_.radius[j];
       const double r = (p_.x[i] - p_.x[j]).norm();
       if (r < radsum) {
-        add(radsum - r, p_.radius[i] * p_.radius[j] / radsum, pairs_.shear(pruned_.slot(m)));
+        add(radsum - r, p_.radius[i] * p_.radius[j] / radsum, pruned_.shear(m));
       }
     }
   }

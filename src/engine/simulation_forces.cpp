@@ -111,11 +111,10 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   const Vec3* __restrict w = p_.omega.data();
   const int* __restrict owner = pruned_.owners();
   const int* __restrict partner = pruned_.partners();
-  const int* __restrict slot = pruned_.slots();
   const double* __restrict radsum = pruned_.radsums();
   const double* __restrict reff = pruned_.reffs();
   const double* __restrict meff = pruned_.meffs();
-  Vec3* __restrict shear = pairs_.shear_data();
+  Vec3* __restrict shear = pruned_.shear_data();  // per entry
   // Touching entries waiting for a block (fewer than kBlock between chunks, so a chunk of
   // kBlock candidates fits), and the open entries of the current chunk.
   int listed_e[2 * kBlock];
@@ -128,7 +127,7 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
       const Vec3 del = x[i] - x[j];
       const Vec3 vr = v[i] - v[j];
       const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
-      const Vec3& sh = shear[slot[e]];
+      const Vec3& sh = shear[e];
       b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
       b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
       b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
@@ -153,7 +152,7 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
         t[i] -= radius[i] * g;
         t[j] -= radius[j] * g;
       }
-      shear[slot[e]] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
+      shear[e] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
     }
   };
@@ -163,7 +162,7 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
     const int e1 = std::min(e0 + kBlock, e_end);
     const TouchingSplit split = split_touching(e0, e1, owner, partner, radsum, x->data(),
                                                listed_e + listed, open_e);
-    for (int q = 0; q < split.open; ++q) shear[slot[open_e[q]]].setZero();  // contact open
+    for (int q = 0; q < split.open; ++q) shear[open_e[q]].setZero();  // contact open
     if (to_entries) {
       for (int q = 0; q < split.open; ++q) entry_touching_[open_e[q]] = 0;
       for (int q = 0; q < split.touching; ++q) entry_touching_[listed_e[listed + q]] = 1;

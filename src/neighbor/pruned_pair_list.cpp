@@ -2,10 +2,25 @@
 
 namespace vibro {
 
+void PrunedPairList::release_history(VerletList& list) {
+  if (!holds_history_) return;
+  for (std::size_t m = 0; m < slot_.size(); ++m) list.shear(slot_[m]) = shear_[m];
+  holds_history_ = false;
+}
+
+std::vector<Vec3> PrunedPairList::merged_history(const VerletList& list) const {
+  std::vector<Vec3> out = list.shears();
+  if (holds_history_) {
+    for (std::size_t m = 0; m < slot_.size(); ++m) out[slot_[m]] = shear_[m];
+  }
+  return out;
+}
+
 void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
                            const std::vector<double>& radius,
                            const std::vector<double>& contact_mass, double margin_m,
                            bool with_incoming) {
+  release_history(list);
   const std::size_t n = x.size();
   const int count = static_cast<int>(list.pair_count());
   // One flat pass over the list, keeping entries without branches (as split_touching), then the
@@ -34,10 +49,12 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
   radsum_.resize(slot_.size());
   reff_.resize(slot_.size());
   meff_.resize(slot_.size());
+  shear_.resize(slot_.size());
   const double* __restrict mass = contact_mass.data();
   for (int e = 0; e < kept; ++e) {
     const int i = list_owner[slot_[e]], j = list_partner[slot_[e]];
     owner_[e] = i;
+    shear_[e] = list.shear(slot_[e]);
     partner_[e] = j;
     const double ri = r[i], rj = r[j];
     const double radsum = ri + rj;
@@ -45,6 +62,7 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
     reff_[e] = ri * rj / radsum;
     meff_[e] = mass[i] * mass[j] / (mass[i] + mass[j]);
   }
+  holds_history_ = true;
   offsets_.assign(n + 1, 0);
   for (int e = 0; e < kept; ++e) ++offsets_[owner_[e] + 1];
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];

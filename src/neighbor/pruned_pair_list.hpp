@@ -23,8 +23,20 @@ class PrunedPairList {
   // Keeps the entries of `list` with |x_i - x_j| < r_i + r_j + margin_m; zeroes the history of
   // the others. `with_incoming`: also build the per-partner index.
   // `contact_mass` is the m of each particle in m* (its body's mass for a clump member).
+  // The kept entries' history moves into this list (shear(m), dense in entry order, which the
+  // force loop reads and writes), until release_history() or the next prune() puts it back.
   void prune(VerletList& list, const std::vector<Vec3>& x, const std::vector<double>& radius,
              const std::vector<double>& contact_mass, double margin_m, bool with_incoming);
+  // Writes the entries' history back into the Verlet list they were pruned from (before it is
+  // rebuilt); the list then holds all of it again.
+  void release_history(VerletList& list);
+  // Forgets the history without writing it back (the Verlet list was replaced wholesale).
+  void discard_history() { holds_history_ = false; }
+  // A copy of the Verlet list's history with this list's entries' current history in place.
+  std::vector<Vec3> merged_history(const VerletList& list) const;
+  Vec3& shear(int m) { return shear_[m]; }
+  const Vec3& shear(int m) const { return shear_[m]; }
+  Vec3* shear_data() { return shear_.data(); }
 
   std::size_t size() const { return slot_.size(); }
   int begin(std::size_t i) const { return offsets_[i]; }
@@ -56,6 +68,8 @@ class PrunedPairList {
   std::vector<double> radsum_, reff_, meff_;
   std::vector<int> in_offsets_, in_entry_, in_fill_;
   std::vector<int> dropped_;  // scratch of prune()
+  std::vector<Vec3> shear_;
+  bool holds_history_ = false;
 };
 
 }  // namespace vibro
