@@ -42,39 +42,66 @@ void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& ra
     if (ncell <= max_cells) break;
     cell *= 1.5;
   }
-  cell_head_.assign(ncell, -1);
-  cell_next_.assign(n, -1);
   auto cell_coord = [&](const Vec3& p, int d) {
     return std::min(dims[d] - 1, static_cast<int>((p[d] - lo[d]) / cell));
   };
-  // Insert in reverse so each cell's chain lists particles in increasing index order.
-  for (std::size_t ii = n; ii-- > 0;) {
-    const int cx = cell_coord(x[ii], 0), cy = cell_coord(x[ii], 1), cz = cell_coord(x[ii], 2);
-    const std::size_t c = (static_cast<std::size_t>(cz) * dims[1] + cy) * dims[0] + cx;
-    cell_next_[ii] = cell_head_[c];
-    cell_head_[c] = static_cast<int>(ii);
+  // Particles sorted by cell (a counting sort, increasing index within a cell), with their
+  // positions, radii and groups copied in that order: a row of three neighbouring cells along x
+  // is then one contiguous range, scanned without branches.
+  cell_start_.assign(ncell + 1, 0);
+  cell_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = cell_coord(x[i], 0), cy = cell_coord(x[i], 1), cz = cell_coord(x[i], 2);
+    cell_of_[i] = (cz * dims[1] + cy) * dims[0] + cx;
+    ++cell_start_[static_cast<std::size_t>(cell_of_[i]) + 1];
   }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  sorted_index_.resize(n);
+  sorted_xyzr_.resize(4 * n);
+  sorted_group_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int q = cell_fill_[static_cast<std::size_t>(cell_of_[i])]++;
+    sorted_index_[q] = static_cast<int>(i);
+    sorted_xyzr_[4 * q] = x[i].x();
+    sorted_xyzr_[4 * q + 1] = x[i].y();
+    sorted_xyzr_[4 * q + 2] = x[i].z();
+    sorted_xyzr_[4 * q + 3] = radius[i];
+    sorted_group_[q] = group ? (*group)[i] : -1;
+  }
+  const int* __restrict idx = sorted_index_.data();
+  const double* __restrict xyzr = sorted_xyzr_.data();
+  const int* __restrict grp = sorted_group_.data();
 
   for (std::size_t i = 0; i < n; ++i) {
     const int first = static_cast<int>(new_partner_.size());
-    const int cx = cell_coord(x[i], 0), cy = cell_coord(x[i], 1), cz = cell_coord(x[i], 2);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xc = cx + dx;
-          if (xc < 0 || xc >= dims[0]) continue;
-          const std::size_t c = (static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + xc;
-          for (int j = cell_head_[c]; j >= 0; j = cell_next_[j]) {
-            if (static_cast<std::size_t>(j) <= i) continue;
-            if (group && (*group)[i] >= 0 && (*group)[i] == (*group)[j]) continue;
-            const double cut = radius[i] + radius[j] + skin;
-            if ((x[i] - x[j]).squaredNorm() < cut * cut) new_partner_.push_back(j);
-          }
+    const int c = cell_of_[i];
+    const int cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
+    const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, dims[0] - 1);
+    const double xi = x[i].x(), yi = x[i].y(), zi = x[i].z(), ri = radius[i];
+    const int gi = group ? (*group)[i] : -1;
+    const int self = static_cast<int>(i);
+    for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, dims[2] - 1); ++z) {
+      for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, dims[1] - 1); ++y) {
+        const int row = (z * dims[1] + y) * dims[0];
+        const int q_begin = cell_start_[static_cast<std::size_t>(row + x_lo)];
+        const int q_end = cell_start_[static_cast<std::size_t>(row + x_hi) + 1];
+        const std::size_t base = new_partner_.size();
+        new_partner_.resize(base + static_cast<std::size_t>(q_end - q_begin));
+        int* __restrict out = new_partner_.data() + base;
+        int kept = 0;
+        for (int q = q_begin; q < q_end; ++q) {
+          const int j = idx[q];
+          // The same |x_i - x_j|^2, formed as (dx^2 + dy^2) + dz^2, and the same cut as a
+          // pair-by-pair test, so the list holds the same pairs.
+          const double dx = xi - xyzr[4 * q], dy = yi - xyzr[4 * q + 1], dz = zi - xyzr[4 * q + 2];
+          const double cut = ri + xyzr[4 * q + 3] + skin;
+          const bool same_group = gi >= 0 && gi == grp[q];
+          const int keep = (j > self) & !same_group & ((dx * dx + dy * dy) + dz * dz < cut * cut);
+          out[kept] = j;
+          kept += keep;
         }
+        new_partner_.resize(base + static_cast<std::size_t>(kept));
       }
     }
     std::sort(new_partner_.begin() + first, new_partner_.end());

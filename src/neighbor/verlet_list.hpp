@@ -41,7 +41,8 @@ class VerletList {
   std::vector<Vec3> shear_;
   void find_owners();
   // Scratch reused between builds.
-  std::vector<int> cell_head_, cell_next_;
+  std::vector<int> cell_start_, cell_fill_, cell_of_, sorted_index_, sorted_group_;
+  std::vector<double> sorted_xyzr_;
   std::vector<int> new_offsets_, new_partner_;
   std::vector<Vec3> new_shear_;
   std::int64_t builds_ = 0;
