@@ -255,17 +255,21 @@ void Simulation::ledger_terms(std::size_t i, double terms[3]) const {
   terms[2] = 2.0 * p_.mass[i] * gravity_.dot(vsum);
 }
 
+LedgerArrays Simulation::ledger_arrays() const {
+  auto d = [](const std::vector<Vec3>& a) { return a.data()->data(); };
+  return LedgerArrays{d(p_.v),        d(v_prev_),      d(p_.omega),     d(w_prev_),
+                      d(f_pair_),     d(f_pair_prev_), d(t_pair_),      d(t_pair_prev_),
+                      d(f_wall_),     d(f_wall_prev_), d(t_wall_),      d(t_wall_prev_),
+                      p_.mass.data(), members_.empty() ? nullptr : body_of_.data(),
+                      {gravity_.x(), gravity_.y(), gravity_.z()}};
+}
+
 bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
   const bool finite = half_kick(i_begin, i_end);
   if (!track_energy_) return finite;
   // The ledger's sums run in grain order, as they always have (same bits). Body members move
   // with their body; their contact loads are booked through it.
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (body_of_[i] >= 0) continue;
-    double terms[3];
-    ledger_terms(i, terms);
-    for (int q = 0; q < 3; ++q) works[q] += terms[q];
-  }
+  add_ledger_terms(i_begin, i_end, ledger_arrays(), works);
   return finite;
 }
 

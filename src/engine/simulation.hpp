@@ -18,6 +18,7 @@
 #include "contact/material.hpp"
 #include "engine/checkpoint_state.hpp"
 #include "engine/energy_ledger.hpp"
+#include "engine/force_part_kernels.hpp"
 #include "engine/kick_kernels.hpp"
 #include "engine/particle_state.hpp"
 #include "engine/thread_team.hpp"
@@ -154,6 +155,8 @@ class Simulation {
   bool kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]);
   // Second half kick (gravity first when forces are formed in place); false if non-finite.
   bool half_kick(std::size_t i_begin, std::size_t i_end);
+  // The arrays the ledger's terms are formed from.
+  LedgerArrays ledger_arrays() const;
   // Grain i's ledger works this step (pair, wall, gravity), before the factor dt/4.
   void ledger_terms(std::size_t i, double terms[3]) const;
   // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).

@@ -9,6 +9,7 @@
 #include "contact/hertz_history.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
+#include "engine/force_part_kernels.hpp"
 #include "engine/simulation.hpp"
 #include "neighbor/touching_pairs.hpp"
 
@@ -56,11 +57,13 @@ void Simulation::add_gravity(std::size_t i_begin, std::size_t i_end) {
 }
 
 void Simulation::sum_forces(std::size_t i_begin, std::size_t i_end) {
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    // Bodies apply their own gravity (their mass need not be the members' sum).
-    p_.f[i] = f_pair_[i] + f_wall_[i] + gravity_mass_[i] * gravity_;
-    p_.torque[i] = t_pair_[i] + t_wall_[i];
-  }
+  // (pair + wall) + m g per grain; bodies apply their own gravity (their mass need not be the
+  // members' sum), so a member's m g is 0 here.
+  const std::size_t c = 3 * i_begin;
+  sum_force_parts_flat(3 * (i_end - i_begin), p_.f.data()->data() + c,
+                       p_.torque.data()->data() + c, f_pair_.data()->data() + c,
+                       f_wall_.data()->data() + c, gravity3_.data() + c,
+                       t_pair_.data()->data() + c, t_wall_.data()->data() + c);
 }
 
 void Simulation::pair_forces(bool update_history) {
