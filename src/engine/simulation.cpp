@@ -106,15 +106,28 @@ void Simulation::prune_pairs() {
     entry_force_.resize(pruned_.size());
     entry_ncft_.resize(pruned_.size());
     entry_touching_.resize(pruned_.size());
-    // Owner ranges holding about the same number of entries each.
+    // Per-thread ranges of particles, each balanced by the work it stands for: owners by their
+    // pruned entries (pair pass), grains by their wall entries (wall pass), particles by the
+    // entries they gather plus one (per-grain gather and sum).
     const std::size_t n = p_.size();
-    pair_cut_.assign(static_cast<std::size_t>(threads_) + 1, static_cast<int>(n));
-    pair_cut_[0] = 0;
-    int next = 1;
-    for (std::size_t i = 0; i < n && next < threads_; ++i) {
-      const double share = static_cast<double>(pruned_.size()) * next / threads_;
-      if (pruned_.begin(i) >= share) pair_cut_[next++] = static_cast<int>(i);
-    }
+    auto cuts = [&](std::vector<int>& cut, auto cost) {
+      double total = 0.0;
+      for (std::size_t i = 0; i < n; ++i) total += cost(i);
+      cut.assign(static_cast<std::size_t>(threads_) + 1, static_cast<int>(n));
+      cut[0] = 0;
+      int next = 1;
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n && next < threads_; ++i) {
+        while (next < threads_ && sum >= total * next / threads_) cut[next++] = static_cast<int>(i);
+        sum += cost(i);
+      }
+    };
+    cuts(pair_cut_, [&](std::size_t i) { return double(pruned_.end(i) - pruned_.begin(i)); });
+    cuts(wall_cut_, [&](std::size_t i) { return double(wall_list_.end(i) - wall_list_.begin(i)); });
+    cuts(gather_cut_, [&](std::size_t i) {
+      return double(pruned_.end(i) - pruned_.begin(i) + pruned_.incoming_end(i) -
+                    pruned_.incoming_begin(i) + 1);
+    });
   }
 }
 

@@ -224,7 +224,9 @@ class Simulation {
     bool finite = true;
   };
   std::vector<ThreadPart> parts_;
-  std::vector<int> pair_cut_;  // owner ranges of the threads, balanced by pruned entries
+  // Particle ranges of the threads: owners for the pair pass (balanced by pruned entries),
+  // grains for the wall pass (by wall entries), particles for the gather and sum (by both).
+  std::vector<int> pair_cut_, wall_cut_, gather_cut_;
   // Per wall-list entry, for threaded passes: the drive's power and the carried wall's z
   // reaction, summed afterwards in list order (the serial pass's order).
   std::vector<double> wall_entry_power_, wall_entry_reaction_;

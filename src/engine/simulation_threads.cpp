@@ -98,8 +98,8 @@ void Simulation::forces_threaded(int tid, bool update_history) {
   pair_range_to_entries(static_cast<std::size_t>(pair_cut_[tid]),
                         static_cast<std::size_t>(pair_cut_[tid + 1]), update_history,
                         *thread_blocks_[tid], part.pairs);
-  const std::size_t n = p_.size();
-  wall_range(chunk_begin(n, tid), chunk_begin(n, tid + 1), update_history,
+  wall_range(static_cast<std::size_t>(wall_cut_[tid]),
+             static_cast<std::size_t>(wall_cut_[tid + 1]), update_history,
              *thread_blocks_[tid], part.walls, nullptr, /*per_entry=*/true);
 }
 
@@ -192,8 +192,10 @@ void Simulation::step_threaded() {
     if (stop) return;
     forces_threaded(tid, /*update_history=*/true);
     team_->barrier();
-    gather_pair_forces(chunk_begin(n, tid), chunk_begin(n, tid + 1));
-    sum_forces(chunk_begin(n, tid), chunk_begin(n, tid + 1));
+    const std::size_t g0 = static_cast<std::size_t>(gather_cut_[tid]);
+    const std::size_t g1 = static_cast<std::size_t>(gather_cut_[tid + 1]);
+    gather_pair_forces(g0, g1);
+    sum_forces(g0, g1);
     team_->barrier();
     if (tid == 0) {
       try {
