@@ -130,7 +130,7 @@ void Simulation::finish_forces_threaded() {
   // them (entries without a contribution hold +0).
   double power = 0.0;
   std::fill(wall_reaction_.begin(), wall_reaction_.end(), 0.0);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  for (const int i : wall_list_.grains()) {
     for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
       const int w = wall_list_.wall(k);
       if (wall_body_[w] < 0) {
