@@ -23,8 +23,7 @@ struct Uniform {
 
 template <class Factors>
 [[gnu::always_inline]] inline unsigned half_kick_body(std::size_t count, double* __restrict v,
-                                                      double* __restrict w,
-                                                      double* __restrict f,
+                                                      double* __restrict w, double* __restrict f,
                                                       const double* __restrict t, Factors k,
                                                       const double* __restrict gravity) {
   unsigned bad = 0;
@@ -70,11 +69,10 @@ template <class Factors>
 }
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] unsigned kick_drift_flat(
-    std::size_t count, double* v, double* w, const double* f, const double* t,
-    const KickFactors& k, double* x, double dt, double* v_prev, double* w_prev) {
+    std::size_t count, double* v, double* w, const double* f, const double* t, const KickFactors& k,
+    double* x, double dt, double* v_prev, double* w_prev) {
   if (!k.kv) {
-    return kick_drift_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, x, dt, v_prev,
-                           w_prev);
+    return kick_drift_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, x, dt, v_prev, w_prev);
   }
   return kick_drift_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, x, dt, v_prev, w_prev);
 }

@@ -205,14 +205,13 @@ KickFactors Simulation::kick_factors(std::size_t c) const {
   return KickFactors{kick_v3_.data() + c, kick_w3_.data() + c, 0.0, 0.0};
 }
 
-
 bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq) {
   const std::size_t c = 3 * i_begin, count = 3 * (i_end - i_begin);
   const bool save = track_energy_;
   const unsigned bad = kick_drift_flat(
       count, p_.v.data()->data() + c, p_.omega.data()->data() + c, p_.f.data()->data() + c,
-      p_.torque.data()->data() + c, kick_factors(c), p_.x.data()->data() + c, dt_, save ? v_prev_.data()->data() + c : nullptr,
-      save ? w_prev_.data()->data() + c : nullptr);
+      p_.torque.data()->data() + c, kick_factors(c), p_.x.data()->data() + c, dt_,
+      save ? v_prev_.data()->data() + c : nullptr, save ? w_prev_.data()->data() + c : nullptr);
   max_speed_sq = max_speed_sq_flat(i_end - i_begin, p_.v.data()->data() + c, max_speed_sq);
   return bad == 0;
 }
@@ -255,25 +254,27 @@ void Simulation::update_lists(double max_speed_sq) {
 
 bool Simulation::half_kick(std::size_t i_begin, std::size_t i_end) {
   const std::size_t c = 3 * i_begin;
-  return half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c,
-                        p_.omega.data()->data() + c, p_.f.data()->data() + c,
-                        p_.torque.data()->data() + c, kick_factors(c), direct_forces() ? gravity3_.data() + c : nullptr) == 0;
-}
-
-void Simulation::ledger_terms(std::size_t i, double terms[3]) const {
-  const Vec3 vsum = v_prev_[i] + p_.v[i];
-  const Vec3 wsum = w_prev_[i] + p_.omega[i];
-  terms[0] = (f_pair_prev_[i] + f_pair_[i]).dot(vsum) + (t_pair_prev_[i] + t_pair_[i]).dot(wsum);
-  terms[1] = (f_wall_prev_[i] + f_wall_[i]).dot(vsum) + (t_wall_prev_[i] + t_wall_[i]).dot(wsum);
-  terms[2] = 2.0 * p_.mass[i] * gravity_.dot(vsum);
+  return half_kick_flat(3 * (i_end - i_begin), p_.v.data()->data() + c, p_.omega.data()->data() + c,
+                        p_.f.data()->data() + c, p_.torque.data()->data() + c, kick_factors(c),
+                        direct_forces() ? gravity3_.data() + c : nullptr) == 0;
 }
 
 LedgerArrays Simulation::ledger_arrays() const {
   auto d = [](const std::vector<Vec3>& a) { return a.data()->data(); };
-  return LedgerArrays{d(p_.v),        d(v_prev_),      d(p_.omega),     d(w_prev_),
-                      d(f_pair_),     d(f_pair_prev_), d(t_pair_),      d(t_pair_prev_),
-                      d(f_wall_),     d(f_wall_prev_), d(t_wall_),      d(t_wall_prev_),
-                      p_.mass.data(), members_.empty() ? nullptr : body_of_.data(),
+  return LedgerArrays{d(p_.v),
+                      d(v_prev_),
+                      d(p_.omega),
+                      d(w_prev_),
+                      d(f_pair_),
+                      d(f_pair_prev_),
+                      d(t_pair_),
+                      d(t_pair_prev_),
+                      d(f_wall_),
+                      d(f_wall_prev_),
+                      d(t_wall_),
+                      d(t_wall_prev_),
+                      p_.mass.data(),
+                      members_.empty() ? nullptr : body_of_.data(),
                       {gravity_.x(), gravity_.y(), gravity_.z()}};
 }
 

@@ -157,8 +157,6 @@ class Simulation {
   bool half_kick(std::size_t i_begin, std::size_t i_end);
   // The arrays the ledger's terms are formed from.
   LedgerArrays ledger_arrays() const;
-  // Grain i's ledger works this step (pair, wall, gravity), before the factor dt/4.
-  void ledger_terms(std::size_t i, double terms[3]) const;
   // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).
   bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
   void add_ledger_works(const double works[3]);

@@ -60,9 +60,8 @@ void Simulation::sum_forces(std::size_t i_begin, std::size_t i_end) {
   // (pair + wall) + m g per grain; bodies apply their own gravity (their mass need not be the
   // members' sum), so a member's m g is 0 here.
   const std::size_t c = 3 * i_begin;
-  sum_force_parts_flat(3 * (i_end - i_begin), p_.f.data()->data() + c,
-                       p_.torque.data()->data() + c, f_pair_.data()->data() + c,
-                       f_wall_.data()->data() + c, gravity3_.data() + c,
+  sum_force_parts_flat(3 * (i_end - i_begin), p_.f.data()->data() + c, p_.torque.data()->data() + c,
+                       f_pair_.data()->data() + c, f_wall_.data()->data() + c, gravity3_.data() + c,
                        t_pair_.data()->data() + c, t_wall_.data()->data() + c);
 }
 
@@ -163,8 +162,8 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   int touching = 0;
   for (int e0 = pruned_.begin(i_begin); e0 < e_end; e0 += kBlock) {
     const int e1 = std::min(e0 + kBlock, e_end);
-    const TouchingSplit split = split_touching(e0, e1, owner, partner, radsum, x->data(),
-                                               listed_e + listed, open_e);
+    const TouchingSplit split =
+        split_touching(e0, e1, owner, partner, radsum, x->data(), listed_e + listed, open_e);
     for (int q = 0; q < split.open; ++q) shear[open_e[q]].setZero();  // contact open
     if (to_entries) {
       for (int q = 0; q < split.open; ++q) entry_touching_[open_e[q]] = 0;

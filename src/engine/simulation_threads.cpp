@@ -85,8 +85,9 @@ std::size_t Simulation::chunk_begin(std::size_t n, int tid) const {
 bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
   const bool finite = half_kick(i_begin, i_end);
   if (!track_energy_) return finite;
+  const LedgerArrays arrays = ledger_arrays();
   for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (body_of_[i] < 0) ledger_terms(i, ledger_terms_.data() + 3 * i);
+    if (body_of_[i] < 0) grain_ledger_terms(arrays, i, ledger_terms_.data() + 3 * i);
   }
   return finite;
 }
@@ -98,9 +99,8 @@ void Simulation::forces_threaded(int tid, bool update_history) {
   pair_range_to_entries(static_cast<std::size_t>(pair_cut_[tid]),
                         static_cast<std::size_t>(pair_cut_[tid + 1]), update_history,
                         *thread_blocks_[tid], part.pairs);
-  wall_range(static_cast<std::size_t>(wall_cut_[tid]),
-             static_cast<std::size_t>(wall_cut_[tid + 1]), update_history,
-             *thread_blocks_[tid], part.walls, nullptr, /*per_entry=*/true);
+  wall_range(static_cast<std::size_t>(wall_cut_[tid]), static_cast<std::size_t>(wall_cut_[tid + 1]),
+             update_history, *thread_blocks_[tid], part.walls, nullptr, /*per_entry=*/true);
 }
 
 namespace {

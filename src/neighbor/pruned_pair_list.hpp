@@ -41,7 +41,6 @@ class PrunedPairList {
   std::size_t size() const { return slot_.size(); }
   int begin(std::size_t i) const { return offsets_[i]; }
   int end(std::size_t i) const { return offsets_[i + 1]; }
-  int owner(int m) const { return owner_[m]; }  // the entry's i (entries are sorted by it)
   int partner(int m) const { return partner_[m]; }
   int slot(int m) const { return slot_[m]; }  // the entry's index in the Verlet list
   // Per-pair constants of the contact law, computed once per pruning with the law's formulas.
@@ -50,9 +49,8 @@ class PrunedPairList {
   double meff(int m) const { return meff_[m]; }      // m* = m_i m_j / (m_i + m_j) [kg]
 
   // Raw arrays for the force loop (indexed by entry).
-  const int* owners() const { return owner_.data(); }
+  const int* owners() const { return owner_.data(); }  // per entry: its i (sorted)
   const int* partners() const { return partner_.data(); }
-  const int* slots() const { return slot_.data(); }
   const double* radsums() const { return radsum_.data(); }
   const double* reffs() const { return reff_.data(); }
   const double* meffs() const { return meff_.data(); }

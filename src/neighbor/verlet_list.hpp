@@ -25,7 +25,6 @@ class VerletList {
   const std::vector<int>& owners() const { return owner_; }  // per entry: its i
   Vec3& shear(int k) { return shear_[k]; }
   const Vec3& shear(int k) const { return shear_[k]; }
-  Vec3* shear_data() { return shear_.data(); }
   std::int64_t build_count() const { return builds_; }
 
   // Raw access for checkpointing.

@@ -110,10 +110,9 @@ TEST(ForcePartKernels, LedgerTermsEqualThePerGrainForm) {
     if (i % 9 == 4) body_of[i] = 0;  // a member: skipped
   }
   const Vec3 g(0.0, 0.0, -9.81);
-  const LedgerArrays a{flat(v),     flat(vp),       flat(w),  flat(wp),
-                       flat(fp),    flat(fpp),      flat(tp), flat(tpp),
-                       flat(fw),    flat(fwp),      flat(tw), flat(twp),
-                       mass.data(), body_of.data(), {g.x(), g.y(), g.z()}};
+  const LedgerArrays a{flat(v),   flat(vp),  flat(w),     flat(wp),       flat(fp),
+                       flat(fpp), flat(tp),  flat(tpp),   flat(fw),       flat(fwp),
+                       flat(tw),  flat(twp), mass.data(), body_of.data(), {g.x(), g.y(), g.z()}};
   double works[3] = {1.5, -2.5, 0.25};  // the sums continue from what they hold
   add_ledger_terms(3, n, a, works);
   double want[3] = {1.5, -2.5, 0.25};
