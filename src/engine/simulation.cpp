@@ -99,36 +99,10 @@ void Simulation::build_lists() {
 }
 
 void Simulation::prune_pairs() {
-  pruned_.prune(pairs_, p_.x, p_.radius, contact_mass_, prune_margin_, threads_ > 1);
+  pruned_.prune(pairs_, p_.x, p_.radius, contact_mass_, prune_margin_);
   moved_since_prune_ = 0.0;
   pruned_valid_ = true;
-  if (threads_ > 1) {
-    entry_force_.resize(pruned_.size());
-    entry_ncft_.resize(pruned_.size());
-    entry_touching_.resize(pruned_.size());
-    // Per-thread ranges of particles, each balanced by the work it stands for: owners by their
-    // pruned entries (pair pass), grains by their wall entries (wall pass), particles by the
-    // entries they gather plus one (per-grain gather and sum).
-    const std::size_t n = p_.size();
-    auto cuts = [&](std::vector<int>& cut, auto cost) {
-      double total = 0.0;
-      for (std::size_t i = 0; i < n; ++i) total += cost(i);
-      cut.assign(static_cast<std::size_t>(threads_) + 1, static_cast<int>(n));
-      cut[0] = 0;
-      int next = 1;
-      double sum = 0.0;
-      for (std::size_t i = 0; i < n && next < threads_; ++i) {
-        while (next < threads_ && sum >= total * next / threads_) cut[next++] = static_cast<int>(i);
-        sum += cost(i);
-      }
-    };
-    cuts(pair_cut_, [&](std::size_t i) { return double(pruned_.end(i) - pruned_.begin(i)); });
-    cuts(wall_cut_, [&](std::size_t i) { return double(wall_list_.end(i) - wall_list_.begin(i)); });
-    cuts(gather_cut_, [&](std::size_t i) {
-      return double(pruned_.end(i) - pruned_.begin(i) + pruned_.incoming_end(i) -
-                    pruned_.incoming_begin(i) + 1);
-    });
-  }
+  if (threads_ > 1) set_range_cuts();
 }
 
 double Simulation::wall_offset(std::size_t w) const {

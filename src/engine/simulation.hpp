@@ -65,6 +65,20 @@ class Simulation {
     int worst_wall = -1;
     double power = 0.0;  // wall power of the pass [W]
   };
+  // A threaded wall pass's terms of the global sums, in list order: the drive's power of each
+  // touching contact, and each carried-wall contact's z force with its wall.
+  struct WallTerms {
+    std::vector<double> power;
+    std::vector<int> reaction_wall;
+    std::vector<double> reaction_z;
+  };
+  // A range's cross entries that touch now (list order): entry, partner, force on the owner,
+  // n x F_t, overlap.
+  struct CrossContacts {
+    std::vector<int> entry, partner;
+    std::vector<Vec3> force, ncft;
+    std::vector<double> overlap;
+  };
   explicit Simulation(SimulationSetup setup);
 
   void setup();             // forces at the current state, no history update
@@ -124,14 +138,20 @@ class Simulation {
   void pair_forces(bool update_history);
   void pair_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                   OverlapStats& stats);
-  void pair_range_to_entries(std::size_t i_begin, std::size_t i_end, bool update_history,
-                             ContactBlock& b, OverlapStats& stats);
-  void pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
-                       ContactBlock& b, OverlapStats& stats, bool to_entries);
-  void gather_pair_forces(std::size_t i_begin, std::size_t i_end);
+  // The pair pass over owners [i_begin, i_end). With kCross (threads), the entries whose
+  // partner is at or beyond i_end were computed by cross_pair_pass() (`cross`, the touching
+  // ones): only their owner side is added here, at their place in the list.
+  template <bool kCross>
+  void pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
+                       OverlapStats& stats, const CrossContacts* cross);
+  // Threads: the contacts of range r's cross entries (owner in r, partner in a later range),
+  // with history update, to the per-entry arrays; then the partner sides that range r's
+  // particles get from the cross entries of earlier ranges, in list order.
+  void cross_pair_pass(int r, bool update_history, ContactBlock& b);
+  void add_incoming_cross(int r);
   void wall_forces(bool update_history);
   void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
-                  OverlapStats& stats, double* reaction_z, bool per_entry);
+                  OverlapStats& stats, double* reaction_z, WallTerms* terms);
   void sum_forces(std::size_t i_begin, std::size_t i_end);
   void check_pair_overlap(const OverlapStats& stats) const;
   void check_wall_overlap(const OverlapStats& stats) const;
@@ -164,9 +184,12 @@ class Simulation {
   void begin_ledger_step();  // the ledger's previous-step parts, before a step
   void check_finite() const;
   void step_threaded();
-  void forces_threaded(int tid, bool update_history);
+  // Range r's part of the threaded force pass: walls, then pairs, summed into p_.f, p_.torque;
+  // returns the seconds spent waiting for earlier ranges' cross entries.
+  double forces_threaded(int r, bool update_history);
   void finish_forces_threaded();
-  std::size_t chunk_begin(std::size_t n, int tid) const;
+  // The ranges' cuts from their measured speeds, and their cross entries (after a pruning).
+  void set_range_cuts();
   // One thread without the ledger: forces accumulate straight into p_.f / p_.torque.
   bool direct_forces() const { return !track_energy_ && threads_ == 1; }
 
@@ -218,20 +241,22 @@ class Simulation {
   // Per thread (padded against false sharing): statistics and partial results of a pass.
   struct alignas(64) ThreadPart {
     OverlapStats pairs, walls;
+    WallTerms wall_terms;
+    CrossContacts cross;
     double max_speed_sq = 0.0;
+    double busy_s = 0.0;  // force pass and kick since the cuts were last set, waits excluded
+    std::int64_t busy_steps = 0;
     bool finite = true;
   };
-  std::vector<ThreadPart> parts_;
-  // Particle ranges of the threads: owners for the pair pass (balanced by pruned entries),
-  // grains for the wall pass (by wall entries), particles for the gather and sum (by both).
-  std::vector<int> pair_cut_, wall_cut_, gather_cut_;
-  // Per wall-list entry, for threaded passes: the drive's power and the carried wall's z
-  // reaction, summed afterwards in list order (the serial pass's order).
-  std::vector<double> wall_entry_power_, wall_entry_reaction_;
+  std::vector<ThreadPart> parts_;  // per range
+  // Threads own contiguous particle ranges [range_cut_[r], range_cut_[r+1]) for every pass
+  // (kicks, drift, walls, pairs by owner, force sums), so a particle's data stays in one core's
+  // cache; only the pairs across a cut and the serial section move data between cores. Range r
+  // has the fraction range_share_[r] of the estimated work, adjusted by the measured times.
+  std::vector<int> range_cut_;
+  std::vector<double> range_share_;
+  std::vector<std::vector<int>> cross_entries_;  // per range: entries with the partner beyond it
   std::vector<double> ledger_terms_;  // per grain x 3 (pair, wall, gravity), threaded ledger
-  // Per pruned entry, for threaded passes: force on the owner, n x F_t, touching flag.
-  std::vector<Vec3> entry_force_, entry_ncft_;
-  std::vector<unsigned char> entry_touching_;
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
   std::vector<double> kick_v3_, kick_w3_, gravity3_;
   bool kick_uniform_ = false;

@@ -87,23 +87,40 @@ void Simulation::check_pair_overlap(const OverlapStats& stats) const {
 
 void Simulation::pair_range(std::size_t i_begin, std::size_t i_end, bool update_history,
                             ContactBlock& b, OverlapStats& stats) {
-  pair_range_impl(i_begin, i_end, update_history, b, stats, /*to_entries=*/false);
+  pair_range_impl<false>(i_begin, i_end, update_history, b, stats, nullptr);
 }
 
-void Simulation::pair_range_to_entries(std::size_t i_begin, std::size_t i_end,
-                                       bool update_history, ContactBlock& b,
-                                       OverlapStats& stats) {
-  pair_range_impl(i_begin, i_end, update_history, b, stats, /*to_entries=*/true);
+namespace {
+
+// One pruned entry's contact-law inputs into lane q of the block.
+inline void pack_pair(ContactBlock& b, int q, int e, int i, int j, const Vec3* x, const Vec3* v,
+                      const Vec3* w, const double* radius, const Vec3* shear, const double* radsum,
+                      const double* reff, const double* meff) {
+  const Vec3 del = x[i] - x[j];
+  const Vec3 vr = v[i] - v[j];
+  const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
+  const Vec3& sh = shear[e];
+  b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
+  b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
+  b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
+  b.wx[q] = ws.x(), b.wy[q] = ws.y(), b.wz[q] = ws.z();
+  b.sx[q] = sh.x(), b.sy[q] = sh.y(), b.sz[q] = sh.z();
+  b.radsum[q] = radsum[e];
+  b.reff[q] = reff[e];
+  b.meff[q] = meff[e];
 }
 
+}  // namespace
+
+template <bool kCross>
 void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
-                                 ContactBlock& b, OverlapStats& stats, bool to_entries) {
+                                 ContactBlock& b, OverlapStats& stats, const CrossContacts* cross) {
   // The candidates are tested in chunks (split_touching: branch-free), the touching ones are
   // gathered into blocks of arrays, the contact law runs vectorised over a block, and the
   // forces are scattered back in list order: the same sums in the same order as a
   // contact-by-contact loop, so the results are identical. A pair that does not touch gets its
-  // history zeroed. With `to_entries` (threads) the forces go to per-entry arrays instead, and
-  // gather_pair_forces() forms the same per-grain sums.
+  // history zeroed. Cross entries (kCross) skip the law: their force, computed once by
+  // cross_pair_pass(), is added to the owner at its place in the order.
   constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
   Vec3* __restrict f = direct_forces() ? p_.f.data() : f_pair_.data();
   Vec3* __restrict t = direct_forces() ? p_.torque.data() : t_pair_.data();
@@ -122,40 +139,38 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   int listed_e[2 * kBlock];
   int open_e[kBlock];
   int listed = 0;
+  const int cross_from = static_cast<int>(i_end);
+  std::size_t next_cross = 0;  // the touching cross entries come in list order
   auto gather_and_flush = [&](int n) {
+    int lanes = 0;
+    for (int q = 0; q < n; ++q) {
+      const int e = listed_e[q];
+      if (kCross && partner[e] >= cross_from) continue;
+      pack_pair(b, lanes++, e, owner[e], partner[e], x, v, w, radius, shear, radsum, reff, meff);
+    }
+    if (lanes > 0) {
+      hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(lanes), b);
+    }
+    int m = 0;
     for (int q = 0; q < n; ++q) {
       const int e = listed_e[q];
       const int i = owner[e], j = partner[e];
-      const Vec3 del = x[i] - x[j];
-      const Vec3 vr = v[i] - v[j];
-      const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
-      const Vec3& sh = shear[e];
-      b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
-      b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
-      b.vx[q] = vr.x(), b.vy[q] = vr.y(), b.vz[q] = vr.z();
-      b.wx[q] = ws.x(), b.wy[q] = ws.y(), b.wz[q] = ws.z();
-      b.sx[q] = sh.x(), b.sy[q] = sh.y(), b.sz[q] = sh.z();
-      b.radsum[q] = radsum[e];
-      b.reff[q] = reff[e];
-      b.meff[q] = meff[e];
-    }
-    hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(n), b);
-    for (int m = 0; m < n; ++m) {
-      const int e = listed_e[m];
-      const int i = owner[e], j = partner[e];
+      if (kCross && j >= cross_from) {
+        const std::size_t c = next_cross++;
+        f[i] += cross->force[c];
+        t[i] -= radius[i] * cross->ncft[c];
+        note_overlap(stats, cross->overlap[c], std::min(radius[i], radius[j]), i, j, -1);
+        continue;
+      }
       const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
       const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
-      if (to_entries) {
-        entry_force_[e] = force;
-        entry_ncft_[e] = g;
-      } else {
-        f[i] += force;
-        f[j] -= force;
-        t[i] -= radius[i] * g;
-        t[j] -= radius[j] * g;
-      }
+      f[i] += force;
+      f[j] -= force;
+      t[i] -= radius[i] * g;
+      t[j] -= radius[j] * g;
       shear[e] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
+      ++m;
     }
   };
   const int e_end = pruned_.begin(i_end);
@@ -165,10 +180,6 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
     const TouchingSplit split =
         split_touching(e0, e1, owner, partner, radsum, x->data(), listed_e + listed, open_e);
     for (int q = 0; q < split.open; ++q) shear[open_e[q]].setZero();  // contact open
-    if (to_entries) {
-      for (int q = 0; q < split.open; ++q) entry_touching_[open_e[q]] = 0;
-      for (int q = 0; q < split.touching; ++q) entry_touching_[listed_e[listed + q]] = 1;
-    }
     listed += split.touching;
     touching += split.touching;
     if (listed >= kBlock) {
@@ -181,25 +192,63 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   stats.touching += touching;
 }
 
-void Simulation::gather_pair_forces(std::size_t i_begin, std::size_t i_end) {
-  // Grain p's contributions in the serial loop's order: -F from the owners before it (its
-  // incoming entries, by owner), then +F from its own entries.
-  for (std::size_t p = i_begin; p < i_end; ++p) {
-    const double r = p_.radius[p];
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (int q = pruned_.incoming_begin(p); q < pruned_.incoming_end(p); ++q) {
-      const int e = pruned_.incoming(q);
-      if (!entry_touching_[e]) continue;
-      f -= entry_force_[e];
-      t -= r * entry_ncft_[e];
+template void Simulation::pair_range_impl<false>(std::size_t, std::size_t, bool, ContactBlock&,
+                                                 OverlapStats&, const CrossContacts*);
+template void Simulation::pair_range_impl<true>(std::size_t, std::size_t, bool, ContactBlock&,
+                                                OverlapStats&, const CrossContacts*);
+
+void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
+  // The same touching test and contact law as the main pass (a lane's result does not depend
+  // on its place in a block), so these forces are the ones a serial pass forms. The results
+  // are stored densely: they are the data that crosses to the partner's thread.
+  constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
+  const std::vector<int>& entries = cross_entries_[static_cast<std::size_t>(r)];
+  CrossContacts& out = parts_[static_cast<std::size_t>(r)].cross;
+  out.entry.clear(), out.partner.clear(), out.force.clear(), out.ncft.clear(), out.overlap.clear();
+  const double* radius = p_.radius.data();
+  const int* owner = pruned_.owners();
+  const int* partner = pruned_.partners();
+  const double* radsum = pruned_.radsums();
+  Vec3* shear = pruned_.shear_data();
+  int touching_e[kBlock], open_e[kBlock];
+  for (std::size_t c0 = 0; c0 < entries.size(); c0 += kBlock) {
+    const int count = static_cast<int>(std::min<std::size_t>(kBlock, entries.size() - c0));
+    const TouchingSplit split =
+        split_touching_listed(entries.data() + c0, count, owner, partner, radsum,
+                              p_.x.data()->data(), touching_e, open_e);
+    for (int q = 0; q < split.open; ++q) shear[open_e[q]].setZero();
+    if (split.touching == 0) continue;
+    for (int q = 0; q < split.touching; ++q) {
+      const int e = touching_e[q];
+      pack_pair(b, q, e, owner[e], partner[e], p_.x.data(), p_.v.data(), p_.omega.data(), radius,
+                shear, radsum, pruned_.reffs(), pruned_.meffs());
     }
-    for (int e = pruned_.begin(p); e < pruned_.end(p); ++e) {
-      if (!entry_touching_[e]) continue;
-      f += entry_force_[e];
-      t -= r * entry_ncft_[e];
+    hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(split.touching), b);
+    for (int q = 0; q < split.touching; ++q) {
+      const int e = touching_e[q];
+      out.entry.push_back(e);
+      out.partner.push_back(partner[e]);
+      out.force.emplace_back(b.fx[q], b.fy[q], b.fz[q]);
+      out.ncft.emplace_back(b.gx[q], b.gy[q], b.gz[q]);
+      out.overlap.push_back(b.overlap[q]);
+      shear[e] = Vec3(b.sx[q], b.sy[q], b.sz[q]);
     }
-    f_pair_[p] = f;
-    t_pair_[p] = t;
+  }
+}
+
+void Simulation::add_incoming_cross(int r) {
+  // A particle's first contributions in list order are those of owners before its range (by
+  // owner, as the earlier ranges' cross contacts are listed), as -F and -r (n x F_t).
+  const int lo = range_cut_[static_cast<std::size_t>(r)];
+  const int hi = range_cut_[static_cast<std::size_t>(r) + 1];
+  for (int q = 0; q < r; ++q) {
+    const CrossContacts& in = parts_[static_cast<std::size_t>(q)].cross;
+    for (std::size_t c = 0; c < in.partner.size(); ++c) {
+      const int j = in.partner[c];
+      if (j < lo || j >= hi) continue;
+      f_pair_[j] -= in.force[c];
+      t_pair_[j] -= p_.radius[j] * in.ncft[c];
+    }
   }
 }
 
@@ -213,8 +262,7 @@ void Simulation::wall_forces(bool update_history) {
     --wall_zero_pending_;
   }
   wall_reaction_.assign(nw, 0.0);
-  wall_range(0, p_.size(), update_history, *block_, stats, wall_reaction_.data(),
-             /*per_entry=*/false);
+  wall_range(0, p_.size(), update_history, *block_, stats, wall_reaction_.data(), nullptr);
   for (std::size_t w = 0; w < nw; ++w) {
     if (wall_body_[w] >= 0) bodies_[wall_body_[w]]->set_wall_reaction_z(wall_reaction_[w]);
   }
@@ -235,9 +283,9 @@ void Simulation::check_wall_overlap(const OverlapStats& stats) const {
 
 void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_history,
                             ContactBlock& b, OverlapStats& stats, double* reaction_z,
-                            bool per_entry) {
-  // `per_entry` (threads): the drive's power and the carried walls' reactions are written per
-  // list entry (+0 where there is none, which adds nothing) and summed in list order later.
+                            WallTerms* terms) {
+  // With `terms` (threads) the drive's power and the carried walls' reactions are listed per
+  // touching contact and summed in list order later.
   // Only grains with wall candidates are visited; the others keep the zero they were given
   // when the list was built (wall_zero_pending_), or, forming forces in place, nothing is added.
   // The touching contacts go through the vectorised law in blocks, in list order, and each
@@ -258,16 +306,17 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
       wall_list_.shear(k) = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       if (wall_body_[wi] < 0) {
         const double power = force.dot(Vec3(0.0, 0.0, wall_vz_now_[wi]));  // the drive's input
-        if (per_entry) {
-          wall_entry_power_[k] = power;
+        if (terms) {
+          terms->power.push_back(power);
         } else {
           stats.power += power;
         }
       } else {
         // A carried wall is a degree of freedom, not an input: its work is the body's
         // contact load in the ledger. Only z matters (the body moves along z only).
-        if (per_entry) {
-          wall_entry_reaction_[k] = force.z();
+        if (terms) {
+          terms->reaction_wall.push_back(wi);
+          terms->reaction_z.push_back(force.z());
         } else {
           reaction_z[wi] -= force.z();
         }
@@ -287,7 +336,6 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
     for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
       const int wi = wall_list_.wall(k);
       const Wall& w = walls_[wi];
-      if (per_entry) wall_entry_power_[k] = wall_entry_reaction_[k] = 0.0;
       WallContact wc;
       if (!w.contact(p_.x[i], wall_shift_now_[wi], wc) || wc.rsq > ri * ri) {
         wall_list_.shear(k).setZero();

@@ -1,7 +1,10 @@
-// The threaded time step. The team runs the whole step with barriers between phases; every
-// per-grain sum and every global sum is formed in the serial step's order (per-entry results,
-// then per-grain gathers and list-order sums), so a run gives the same bits for any thread
-// count: threads change the speed, never the result.
+// The threaded time step. Each thread owns a contiguous range of particles for every pass, and
+// the main thread (which also runs the serial section: bodies, list decisions) owns the last,
+// which holds the bodies' members. Every per-grain sum and every global sum is formed in the
+// serial step's order (pairs across a cut are computed once by their owner's thread and added
+// to the partner's sum first, as the serial loop over owners does; wall power, reactions and
+// ledger summed in list and grain order), so a run gives the same bits for any thread count
+// and any cuts: threads change the speed, never the result.
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -23,6 +26,9 @@ double now_s() {
 constexpr std::int64_t kProbeSteps = 400;
 constexpr std::int64_t kProbeEvery = 40000;
 
+// Steps a range must have been timed for before its share of the work is adjusted.
+constexpr std::int64_t kMinTimedSteps = 8;
+
 }  // namespace
 
 void Simulation::set_threads(int threads) {
@@ -31,7 +37,8 @@ void Simulation::set_threads(int threads) {
   team_.reset();
   thread_blocks_.clear();
   if (threads > 1) {
-    team_ = std::make_unique<ThreadTeam>(threads);
+    // Slots: range r's cross entries computed (r), range r's forces summed (threads + r).
+    team_ = std::make_unique<ThreadTeam>(threads, 20000, 2 * threads);
     for (int k = 0; k < threads; ++k) thread_blocks_.push_back(std::make_unique<ContactBlock>());
   }
   next_probe_step_ = step_;
@@ -42,6 +49,7 @@ void Simulation::set_threads(int threads) {
 void Simulation::activate_threads(int threads) {
   threads_ = threads;
   parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
+  range_share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
   // The threaded pass needs the per-partner index and the owner cut of a fresh pruning
   // (pruning is exact at any step, so re-pruning changes nothing).
   pruned_valid_ = false;
@@ -78,8 +86,59 @@ void Simulation::choose_threads() {
   next_probe_step_ = step_ + kProbeEvery;
 }
 
-std::size_t Simulation::chunk_begin(std::size_t n, int tid) const {
-  return n * static_cast<std::size_t>(tid) / static_cast<std::size_t>(threads_);
+void Simulation::set_range_cuts() {
+  const std::size_t n = p_.size();
+  const std::size_t ranges = static_cast<std::size_t>(threads_);
+  // Shares from the measured times: range r did share_r of the estimated work in busy_r
+  // seconds a step; the new shares equalise the times at those rates (half way, against noise).
+  bool timed = true;
+  for (const ThreadPart& q : parts_)
+    timed = timed && q.busy_steps >= kMinTimedSteps && q.busy_s > 0;
+  if (timed) {
+    std::vector<double> rate(ranges);
+    double total = 0.0;
+    for (std::size_t r = 0; r < ranges; ++r) {
+      rate[r] = range_share_[r] * static_cast<double>(parts_[r].busy_steps) / parts_[r].busy_s;
+      total += rate[r];
+    }
+    double sum = 0.0;
+    for (std::size_t r = 0; r < ranges; ++r) {
+      range_share_[r] = std::clamp(0.5 * (range_share_[r] + rate[r] / total), 0.02, 0.98);
+      sum += range_share_[r];
+    }
+    for (double& share : range_share_) share /= sum;
+  }
+  for (ThreadPart& q : parts_) q.busy_s = 0.0, q.busy_steps = 0;
+  // The estimated work of a particle: its pair candidates, its wall candidates (a wall contact
+  // costs about two pair candidates) and its own updates.
+  auto cost = [&](std::size_t i) {
+    return double(pruned_.end(i) - pruned_.begin(i)) +
+           2.0 * double(wall_list_.end(i) - wall_list_.begin(i)) + 2.0;
+  };
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) total += cost(i);
+  range_cut_.assign(ranges + 1, static_cast<int>(n));
+  range_cut_[0] = 0;
+  double sum = 0.0, target = total * range_share_[0];
+  std::size_t next = 1;
+  for (std::size_t i = 0; i < n && next < ranges; ++i) {
+    while (next < ranges && sum >= target) {
+      range_cut_[next] = static_cast<int>(i);
+      target += total * range_share_[next++];
+    }
+    sum += cost(i);
+  }
+  cross_entries_.resize(ranges);
+  const int* partner = pruned_.partners();
+  for (std::size_t r = 0; r < ranges; ++r) {
+    std::vector<int>& cross = cross_entries_[r];
+    cross.clear();
+    const int hi = range_cut_[r + 1];
+    for (int e = pruned_.begin(static_cast<std::size_t>(range_cut_[r])); e < pruned_.begin(hi);
+         ++e) {
+      if (partner[e] >= hi) cross.push_back(e);
+    }
+  }
 }
 
 bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
@@ -92,15 +151,33 @@ bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
   return finite;
 }
 
-void Simulation::forces_threaded(int tid, bool update_history) {
-  ThreadPart& part = parts_[tid];
+double Simulation::forces_threaded(int r, bool update_history) {
+  ThreadPart& part = parts_[static_cast<std::size_t>(r)];
+  ContactBlock& block = *thread_blocks_[static_cast<std::size_t>(r)];
+  const std::size_t lo = static_cast<std::size_t>(range_cut_[static_cast<std::size_t>(r)]);
+  const std::size_t hi = static_cast<std::size_t>(range_cut_[static_cast<std::size_t>(r) + 1]);
   part.pairs = OverlapStats{};
   part.walls = OverlapStats{};
-  pair_range_to_entries(static_cast<std::size_t>(pair_cut_[tid]),
-                        static_cast<std::size_t>(pair_cut_[tid + 1]), update_history,
-                        *thread_blocks_[tid], part.pairs);
-  wall_range(static_cast<std::size_t>(wall_cut_[tid]), static_cast<std::size_t>(wall_cut_[tid + 1]),
-             update_history, *thread_blocks_[tid], part.walls, nullptr, /*per_entry=*/true);
+  // The cross entries first, so that the later ranges wait as little as possible.
+  if (r + 1 < threads_) {
+    cross_pair_pass(r, update_history, block);
+    team_->post(r);
+  }
+  part.wall_terms.power.clear();
+  part.wall_terms.reaction_wall.clear();
+  part.wall_terms.reaction_z.clear();
+  wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
+  std::fill(f_pair_.begin() + static_cast<std::ptrdiff_t>(lo),
+            f_pair_.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
+  std::fill(t_pair_.begin() + static_cast<std::ptrdiff_t>(lo),
+            t_pair_.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
+  const double wait_start_s = r > 0 ? now_s() : 0.0;
+  for (int q = 0; q < r; ++q) team_->await(q);
+  const double waited_s = r > 0 ? now_s() - wait_start_s : 0.0;
+  add_incoming_cross(r);
+  pair_range_impl<true>(lo, hi, update_history, block, part.pairs, &part.cross);
+  sum_forces(lo, hi);
+  return waited_s;
 }
 
 namespace {
@@ -127,17 +204,14 @@ void Simulation::finish_forces_threaded() {
   pair_contacts_ = pairs.touching;
   check_pair_overlap(pairs);
   // The drive's power and the carried walls' reactions, in list order as the serial pass adds
-  // them (entries without a contribution hold +0).
+  // them (the ranges are consecutive in grain order).
   double power = 0.0;
   std::fill(wall_reaction_.begin(), wall_reaction_.end(), 0.0);
-  for (const int i : wall_list_.grains()) {
-    for (int k = wall_list_.begin(i); k < wall_list_.end(i); ++k) {
-      const int w = wall_list_.wall(k);
-      if (wall_body_[w] < 0) {
-        power += wall_entry_power_[k];
-      } else {
-        wall_reaction_[w] -= wall_entry_reaction_[k];
-      }
+  for (const ThreadPart& part : parts_) {
+    for (const double p : part.wall_terms.power) power += p;
+    const WallTerms& terms = part.wall_terms;
+    for (std::size_t c = 0; c < terms.reaction_z.size(); ++c) {
+      wall_reaction_[static_cast<std::size_t>(terms.reaction_wall[c])] -= terms.reaction_z[c];
     }
   }
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -157,12 +231,21 @@ void Simulation::step_threaded() {
   std::exception_ptr error;
   bool stop = false;
   team_->run([&](int tid) {
-    ThreadPart& part = parts_[tid];
+    // The main thread takes the last range: the members its serial section moves.
+    const int r = threads_ - 1 - tid;
+    const bool last = tid == 0;
+    ThreadPart& part = parts_[static_cast<std::size_t>(r)];
+    auto kick_range = [&](std::size_t& k0, std::size_t& k1) {
+      k0 = std::min(static_cast<std::size_t>(range_cut_[static_cast<std::size_t>(r)]), nk);
+      k1 = std::min(static_cast<std::size_t>(range_cut_[static_cast<std::size_t>(r) + 1]), nk);
+    };
+    std::size_t k0 = 0, k1 = 0;
+    kick_range(k0, k1);
     part.max_speed_sq = 0.0;
-    part.finite = kick_drift(chunk_begin(nk, tid), chunk_begin(nk, tid + 1), part.max_speed_sq);
+    part.finite = kick_drift(k0, k1, part.max_speed_sq);
     team_->barrier();
-    if (tid == 0) {
-      // Serial: bodies, list decisions, wall offsets.
+    if (last) {
+      // Serial: bodies, list decisions (a pruning may move the cuts), wall offsets.
       try {
         double max_speed_sq = 0.0;
         bool finite = true;
@@ -179,9 +262,6 @@ void Simulation::step_threaded() {
           std::fill(t_wall_.begin(), t_wall_.end(), Vec3::Zero());
           --wall_zero_pending_;
         }
-        const std::size_t entries = n == 0 ? 0 : static_cast<std::size_t>(wall_list_.end(n - 1));
-        wall_entry_power_.resize(entries);
-        wall_entry_reaction_.resize(entries);
         wall_reaction_.assign(walls_.size(), 0.0);
       } catch (...) {
         error = std::current_exception();
@@ -190,25 +270,27 @@ void Simulation::step_threaded() {
     }
     team_->barrier();
     if (stop) return;
-    forces_threaded(tid, /*update_history=*/true);
-    team_->barrier();
-    const std::size_t g0 = static_cast<std::size_t>(gather_cut_[tid]);
-    const std::size_t g1 = static_cast<std::size_t>(gather_cut_[tid + 1]);
-    gather_pair_forces(g0, g1);
-    sum_forces(g0, g1);
-    team_->barrier();
-    if (tid == 0) {
+    kick_range(k0, k1);  // the cuts may have moved
+    const double start_s = now_s();
+    double waited_s = forces_threaded(r, /*update_history=*/true);
+    if (!last) {
+      team_->post(threads_ + r);
+    } else {
+      // The global sums and the bodies need every range's forces; the other threads go on
+      // to their kicks meanwhile (grains do not depend on the bodies' second half).
+      const double wait_start_s = now_s();
+      for (int q = 0; q < threads_ - 1; ++q) team_->await(threads_ + q);
+      waited_s += now_s() - wait_start_s;
       try {
         finish_forces_threaded();
         for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
       } catch (...) {
         error = std::current_exception();
-        stop = true;
       }
     }
-    team_->barrier();
-    if (stop) return;
-    part.finite = kick_ledger_terms(chunk_begin(nk, tid), chunk_begin(nk, tid + 1));
+    part.finite = kick_ledger_terms(k0, k1);
+    part.busy_s += now_s() - start_s - waited_s;
+    ++part.busy_steps;
   });
   if (error) std::rethrow_exception(error);
   for (const ThreadPart& q : parts_) {

@@ -9,8 +9,10 @@
 
 namespace vibro {
 
-ThreadTeam::ThreadTeam(int threads, int spin_iterations)
-    : size_(threads < 1 ? 1 : threads), spin_(spin_iterations) {
+ThreadTeam::ThreadTeam(int threads, int spin_iterations, int slots)
+    : size_(threads < 1 ? 1 : threads),
+      spin_(spin_iterations),
+      posted_(std::make_unique<Flag[]>(static_cast<std::size_t>(slots < 0 ? 0 : slots))) {
   for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t]() { worker(t); });
 }
 
@@ -70,6 +72,23 @@ void ThreadTeam::barrier() {
     return;
   }
   wait_until_changed(barrier_generation_.value, gen);
+}
+
+void ThreadTeam::post(int slot) {
+  std::atomic<std::uint32_t>& a = posted_[static_cast<std::size_t>(slot)].value;
+  a.store(job_generation_.value.load(std::memory_order_relaxed), std::memory_order_release);
+  a.notify_all();
+}
+
+void ThreadTeam::await(int slot) const {
+  // The generation only grows, and a member reads the running job's (set before it started).
+  const std::uint32_t job = job_generation_.value.load(std::memory_order_relaxed);
+  std::atomic<std::uint32_t>& a = posted_[static_cast<std::size_t>(slot)].value;
+  for (;;) {
+    const std::uint32_t seen = a.load(std::memory_order_acquire);
+    if (seen == job) return;
+    wait_until_changed(a, seen);
+  }
 }
 
 }  // namespace vibro

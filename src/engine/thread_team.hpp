@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -17,7 +18,7 @@ class ThreadTeam {
  public:
   // `threads` members in all, the calling thread included; spin_iterations bounds the busy
   // wait of a waiting member before it sleeps.
-  explicit ThreadTeam(int threads, int spin_iterations = 20000);
+  explicit ThreadTeam(int threads, int spin_iterations = 20000, int slots = 0);
   ~ThreadTeam();
   ThreadTeam(const ThreadTeam&) = delete;
   ThreadTeam& operator=(const ThreadTeam&) = delete;
@@ -27,6 +28,10 @@ class ThreadTeam {
   void run(const std::function<void(int)>& job);
   // All members of the running job meet here.
   void barrier();
+  // One-way signals within the running job: post(slot) marks `slot` done for this job, and
+  // await(slot) returns once it is (slots 0 .. slots-1, each posted at most once a job).
+  void post(int slot);
+  void await(int slot) const;
 
  private:
   struct alignas(64) Flag {
@@ -42,6 +47,7 @@ class ThreadTeam {
   Flag barrier_count_;
   Flag barrier_generation_;
   Flag done_count_;
+  std::unique_ptr<Flag[]> posted_;  // per slot: the job generation it was last posted in
   const std::function<void(int)>* job_ = nullptr;
   bool stop_ = false;
 };

@@ -18,8 +18,7 @@ std::vector<Vec3> PrunedPairList::merged_history(const VerletList& list) const {
 
 void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
                            const std::vector<double>& radius,
-                           const std::vector<double>& contact_mass, double margin_m,
-                           bool with_incoming) {
+                           const std::vector<double>& contact_mass, double margin_m) {
   release_history(list);
   const std::size_t n = x.size();
   const int count = static_cast<int>(list.pair_count());
@@ -66,21 +65,6 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
   offsets_.assign(n + 1, 0);
   for (int e = 0; e < kept; ++e) ++offsets_[owner_[e] + 1];
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  if (!with_incoming) {
-    in_offsets_.clear();
-    in_entry_.clear();
-    return;
-  }
-  // Counting sort by partner; owners are visited in increasing order, so each partner's
-  // entries come out sorted by owner.
-  in_offsets_.assign(n + 1, 0);
-  for (int j : partner_) ++in_offsets_[j + 1];
-  for (std::size_t j = 0; j < n; ++j) in_offsets_[j + 1] += in_offsets_[j];
-  in_fill_.assign(in_offsets_.begin(), in_offsets_.end() - 1);
-  in_entry_.resize(partner_.size());
-  for (int m = 0; m < static_cast<int>(partner_.size()); ++m) {
-    in_entry_[in_fill_[partner_[m]]++] = m;
-  }
 }
 
 }  // namespace vibro

@@ -21,12 +21,12 @@ namespace vibro {
 class PrunedPairList {
  public:
   // Keeps the entries of `list` with |x_i - x_j| < r_i + r_j + margin_m; zeroes the history of
-  // the others. `with_incoming`: also build the per-partner index.
+  // the others.
   // `contact_mass` is the m of each particle in m* (its body's mass for a clump member).
   // The kept entries' history moves into this list (shear(m), dense in entry order, which the
   // force loop reads and writes), until release_history() or the next prune() puts it back.
   void prune(VerletList& list, const std::vector<Vec3>& x, const std::vector<double>& radius,
-             const std::vector<double>& contact_mass, double margin_m, bool with_incoming);
+             const std::vector<double>& contact_mass, double margin_m);
   // Writes the entries' history back into the Verlet list they were pruned from (before it is
   // rebuilt); the list then holds all of it again.
   void release_history(VerletList& list);
@@ -55,16 +55,10 @@ class PrunedPairList {
   const double* reffs() const { return reff_.data(); }
   const double* meffs() const { return meff_.data(); }
 
-  // Entries m whose partner is j, by increasing owner.
-  int incoming_begin(std::size_t j) const { return in_offsets_[j]; }
-  int incoming_end(std::size_t j) const { return in_offsets_[j + 1]; }
-  int incoming(int q) const { return in_entry_[q]; }
-
  private:
   std::vector<int> offsets_{0};
   std::vector<int> owner_, partner_, slot_;
   std::vector<double> radsum_, reff_, meff_;
-  std::vector<int> in_offsets_, in_entry_, in_fill_;
   std::vector<int> dropped_;  // scratch of prune()
   std::vector<Vec3> shear_;
   bool holds_history_ = false;

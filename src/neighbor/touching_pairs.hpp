@@ -16,4 +16,9 @@ struct TouchingSplit {
 TouchingSplit split_touching(int e_begin, int e_end, const int* owner, const int* partner,
                              const double* radsum, const double* x, int* touching, int* open);
 
+// The same test over the listed entries entries[0 .. count), split in their order.
+TouchingSplit split_touching_listed(const int* entries, int count, const int* owner,
+                                    const int* partner, const double* radsum, const double* x,
+                                    int* touching, int* open);
+
 }  // namespace vibro
