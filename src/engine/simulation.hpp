@@ -256,6 +256,12 @@ class Simulation {
   std::vector<int> range_cut_;
   std::vector<double> range_share_;
   std::vector<std::vector<int>> cross_entries_;  // per range: entries with the partner beyond it
+  // Per range: the halo, the distinct partners of its cross entries, whose state (x, v, omega)
+  // its thread copies in one loop of independent loads before the cross pass (reading them
+  // entry by entry from another core's cache costs several times more), and each cross entry's
+  // slot in it.
+  std::vector<std::vector<int>> halo_particle_, cross_halo_slot_;
+  std::vector<std::vector<double>> halo_state_;  // per range: 9 doubles a slot
   std::vector<double> ledger_terms_;  // per grain x 3 (pair, wall, gravity), threaded ledger
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
   std::vector<double> kick_v3_, kick_w3_, gravity3_;

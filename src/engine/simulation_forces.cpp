@@ -92,13 +92,14 @@ void Simulation::pair_range(std::size_t i_begin, std::size_t i_end, bool update_
 
 namespace {
 
-// One pruned entry's contact-law inputs into lane q of the block.
-inline void pack_pair(ContactBlock& b, int q, int e, int i, int j, const Vec3* x, const Vec3* v,
-                      const Vec3* w, const double* radius, const Vec3* shear, const double* radsum,
-                      const double* reff, const double* meff) {
-  const Vec3 del = x[i] - x[j];
-  const Vec3 vr = v[i] - v[j];
-  const Vec3 ws = radius[i] * w[i] + radius[j] * w[j];
+// One pruned entry's contact-law inputs into lane q of the block (owner i, partner j).
+inline void pack_pair(ContactBlock& b, int q, int e, const Vec3& xi, const Vec3& vi,
+                      const Vec3& wi, double ri, const Vec3& xj, const Vec3& vj, const Vec3& wj,
+                      double rj, const Vec3* shear, const double* radsum, const double* reff,
+                      const double* meff) {
+  const Vec3 del = xi - xj;
+  const Vec3 vr = vi - vj;
+  const Vec3 ws = ri * wi + rj * wj;
   const Vec3& sh = shear[e];
   b.dx[q] = del.x(), b.dy[q] = del.y(), b.dz[q] = del.z();
   b.rsq[q] = del.x() * del.x() + del.y() * del.y() + del.z() * del.z();
@@ -146,7 +147,9 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
     for (int q = 0; q < n; ++q) {
       const int e = listed_e[q];
       if (kCross && partner[e] >= cross_from) continue;
-      pack_pair(b, lanes++, e, owner[e], partner[e], x, v, w, radius, shear, radsum, reff, meff);
+      const int i = owner[e], j = partner[e];
+      pack_pair(b, lanes++, e, x[i], v[i], w[i], radius[i], x[j], v[j], w[j], radius[j], shear,
+                radsum, reff, meff);
     }
     if (lanes > 0) {
       hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(lanes), b);
@@ -199,10 +202,11 @@ template void Simulation::pair_range_impl<true>(std::size_t, std::size_t, bool, 
 
 void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
   // The same touching test and contact law as the main pass (a lane's result does not depend
-  // on its place in a block), so these forces are the ones a serial pass forms. The results
-  // are stored densely: they are the data that crosses to the partner's thread.
+  // on its place in a block), on copies of the partners' state, so these forces are the ones a
+  // serial pass forms. The results are stored densely: they cross to the partner's thread.
   constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
   const std::vector<int>& entries = cross_entries_[static_cast<std::size_t>(r)];
+  const std::vector<int>& slots = cross_halo_slot_[static_cast<std::size_t>(r)];
   CrossContacts& out = parts_[static_cast<std::size_t>(r)].cross;
   out.entry.clear(), out.partner.clear(), out.force.clear(), out.ncft.clear(), out.overlap.clear();
   const double* radius = p_.radius.data();
@@ -210,28 +214,48 @@ void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
   const int* partner = pruned_.partners();
   const double* radsum = pruned_.radsums();
   Vec3* shear = pruned_.shear_data();
-  int touching_e[kBlock], open_e[kBlock];
+  {
+    const std::vector<int>& halo_particle = halo_particle_[static_cast<std::size_t>(r)];
+    double* h = halo_state_[static_cast<std::size_t>(r)].data();
+    for (const int j : halo_particle) {
+      const Vec3 &xj = p_.x[j], &vj = p_.v[j], &wj = p_.omega[j];
+      h[0] = xj.x(), h[1] = xj.y(), h[2] = xj.z();
+      h[3] = vj.x(), h[4] = vj.y(), h[5] = vj.z();
+      h[6] = wj.x(), h[7] = wj.y(), h[8] = wj.z();
+      h += 9;
+    }
+  }
+  const double* halo = halo_state_[static_cast<std::size_t>(r)].data();
+  int touching_q[kBlock], open_q[kBlock];
+  double partner_x[3 * kBlock];
   for (std::size_t c0 = 0; c0 < entries.size(); c0 += kBlock) {
     const int count = static_cast<int>(std::min<std::size_t>(kBlock, entries.size() - c0));
+    for (int q = 0; q < count; ++q) {
+      const double* h = halo + 9 * slots[c0 + static_cast<std::size_t>(q)];
+      partner_x[3 * q] = h[0], partner_x[3 * q + 1] = h[1], partner_x[3 * q + 2] = h[2];
+    }
     const TouchingSplit split =
-        split_touching_listed(entries.data() + c0, count, owner, partner, radsum,
-                              p_.x.data()->data(), touching_e, open_e);
-    for (int q = 0; q < split.open; ++q) shear[open_e[q]].setZero();
+        split_touching_listed(entries.data() + c0, count, owner, radsum, p_.x.data()->data(),
+                              partner_x, 3, touching_q, open_q);
+    for (int q = 0; q < split.open; ++q) shear[entries[c0 + static_cast<std::size_t>(open_q[q])]].setZero();
     if (split.touching == 0) continue;
-    for (int q = 0; q < split.touching; ++q) {
-      const int e = touching_e[q];
-      pack_pair(b, q, e, owner[e], partner[e], p_.x.data(), p_.v.data(), p_.omega.data(), radius,
-                shear, radsum, pruned_.reffs(), pruned_.meffs());
+    for (int m = 0; m < split.touching; ++m) {
+      const std::size_t c = c0 + static_cast<std::size_t>(touching_q[m]);
+      const int e = entries[c], i = owner[e], j = partner[e];
+      const double* h = halo + 9 * slots[c];
+      pack_pair(b, m, e, p_.x[i], p_.v[i], p_.omega[i], radius[i], Vec3(h[0], h[1], h[2]),
+                Vec3(h[3], h[4], h[5]), Vec3(h[6], h[7], h[8]), radius[j], shear, radsum,
+                pruned_.reffs(), pruned_.meffs());
     }
     hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(split.touching), b);
-    for (int q = 0; q < split.touching; ++q) {
-      const int e = touching_e[q];
+    for (int m = 0; m < split.touching; ++m) {
+      const int e = entries[c0 + static_cast<std::size_t>(touching_q[m])];
       out.entry.push_back(e);
       out.partner.push_back(partner[e]);
-      out.force.emplace_back(b.fx[q], b.fy[q], b.fz[q]);
-      out.ncft.emplace_back(b.gx[q], b.gy[q], b.gz[q]);
-      out.overlap.push_back(b.overlap[q]);
-      shear[e] = Vec3(b.sx[q], b.sy[q], b.sz[q]);
+      out.force.emplace_back(b.fx[m], b.fy[m], b.fz[m]);
+      out.ncft.emplace_back(b.gx[m], b.gy[m], b.gz[m]);
+      out.overlap.push_back(b.overlap[m]);
+      shear[e] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
     }
   }
 }

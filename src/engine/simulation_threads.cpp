@@ -129,15 +129,33 @@ void Simulation::set_range_cuts() {
     sum += cost(i);
   }
   cross_entries_.resize(ranges);
+  cross_halo_slot_.resize(ranges);
+  halo_particle_.resize(ranges);
+  halo_state_.resize(ranges);
+  std::vector<int> slot_of(n, -1);
   const int* partner = pruned_.partners();
   for (std::size_t r = 0; r < ranges; ++r) {
     std::vector<int>& cross = cross_entries_[r];
+    std::vector<int>& slots = cross_halo_slot_[r];
+    std::vector<int>& halo = halo_particle_[r];
     cross.clear();
+    slots.clear();
+    halo.clear();
     const int hi = range_cut_[r + 1];
     for (int e = pruned_.begin(static_cast<std::size_t>(range_cut_[r])); e < pruned_.begin(hi);
          ++e) {
-      if (partner[e] >= hi) cross.push_back(e);
+      const int j = partner[e];
+      if (j < hi) continue;
+      int& slot = slot_of[static_cast<std::size_t>(j)];
+      if (slot < 0) {
+        slot = static_cast<int>(halo.size());
+        halo.push_back(j);
+      }
+      cross.push_back(e);
+      slots.push_back(slot);
     }
+    for (const int j : halo) slot_of[static_cast<std::size_t>(j)] = -1;
+    halo_state_[r].resize(9 * halo.size());
   }
 }
 

@@ -16,9 +16,12 @@ struct TouchingSplit {
 TouchingSplit split_touching(int e_begin, int e_end, const int* owner, const int* partner,
                              const double* radsum, const double* x, int* touching, int* open);
 
-// The same test over the listed entries entries[0 .. count), split in their order.
+// The same test over the listed entries entries[0 .. count), with the partner of entries[q]
+// at partner_x + partner_stride * q (a copy of its position); `touching` and `open` receive the
+// positions q, in increasing order.
 TouchingSplit split_touching_listed(const int* entries, int count, const int* owner,
-                                    const int* partner, const double* radsum, const double* x,
-                                    int* touching, int* open);
+                                    const double* radsum, const double* x,
+                                    const double* partner_x, int partner_stride, int* touching,
+                                    int* open);
 
 }  // namespace vibro
