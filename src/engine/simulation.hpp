@@ -116,6 +116,10 @@ class Simulation {
   // machine falls back to one thread.
   int active_threads() const { return threads_; }
   void set_adaptive_threads(bool on) { adaptive_threads_ = on; }
+  // Fixes each thread's share of the work (one positive number per thread of the current
+  // count, normalised here; by default the shares follow the threads' measured times).
+  // Results do not depend on them: for tests and for timing a partition.
+  void pin_range_shares(std::vector<double> shares);
   const std::vector<std::shared_ptr<RigidBody>>& bodies() const { return bodies_; }
   // Index of the body grain i belongs to, or -1 for a free grain.
   int body_of(std::size_t i) const { return body_of_[i]; }
@@ -255,6 +259,7 @@ class Simulation {
   // has the fraction range_share_[r] of the estimated work, adjusted by the measured times.
   std::vector<int> range_cut_;
   std::vector<double> range_share_;
+  bool shares_pinned_ = false;
   std::vector<std::vector<int>> cross_entries_;  // per range: entries with the partner beyond it
   // Per range: the halo, the distinct partners of its cross entries, whose state (x, v, omega)
   // its thread copies in one loop of independent loads before the cross pass (reading them

@@ -46,10 +46,28 @@ void Simulation::set_threads(int threads) {
   activate_threads(threads);
 }
 
+void Simulation::pin_range_shares(std::vector<double> shares) {
+  if (shares.size() != static_cast<std::size_t>(requested_threads_)) {
+    throw InputError("pin_range_shares: " + std::to_string(shares.size()) + " shares for " +
+                     std::to_string(requested_threads_) + " threads");
+  }
+  double total = 0.0;
+  for (const double share : shares) {
+    if (!(share > 0.0)) throw InputError("a thread's share of the work must be positive");
+    total += share;
+  }
+  for (double& share : shares) share /= total;
+  range_share_ = std::move(shares);
+  shares_pinned_ = true;
+  if (setup_done_ && threads_ > 1) prune_pairs();
+}
+
 void Simulation::activate_threads(int threads) {
   threads_ = threads;
   parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
-  range_share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
+  if (!shares_pinned_ || range_share_.size() != static_cast<std::size_t>(threads_)) {
+    range_share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
+  }
   // The threaded pass needs the per-partner index and the owner cut of a fresh pruning
   // (pruning is exact at any step, so re-pruning changes nothing).
   pruned_valid_ = false;
@@ -91,7 +109,7 @@ void Simulation::set_range_cuts() {
   const std::size_t ranges = static_cast<std::size_t>(threads_);
   // Shares from the measured times: range r did share_r of the estimated work in busy_r
   // seconds a step; the new shares equalise the times at those rates (half way, against noise).
-  bool timed = true;
+  bool timed = !shares_pinned_;
   for (const ThreadPart& q : parts_)
     timed = timed && q.busy_steps >= kMinTimedSteps && q.busy_s > 0;
   if (timed) {

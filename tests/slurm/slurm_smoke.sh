@@ -211,10 +211,11 @@ import yaml
 from dem_points import all_points
 
 def planned(log):
-    """SLURM job id -> (rule, threads, resources) from Snakemake's log of the run."""
+    """SLURM job id -> (rule, threads, resources) from Snakemake's log of the run (a job's block
+    starts with `rule`, `localrule` or, for dem_thread_choice, `checkpoint`)."""
     jobs, out, cur = {}, {}, None
     for ln in open(log).read().splitlines():
-        m = re.match(r"(local)?rule (\w+):$", ln)
+        m = re.match(r"(local)?(?:rule|checkpoint) (\w+):$", ln)
         if m:
             cur = {"rule": m[2], "threads": 1, "res": {}, "local": bool(m[1])}
         elif cur is not None and (m := re.match(r"\s+jobid: (\d+)$", ln)):
@@ -240,8 +241,15 @@ assert sorted(plan, key=int) == [r[0] for r in rows], ("submitted vs sacct", sor
 assert not any(j["local"] for j in plan.values()), "a localrule was submitted"
 t = cfg["dem"]["time"]
 steps = (t["transient"] + t["measure"]) / t["dt"]
-want = {"dem_run": (cfg["dem"]["threads"], "1000M", int(10 + 2 * steps / 2000.0 / 60)),
-        "dem_pack": (cfg["dem"]["threads"], "1000M", 30)}
+# dem.threads auto: the runs take the measured choice, the packings one thread.
+if cfg["dem"]["threads"] == "auto":
+    import json
+    run_threads = json.load(open("results/smoke/dem/thread_choice.json"))["threads"]
+    pack_threads = 1
+else:
+    run_threads = pack_threads = cfg["dem"]["threads"]
+want = {"dem_run": (run_threads, "1000M", int(10 + 2 * steps / 2000.0 / 60)),
+        "dem_pack": (pack_threads, "1000M", 30)}
 seen = {}
 for jobid, name, account, part, cpus, mem, limit, state in rows:
     job = plan[jobid]

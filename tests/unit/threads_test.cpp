@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/errors.hpp"
 #include "engine/thread_choice.hpp"
 #include "io/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
@@ -99,6 +100,62 @@ TEST(Threads, SwitchingThreadCountMidRunChangesNoBit) {
     ASSERT_EQ(straight->particles().x[i], switched->particles().x[i]) << "grain " << i;
   }
   EXPECT_EQ(straight->ledger().work_pair, switched->ledger().work_pair);
+}
+
+// The rheometer: a vane and a glued lid whose members are partners of grains in every range, a
+// lid that carries a wall, the drive's power.
+const char* kRheometer = R"(
+scene:
+  kind: rheometer
+  count: 600
+  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, height: 0.07}
+  blade: {center_z: 0.014}
+  prepare: {settle_time: 0.03, compact: {amplitude: 3.0e-4, frequency: 50, time: 0.02},
+            rest_time: 0.01, lid_settle_time: 0.02}
+  amplitude: 5.8e-5
+  frequency: 100
+  pressure: 92
+  torque: 0.006
+time: {dt: 1.0e-5, transient: 0.005, measure: 0.005}
+output: {energy: true}
+seed: 2
+)";
+
+TEST(Threads, ShareOfEachThreadChangesNoBitWithBodies) {
+  // Any partition of the particles gives the same bits: the cross pairs (grain-grain at the
+  // cut, grain-vane across every range) are added in the serial order wherever the cut lies,
+  // also with a range that holds no grain at all.
+  auto run_with = [&](int threads, const std::vector<double>& shares) {
+    auto sim = build_scene(io::parse_dem_config(kRheometer, "."));  // prepared on one thread
+    sim->set_threads(threads);
+    sim->set_adaptive_threads(false);
+    if (!shares.empty()) sim->pin_range_shares(shares);
+    sim->run(800);
+    return sim;
+  };
+  auto one = run_with(1, {});
+  for (const auto& [threads, shares] : std::vector<std::pair<int, std::vector<double>>>{
+           {2, {0.5, 0.5}}, {2, {0.97, 0.03}}, {2, {1e-6, 1.0}}, {3, {0.2, 0.5, 0.3}}}) {
+    auto many = run_with(threads, shares);
+    const std::string what = std::to_string(threads) + " threads, first share " +
+                             std::to_string(shares[0]);
+    for (std::size_t i = 0; i < one->particles().size(); ++i) {
+      ASSERT_EQ(one->particles().x[i], many->particles().x[i]) << what << ", particle " << i;
+      ASSERT_EQ(one->particles().v[i], many->particles().v[i]) << what << ", particle " << i;
+      ASSERT_EQ(one->particles().omega[i], many->particles().omega[i])
+          << what << ", particle " << i;
+    }
+    EXPECT_EQ(one->ledger().work_pair, many->ledger().work_pair) << what;
+    EXPECT_EQ(one->ledger().work_walls_injected, many->ledger().work_walls_injected) << what;
+    EXPECT_EQ(one->contact_count(), many->contact_count()) << what;
+  }
+}
+
+TEST(Threads, PinnedSharesAreChecked) {
+  auto sim = make(2);
+  EXPECT_THROW(sim->pin_range_shares({1.0}), InputError);
+  EXPECT_THROW(sim->pin_range_shares({1.0, 0.0}), InputError);
+  EXPECT_NO_THROW(sim->pin_range_shares({1.0, 3.0}));
 }
 
 }  // namespace

@@ -42,7 +42,10 @@ experiment:
 dem:
   enabled: true
   base: workflow/config/dem/rheometer.yaml
-  threads: 1
+  # Threads per run from timings on the machine that runs the workflow (rule dem_thread_choice:
+  # the snapshot run with 1 .. max threads, at most cores // runs per run of the sweep).
+  threads: auto
+  thread_probe: {steps: 4000, rounds: 3}
   checkpoint_every: 500000   # steps; a killed run resumes from its last checkpoint
   # The seed's t0 = 13 s and T = 33 s, 3 independent packings, SPEC section 5b's grids.
   # The preparation: the compacting shaken pour (1 mm at 50 Hz for 0.5 s, tapered off over 8 s;

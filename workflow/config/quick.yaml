@@ -36,7 +36,10 @@ experiment:
 dem:
   enabled: true
   base: workflow/config/dem/rheometer.yaml
-  threads: 1
+  # Threads per run from timings on the machine that runs the workflow (rule dem_thread_choice:
+  # the snapshot run with 1 .. max threads, at most cores // runs per run of the sweep).
+  threads: auto
+  thread_probe: {steps: 2000, rounds: 3}
   checkpoint_every: 50000   # steps; a killed run resumes from its last checkpoint
   # Shortened windows (the seed: 13 + 33 s), one seed, seven frequencies up to 1000 Hz (so that
   # K(f) can turn over at A = 6 um, as the paper grid lets it); 159 runs.

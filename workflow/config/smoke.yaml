@@ -44,7 +44,10 @@ experiment:
 dem:
   enabled: true
   base: workflow/config/dem/rheometer.yaml
-  threads: 1
+  # Threads per run from timings on the machine that runs the workflow (rule dem_thread_choice:
+  # the snapshot run with 1 .. max threads, at most cores // runs per run of the sweep).
+  threads: auto
+  thread_probe: {steps: 600, rounds: 3}
   checkpoint_every: 3000   # steps; a killed run resumes from its last checkpoint
   # Tiny windows: every figure and claim runs, most verdicts are "insufficient data" or noise.
   time: {dt: 1.0e-5, transient: 0.02, measure: 0.05}

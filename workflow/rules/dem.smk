@@ -44,6 +44,52 @@ def dem_runtime_min(steps_per_s=2000.0):
     return int(10 + 2 * steps / steps_per_s / 60)
 
 
+# Threads per DEM job (config dem.threads): a number, or `auto`: chosen from a measurement on the
+# machine that runs the workflow (rule dem_thread_choice, scripts/thread_choice.py): the scale's
+# snapshot run timed with 1 .. dem.max_threads threads, at most cores // jobs threads per job of
+# the sweep (separate jobs fill the cores better than threads), all cores for a job that runs
+# alone (the viewing run). Packings use one thread under `auto` (the timing needs a packing).
+DEM_THREAD_CHOICE = f"{RES}/dem/thread_choice.json"
+
+
+def dem_threads_auto():
+    return DEM["threads"] == "auto"
+
+
+def dem_thread_choice_input(wildcards=None):
+    return [DEM_THREAD_CHOICE] if dem_threads_auto() else []
+
+
+def _chosen_threads(key):
+    with open(checkpoints.dem_thread_choice.get().output[0]) as f:
+        return int(json.load(f)[key])
+
+
+def dem_threads(wildcards=None):
+    """Threads of one job of the sweep."""
+    return _chosen_threads("threads") if dem_threads_auto() else int(DEM["threads"])
+
+
+def dem_threads_alone(wildcards=None):
+    """Threads of a job that runs by itself (the viewing run)."""
+    return _chosen_threads("threads_alone") if dem_threads_auto() else int(DEM["threads"])
+
+
+def dem_cores():
+    """Cores a DEM job may use: the workflow's --cores, at most this machine's (under --slurm,
+    where --cores may be unset or a count of jobs, this machine's)."""
+    machine = os.cpu_count() or 1
+    try:
+        given = workflow.cores
+    except WorkflowError:  # no --cores (SLURM)
+        given = None
+    return max(1, min(int(given), machine)) if given else machine
+
+
+def dem_pack_threads(wildcards=None):
+    return 1 if dem_threads_auto() else int(DEM["threads"])
+
+
 wildcard_constraints:
     variant="vane|novane|wallpower|plate",
     kind="|".join(PACKING_KINDS),
@@ -89,7 +135,7 @@ rule dem_pack:
     params:
         vibro_sha256=file_digest(VIBRO),
         scratch=lambda w: f"{RES}/dem/packings/.{w.kind}_p{w.p}_s{w.seed}.h5",
-    threads: DEM["threads"]
+    threads: dem_pack_threads()
     resources:
         runtime=30,
         mem_mb=1000,
@@ -125,6 +171,7 @@ rule dem_run:
         config=f"{RES}/dem/runs/{{variant}}/p{{p}}_s{{seed}}/A{{A}}um_f{{f}}Hz.yaml",
         packing=lambda w: f"{RES}/dem/packings/{dem_packing_kind(w.variant)}_p{w.p}_s{w.seed}.csv",
         vibro=ancient(VIBRO),
+        thread_choice=dem_thread_choice_input,
     output:
         f"{RES}/dem/runs/{{variant}}/p{{p}}_s{{seed}}/A{{A}}um_f{{f}}Hz.h5",
     log:
@@ -139,7 +186,7 @@ rule dem_run:
         # the run's config belongs to an earlier config and is discarded.
         checkpoint=(f"--checkpoint-every {DEM['checkpoint_every']} --resume"
                     if DEM.get("checkpoint_every", 0) > 0 else ""),
-    threads: DEM["threads"]
+    threads: dem_threads
     resources:
         runtime=dem_runtime_min(),
         mem_mb=1000,
@@ -150,6 +197,36 @@ rule dem_run:
         " rm -f {output}.ckpt {output}.spool; fi && "
         "{input.vibro} dem {input.config} --out {output} --threads {threads} {params.checkpoint}"
         " 2>> {log}"
+
+
+checkpoint dem_thread_choice:
+    """Threads per DEM job from timings of the snapshot run on this machine (dem.threads: auto)."""
+    input:
+        config=lambda w: dem_run_file(dem_snapshot_point(), "yaml"),
+        packing=lambda w: (f"{RES}/dem/packings/{dem_packing_kind(dem_snapshot_point()['variant'])}"
+                           f"_p{dem_snapshot_point()['p']}_s1.csv"),
+        vibro=ancient(VIBRO),
+        script="workflow/scripts/thread_choice.py",
+    output:
+        DEM_THREAD_CHOICE,
+    log:
+        f"{RES}/logs/dem/thread_choice.log",
+    params:
+        vibro_sha256=file_digest(VIBRO),
+        jobs=len(all_points(DEM)),
+        steps=DEM.get("thread_probe", {}).get("steps", 2000),
+        rounds=DEM.get("thread_probe", {}).get("rounds", 3),
+    # Every core it times: no other job runs beside the timings. The cores are a resource, not a
+    # param: a dry run without --cores must not find the choice out of date.
+    threads: min(int(DEM.get("max_threads", dem_cores())), dem_cores())
+    resources:
+        runtime=30,
+        mem_mb=1000,
+        choice_cores=dem_cores(),
+    shell:
+        "{PY} {input.script} --vibro {input.vibro} --config {input.config} --max-threads {threads}"
+        " --jobs {params.jobs} --cores {resources.choice_cores} --steps {params.steps}"
+        " --rounds {params.rounds} --out {output} 2> {log}"
 
 
 rule dem_summarize:

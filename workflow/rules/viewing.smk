@@ -44,13 +44,14 @@ rule viewing_run:
         config=f"{VIEW}/run.yaml",
         packing=rules.viewing_run_config.input.packing,
         vibro=ancient(VIBRO),
+        thread_choice=dem_thread_choice_input,
     output:
         f"{VIEW}/run.h5",
     log:
         f"{RES}/logs/viewing_run.log",
     params:
         vibro_sha256=file_digest(VIBRO),
-    threads: DEM["threads"]
+    threads: dem_threads_alone
     resources:
         runtime=dem_runtime_min(),
         mem_mb=1000,

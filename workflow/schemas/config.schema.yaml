@@ -175,7 +175,24 @@ properties:
     properties:
       enabled: {type: boolean, description: "false: the DEM figures and claims are skipped"}
       base: {type: string, description: "base vibro config of every DEM job"}
-      threads: {type: integer, minimum: 1, description: "OpenMP threads per DEM job"}
+      threads:
+        description: >-
+          threads per DEM job: a count, or auto (chosen from timings on this machine, rule
+          dem_thread_choice; packings then use one thread)
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {const: auto}
+      max_threads:
+        type: integer
+        minimum: 1
+        description: "dem.threads auto: the most threads timed (default: the cores the workflow may use)"
+      thread_probe:
+        type: object
+        additionalProperties: false
+        description: "dem.threads auto: the timing runs of the snapshot point"
+        properties:
+          steps: {type: integer, minimum: 2, default: 2000, description: "steps per timing run"}
+          rounds: {type: integer, minimum: 1, default: 3, description: "timings per count (minimum kept)"}
       checkpoint_every:
         type: integer
         minimum: 0
