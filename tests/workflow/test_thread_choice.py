@@ -9,7 +9,7 @@ import textwrap
 import pytest
 import yaml
 
-from conftest import REPO
+from conftest import REPO, SNAKEMAKE
 from thread_choice import choose_threads, probe_config
 
 SCRIPT = REPO / "workflow" / "scripts" / "thread_choice.py"
@@ -131,3 +131,52 @@ def test_a_failed_timing_run_fails_the_job_without_a_record(fake_run):
     assert "--threads 2 --fixed-threads` failed (exit 2)" in res.stderr
     assert "stand-in failure" in res.stderr
     assert not out.exists()
+
+
+def dry_run_jobs(tmp_path, threads):
+    """(rule, threads) of every job of a smoke-scale dry run with dem.threads = `threads`."""
+    import re
+    import shutil
+    if not shutil.which(SNAKEMAKE):
+        pytest.skip("Snakemake 7 not installed")
+    cfg = yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())
+    cfg["dem"]["threads"] = threads
+    cfg["results"] = str(tmp_path / "results")  # nothing made yet: every job is planned
+    path = tmp_path / "threads.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    out = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "-c2", "--nolock",
+                          "--configfile", str(path)], cwd=REPO, capture_output=True, text=True,
+                         timeout=300)
+    jobs, cur = [], None
+    for ln in (out.stdout + out.stderr).splitlines():
+        if m := re.match(r"(?:local)?(?:rule|checkpoint) (\w+):$", ln):
+            cur = [m[1], 1]
+            jobs.append(cur)
+        elif cur is not None and (m := re.match(r"\s+threads: (\d+)$", ln)):
+            cur[1] = int(m[1])
+    return out, jobs
+
+
+def test_a_fixed_count_needs_no_measurement(tmp_path):
+    out, jobs = dry_run_jobs(tmp_path, 2)
+    assert out.returncode == 0, out.stderr[-2000:]
+    rules = {rule for rule, _ in jobs}
+    assert "dem_thread_choice" not in rules
+    assert {t for rule, t in jobs if rule in ("dem_run", "dem_pack")} == {2}
+
+
+def test_auto_plans_the_measurement_first_and_packs_on_one_thread(tmp_path):
+    out, jobs = dry_run_jobs(tmp_path, "auto")
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert [rule for rule, _ in jobs].count("dem_thread_choice") == 1
+    assert {t for rule, t in jobs if rule == "dem_pack"} == {1}
+    # The timing takes every core it may use (-c2 here), so nothing runs beside it.
+    assert [t for rule, t in jobs if rule == "dem_thread_choice"] == [min(2, os.cpu_count())]
+
+
+def test_a_thread_count_that_is_neither_a_number_nor_auto_is_refused(tmp_path):
+    out, _ = dry_run_jobs(tmp_path, "many")
+    assert out.returncode != 0
+    text = out.stdout + out.stderr
+    # The schema names the value, the key and what it may be.
+    assert "'many' is not valid" in text and "['dem']['threads']" in text and "auto" in text
