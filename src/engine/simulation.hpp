@@ -149,7 +149,7 @@ class Simulation {
   void pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                        OverlapStats& stats, const CrossContacts* cross);
   // Threads: the contacts of range r's cross entries (owner in r, partner in a later range),
-  // with history update, to the per-entry arrays; then the partner sides that range r's
+  // with history update, to its dense cross list; then the partner sides that range r's
   // particles get from the cross entries of earlier ranges, in list order.
   void cross_pair_pass(int r, bool update_history, ContactBlock& b);
   void add_incoming_cross(int r);
