@@ -33,6 +33,10 @@ constexpr std::int64_t kMinTimedSteps = 8;
 
 void Simulation::set_threads(int threads) {
   if (threads < 1) throw InputError("threads must be at least 1, got " + std::to_string(threads));
+  if (threads != requested_threads_) {
+    shares_pinned_ = false;  // shares belong to a thread count
+    range_share_.clear();
+  }
   requested_threads_ = threads;
   team_.reset();
   thread_blocks_.clear();
@@ -65,10 +69,12 @@ void Simulation::pin_range_shares(std::vector<double> shares) {
 void Simulation::activate_threads(int threads) {
   threads_ = threads;
   parts_.assign(static_cast<std::size_t>(threads_), ThreadPart{});
-  if (!shares_pinned_ || range_share_.size() != static_cast<std::size_t>(threads_)) {
+  // The shares learnt (or pinned) for this count are kept across the adaptive choice's
+  // switches, so that its timing window of N threads starts balanced.
+  if (threads_ > 1 && range_share_.size() != static_cast<std::size_t>(threads_)) {
     range_share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
   }
-  // The threaded pass needs the per-partner index and the owner cut of a fresh pruning
+  // The threaded pass needs the cuts, cross entries and halo of a fresh pruning
   // (pruning is exact at any step, so re-pruning changes nothing).
   pruned_valid_ = false;
   wall_zero_pending_ = 2;  // the wall-force arrays may be stale after direct passes
