@@ -71,13 +71,15 @@ class Simulation {
     std::vector<double> power;
     std::vector<int> reaction_wall;
     std::vector<double> reaction_z;
+    void clear() { power.clear(), reaction_wall.clear(), reaction_z.clear(); }
   };
-  // A range's cross entries that touch now (list order): entry, partner, force on the owner,
-  // n x F_t, overlap.
+  // A range's cross entries that touch now (list order): partner, force on the owner, n x F_t,
+  // overlap.
   struct CrossContacts {
-    std::vector<int> entry, partner;
+    std::vector<int> partner;
     std::vector<Vec3> force, ncft;
     std::vector<double> overlap;
+    void clear() { partner.clear(), force.clear(), ncft.clear(), overlap.clear(); }
   };
   explicit Simulation(SimulationSetup setup);
 

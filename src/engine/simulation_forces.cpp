@@ -208,7 +208,7 @@ void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
   const std::vector<int>& entries = cross_entries_[static_cast<std::size_t>(r)];
   const std::vector<int>& slots = cross_halo_slot_[static_cast<std::size_t>(r)];
   CrossContacts& out = parts_[static_cast<std::size_t>(r)].cross;
-  out.entry.clear(), out.partner.clear(), out.force.clear(), out.ncft.clear(), out.overlap.clear();
+  out.clear();
   const double* radius = p_.radius.data();
   const int* owner = pruned_.owners();
   const int* partner = pruned_.partners();
@@ -237,7 +237,8 @@ void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
     const TouchingSplit split =
         split_touching_listed(entries.data() + c0, count, owner, radsum, p_.x.data()->data(),
                               partner_x, 3, touching_q, open_q);
-    for (int q = 0; q < split.open; ++q) shear[entries[c0 + static_cast<std::size_t>(open_q[q])]].setZero();
+    for (int q = 0; q < split.open; ++q)
+      shear[entries[c0 + static_cast<std::size_t>(open_q[q])]].setZero();
     if (split.touching == 0) continue;
     for (int m = 0; m < split.touching; ++m) {
       const std::size_t c = c0 + static_cast<std::size_t>(touching_q[m]);
@@ -250,7 +251,6 @@ void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
     hertz_history_block(mat_, dt_, update_history, static_cast<std::size_t>(split.touching), b);
     for (int m = 0; m < split.touching; ++m) {
       const int e = entries[c0 + static_cast<std::size_t>(touching_q[m])];
-      out.entry.push_back(e);
       out.partner.push_back(partner[e]);
       out.force.emplace_back(b.fx[m], b.fy[m], b.fz[m]);
       out.ncft.emplace_back(b.gx[m], b.gy[m], b.gz[m]);

@@ -42,7 +42,7 @@ void Simulation::set_threads(int threads) {
   thread_blocks_.clear();
   if (threads > 1) {
     // Slots: range r's cross entries computed (r), range r's forces summed (threads + r).
-    team_ = std::make_unique<ThreadTeam>(threads, 20000, 2 * threads);
+    team_ = std::make_unique<ThreadTeam>(threads, 2 * threads);
     for (int k = 0; k < threads; ++k) thread_blocks_.push_back(std::make_unique<ContactBlock>());
   }
   next_probe_step_ = step_;
@@ -205,9 +205,7 @@ double Simulation::forces_threaded(int r, bool update_history) {
     cross_pair_pass(r, update_history, block);
     team_->post(r);
   }
-  part.wall_terms.power.clear();
-  part.wall_terms.reaction_wall.clear();
-  part.wall_terms.reaction_z.clear();
+  part.wall_terms.clear();
   wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
   std::fill(f_pair_.begin() + static_cast<std::ptrdiff_t>(lo),
             f_pair_.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
@@ -250,8 +248,8 @@ void Simulation::finish_forces_threaded() {
   double power = 0.0;
   std::fill(wall_reaction_.begin(), wall_reaction_.end(), 0.0);
   for (const ThreadPart& part : parts_) {
-    for (const double p : part.wall_terms.power) power += p;
     const WallTerms& terms = part.wall_terms;
+    for (const double p : terms.power) power += p;
     for (std::size_t c = 0; c < terms.reaction_z.size(); ++c) {
       wall_reaction_[static_cast<std::size_t>(terms.reaction_wall[c])] -= terms.reaction_z[c];
     }

@@ -9,7 +9,7 @@
 
 namespace vibro {
 
-ThreadTeam::ThreadTeam(int threads, int spin_iterations, int slots)
+ThreadTeam::ThreadTeam(int threads, int slots, int spin_iterations)
     : size_(threads < 1 ? 1 : threads),
       spin_(spin_iterations),
       posted_(std::make_unique<Flag[]>(static_cast<std::size_t>(slots < 0 ? 0 : slots))) {

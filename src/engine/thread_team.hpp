@@ -16,9 +16,9 @@ namespace vibro {
 
 class ThreadTeam {
  public:
-  // `threads` members in all, the calling thread included; spin_iterations bounds the busy
-  // wait of a waiting member before it sleeps.
-  explicit ThreadTeam(int threads, int spin_iterations = 20000, int slots = 0);
+  // `threads` members in all, the calling thread included; `slots` one-way signals (post,
+  // await); spin_iterations bounds the busy wait of a waiting member before it sleeps.
+  explicit ThreadTeam(int threads, int slots = 0, int spin_iterations = 20000);
   ~ThreadTeam();
   ThreadTeam(const ThreadTeam&) = delete;
   ThreadTeam& operator=(const ThreadTeam&) = delete;

@@ -23,6 +23,12 @@ def dem_study_points(name):
     return study_points(DEM, name)
 
 
+def dem_snapshot_packing():
+    """The packing the snapshot point's runs start from (its first seed's)."""
+    pt = dem_snapshot_point()
+    return f"{RES}/dem/packings/{dem_packing_kind(pt['variant'])}_p{pt['p']}_s1.csv"
+
+
 def dem_snapshot_point():
     s = DEM["snapshot"]
     return dict(variant=s["variant"], A=dem_num(s["amplitude_m"] * 1e6), f=dem_num(s["frequency_Hz"]),
@@ -203,8 +209,7 @@ checkpoint dem_thread_choice:
     """Threads per DEM job from timings of the snapshot run on this machine (dem.threads: auto)."""
     input:
         config=lambda w: dem_run_file(dem_snapshot_point(), "yaml"),
-        packing=lambda w: (f"{RES}/dem/packings/{dem_packing_kind(dem_snapshot_point()['variant'])}"
-                           f"_p{dem_snapshot_point()['p']}_s1.csv"),
+        packing=lambda w: dem_snapshot_packing(),
         vibro=ancient(VIBRO),
         script="workflow/scripts/thread_choice.py",
     output:

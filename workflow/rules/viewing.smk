@@ -19,8 +19,7 @@ localrules: viewing_run_config, viewing_bundle, fig2_movie, viewing
 rule viewing_run_config:
     input:
         base=DEM["base"],
-        packing=lambda w: (f"{RES}/dem/packings/{dem_packing_kind(dem_snapshot_point()['variant'])}"
-                           f"_p{dem_snapshot_point()['p']}_s1.csv"),
+        packing=lambda w: dem_snapshot_packing(),
         script="workflow/scripts/dem_config.py",
     output:
         f"{VIEW}/run.yaml",
