@@ -285,6 +285,9 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
   out.vane_angle_rad = b2.vane ? b2.vane->angle() : 0.0;
   out.metrics = measure_packing(r, out.grains, out.lid_z_m, r.lid_model == "plate");
   out.metrics_recorded = true;
+  // The grains leave in x order (the metrics above are those of the pour order, bit for bit):
+  // the runs from this packing split it between threads by planes (sort_along_x).
+  sort_along_x(out.grains);
   out.preparation = preparation_of(r);
   return out;
 }

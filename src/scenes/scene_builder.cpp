@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -169,6 +170,20 @@ void sort_spatially(ParticleState& p, double cell) {
   ParticleState sorted;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = key[k].second;
+    sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
+               p.mass[i]);
+  }
+  p = std::move(sorted);
+}
+
+void sort_along_x(ParticleState& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p.x[a].x() < p.x[b].x(); });
+  ParticleState sorted;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
     sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
                p.mass[i]);
   }

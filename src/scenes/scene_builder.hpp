@@ -27,6 +27,11 @@ SimulationSetup common_setup(const io::DemConfig& c);
 void check_dt(const io::DemConfig& c, const ParticleState& grains);
 // Orders grains by cell (one `cell` per cell, z then y then x) and renumbers ids in that order.
 void sort_spatially(ParticleState& p, double cell);
+// Orders grains by x (ties by their current order) and renumbers ids in that order. Threads own
+// contiguous index ranges, so in this order a range boundary is a plane across the bed: in the
+// rheometer's flat bed about 280 contact candidates cross it, against about 830 for the
+// z-layered order of sort_spatially (bench/NOTES.md).
+void sort_along_x(ParticleState& p);
 
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
                          double overlap_tolerance);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -16,6 +17,7 @@
 #include "io/dem_config.hpp"
 #include "observe/dem_run.hpp"
 #include "scenes/rheometer.hpp"
+#include "scenes/rheometer_packing.hpp"
 #include "scenes/scene_builder.hpp"
 #include "restart_check.hpp"
 
@@ -129,6 +131,55 @@ TEST_F(Rheometer, RunFromAPackingIsDeterministic) {
   EXPECT_EQ(a["mean_omega_deg_s"], b["mean_omega_deg_s"]);
   EXPECT_EQ(a["K"], b["K"]);
   EXPECT_EQ(a["lid_z_mean"], b["lid_z_mean"]);
+}
+
+// A prepared packing lists its grains along x (the threads' index ranges are then cut by
+// planes, see sort_along_x), and the order is a labelling only: the same packing listed in
+// reverse forms every contact sum in another order, so a run from it agrees to round-off.
+TEST_F(Rheometer, PackingIsListedAlongXAndTheOrderIsALabelling) {
+  const io::DemConfig base =
+      io::parse_dem_config(scene_yaml("") + "time: {transient: 1, measure: 1}\n", ".");
+  const RheometerPacking packing = read_rheometer_packing(packing_path(), base.rheo);
+  const ParticleState& g = packing.grains;
+  ASSERT_EQ(g.size(), 600u);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    EXPECT_EQ(g.id[i], static_cast<std::int64_t>(i) + 1);
+    if (i > 0) {
+      EXPECT_LE(g.x[i - 1].x(), g.x[i].x()) << "grain " << i;
+    }
+  }
+  RheometerPacking reversed = packing;
+  reversed.grains = ParticleState{};
+  for (std::size_t k = g.size(); k-- > 0;) {
+    reversed.grains.add(static_cast<std::int64_t>(g.size() - k), g.x[k], g.v[k], g.omega[k],
+                        g.radius[k], g.mass[k]);
+  }
+  const std::string reversed_path = (work_dir() / "packing_reversed.csv").string();
+  write_rheometer_packing(reversed_path, base.rheo, reversed);
+  auto run_from = [&](const std::string& path, const std::string& name) {
+    std::ostringstream y;
+    y << scene_yaml("") << "  packing: " << path << "\n  amplitude: 2.0e-4\n  frequency: 50"
+      << "\ntime: {dt: 1.0e-5, transient: 0.001, measure: 0.004}\n"
+      << "output: {every: 100000, observe_every: 10, trajectory: false, energy: false}\n";
+    DemRunOptions opt;
+    opt.out_path = (work_dir() / (name + ".h5")).string();
+    return run_dem(io::parse_dem_config(y.str(), "."), opt).values;
+  };
+  auto a = run_from(packing_path(), "order_x");
+  auto b = run_from(reversed_path, "order_reversed");
+  auto rel = [&](const char* key) { return std::abs(a[key] - b[key]) / std::abs(a[key]); };
+  std::cout << "listed along x against reversed, relative differences: K " << rel("K")
+            << ", lid z " << rel("lid_z_mean") << ", <Omega> " << rel("mean_omega_deg_s")
+            << "\n";
+  // Sums in another order differ by round-off, which the bed's chaos amplifies: over these 500
+  // steps measured 5e-15 (K), 2e-16 (lid z), 3e-15 (<Omega>). 1e-10 leaves four decades for
+  // other compilers and instruction sets; a contact missed or counted twice in either order
+  // would move K by far more.
+  EXPECT_LT(rel("K"), 1e-10);
+  EXPECT_LT(rel("lid_z_mean"), 1e-10);
+  EXPECT_LT(rel("mean_omega_deg_s"), 1e-10);
+  // Not the same bits, or the order would not have been changed at all.
+  EXPECT_NE(a["K"], b["K"]);
 }
 
 TEST_F(Rheometer, PackingFromAnotherGeometryIsRefused) {
