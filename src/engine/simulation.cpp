@@ -92,6 +92,7 @@ void Simulation::build_lists() {
   }
   x_at_build_ = p_.x;
   moved_since_build_ = 0.0;
+  exact_test_due_ = false;
   // Grains may have left the wall list: the next two passes (this one and the one whose
   // swapped-in buffer still holds the old list's values) clear the wall-force arrays.
   wall_zero_pending_ = 2;
@@ -200,7 +201,15 @@ double Simulation::wall_displacement() const {
   return wall_disp;
 }
 
-void Simulation::update_lists(double max_speed_sq) {
+double Simulation::max_displacement_sq(std::size_t i_begin, std::size_t i_end,
+                                       double max_sq) const {
+  for (std::size_t i = i_begin; i < i_end; ++i) {
+    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
+  }
+  return max_sq;
+}
+
+void Simulation::update_lists(double max_speed_sq, double kicked_disp_sq) {
   // This step moved every particle by at most dt |v|max (members: their body's velocity at
   // the member, set by initial_integrate); the sum of these bounds since a build or pruning
   // bounds the displacement since then (with slack for the rounding of x += dt v).
@@ -213,11 +222,13 @@ void Simulation::update_lists(double max_speed_sq) {
   // decisions as testing every step.
   bool rebuild = false;
   if (moved_since_build_ + wall_displacement() > 0.5 * skin_) {
-    double max_sq = 0.0;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-    }
+    // A maximum: the same value whichever threads formed its parts.
+    const double max_sq =
+        kicked_disp_sq >= 0.0
+            ? max_displacement_sq(kick_count_, p_.size(), kicked_disp_sq)
+            : max_displacement_sq(0, p_.size(), 0.0);
     rebuild = needs_rebuild(max_sq);
+    exact_test_due_ = !rebuild;
   }
   if (rebuild) {
     build_lists();

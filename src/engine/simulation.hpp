@@ -170,8 +170,13 @@ class Simulation {
   // returns false if a velocity or position became non-finite.
   bool kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq);
   // Rebuilds or prunes the lists when the particles may have moved too far (exactly the
-  // decisions of LAMMPS' per-step displacement test for the Verlet list).
-  void update_lists(double max_speed_sq);
+  // decisions of LAMMPS' per-step displacement test for the Verlet list). `kicked_disp_sq`,
+  // if not negative, is the largest squared displacement since the build of the kicked
+  // particles [0, kick_count_) (the threads form it over their ranges); the rest are measured
+  // here.
+  void update_lists(double max_speed_sq, double kicked_disp_sq = -1.0);
+  // Largest |x_i - x_at_build_i|^2 over [i_begin, i_end), and at least `max_sq`.
+  double max_displacement_sq(std::size_t i_begin, std::size_t i_end, double max_sq) const;
   double wall_displacement() const;  // of the walls since the last build [m]
   // With the ledger off (one thread) the force pass accumulates straight into p_.f and
   // p_.torque, and gravity is added by the next kick (here at setup).
@@ -190,14 +195,16 @@ class Simulation {
   void begin_ledger_step();  // the ledger's previous-step parts, before a step
   void check_finite() const;
   void step_threaded();
-  // Range r's part of the threaded force pass: walls, then pairs, summed into p_.f, p_.torque;
-  // returns the seconds spent waiting for earlier ranges' cross entries.
+  // Range r's part of the threaded force pass: walls, then pairs, summed into p_.f, p_.torque
+  // (forming forces in place: pairs, then walls); returns the seconds spent waiting for earlier
+  // ranges' cross entries.
   double forces_threaded(int r, bool update_history);
   void finish_forces_threaded();
   // The ranges' cuts from their measured speeds, and their cross entries (after a pruning).
   void set_range_cuts();
-  // One thread without the ledger: forces accumulate straight into p_.f / p_.torque.
-  bool direct_forces() const { return !track_energy_ && threads_ == 1; }
+  // Without the ledger: forces accumulate straight into p_.f / p_.torque (each thread into its
+  // range's), walls after pairs, gravity in the kick.
+  bool direct_forces() const { return !track_energy_; }
 
   ParticleState p_;
   std::vector<Wall> walls_;
@@ -226,6 +233,9 @@ class Simulation {
   WallList wall_list_;
   std::vector<Vec3> x_at_build_;
   double moved_since_build_ = 0.0, moved_since_prune_ = 0.0;  // bounds on displacements [m]
+  // The bound has ruled out no rebuild since the last build, so the exact test runs every step
+  // until the next one (the threads then form the kicked particles' part of it in their ranges).
+  bool exact_test_due_ = false;
   double shift_at_build_ = 0.0;
   bool setup_done_ = false;
   bool pruned_valid_ = false;
@@ -250,6 +260,7 @@ class Simulation {
     WallTerms wall_terms;
     CrossContacts cross;
     double max_speed_sq = 0.0;
+    double max_disp_sq = -1.0;  // of the range's kicked particles since the build; -1: not formed
     double busy_s = 0.0;  // force pass and kick since the cuts were last set, waits excluded
     std::int64_t busy_steps = 0;
     bool finite = true;

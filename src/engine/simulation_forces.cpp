@@ -265,13 +265,15 @@ void Simulation::add_incoming_cross(int r) {
   // owner, as the earlier ranges' cross contacts are listed), as -F and -r (n x F_t).
   const int lo = range_cut_[static_cast<std::size_t>(r)];
   const int hi = range_cut_[static_cast<std::size_t>(r) + 1];
+  Vec3* f = direct_forces() ? p_.f.data() : f_pair_.data();
+  Vec3* t = direct_forces() ? p_.torque.data() : t_pair_.data();
   for (int q = 0; q < r; ++q) {
     const CrossContacts& in = parts_[static_cast<std::size_t>(q)].cross;
     for (std::size_t c = 0; c < in.partner.size(); ++c) {
       const int j = in.partner[c];
       if (j < lo || j >= hi) continue;
-      f_pair_[j] -= in.force[c];
-      t_pair_[j] -= p_.radius[j] * in.ncft[c];
+      f[j] -= in.force[c];
+      t[j] -= p_.radius[j] * in.ncft[c];
     }
   }
 }

@@ -77,7 +77,6 @@ void Simulation::activate_threads(int threads) {
   // The threaded pass needs the cuts, cross entries and halo of a fresh pruning
   // (pruning is exact at any step, so re-pruning changes nothing).
   pruned_valid_ = false;
-  wall_zero_pending_ = 2;  // the wall-force arrays may be stale after direct passes
   if (setup_done_) prune_pairs();
 }
 
@@ -206,17 +205,26 @@ double Simulation::forces_threaded(int r, bool update_history) {
     team_->post(r);
   }
   part.wall_terms.clear();
-  wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
-  std::fill(f_pair_.begin() + static_cast<std::ptrdiff_t>(lo),
-            f_pair_.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
-  std::fill(t_pair_.begin() + static_cast<std::ptrdiff_t>(lo),
-            t_pair_.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
+  // Kept apart (the ledger), the wall part goes first, while earlier ranges may still be on
+  // their cross entries; formed in place it is added after the pairs, as in one pass.
+  const bool direct = direct_forces();
+  if (!direct) wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
+  std::vector<Vec3>& f = direct ? p_.f : f_pair_;
+  std::vector<Vec3>& t = direct ? p_.torque : t_pair_;
+  std::fill(f.begin() + static_cast<std::ptrdiff_t>(lo), f.begin() + static_cast<std::ptrdiff_t>(hi),
+            Vec3::Zero());
+  std::fill(t.begin() + static_cast<std::ptrdiff_t>(lo), t.begin() + static_cast<std::ptrdiff_t>(hi),
+            Vec3::Zero());
   const double wait_start_s = r > 0 ? now_s() : 0.0;
   for (int q = 0; q < r; ++q) team_->await(q);
   const double waited_s = r > 0 ? now_s() - wait_start_s : 0.0;
   add_incoming_cross(r);
   pair_range_impl<true>(lo, hi, update_history, block, part.pairs, &part.cross);
-  sum_forces(lo, hi);
+  if (direct) {
+    wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
+  } else {
+    sum_forces(lo, hi);
+  }
   return waited_s;
 }
 
@@ -283,21 +291,26 @@ void Simulation::step_threaded() {
     kick_range(k0, k1);
     part.max_speed_sq = 0.0;
     part.finite = kick_drift(k0, k1, part.max_speed_sq);
+    // The kicked particles' part of the exact displacement test, where this range's state is
+    // (unless body members are among them: their bodies move them after this).
+    const bool kicked_are_free = kick_count_ + members_.size() == n;
+    part.max_disp_sq = exact_test_due_ && kicked_are_free ? max_displacement_sq(k0, k1, 0.0) : -1.0;
     team_->barrier();
     if (last) {
       // Serial: bodies, list decisions (a pruning may move the cuts), wall offsets.
       try {
-        double max_speed_sq = 0.0;
+        double max_speed_sq = 0.0, kicked_disp_sq = -1.0;
         bool finite = true;
         for (const ThreadPart& q : parts_) {
           max_speed_sq = std::max(max_speed_sq, q.max_speed_sq);
+          kicked_disp_sq = std::max(kicked_disp_sq, q.max_disp_sq);
           finite = finite && q.finite;
         }
         if (!finite) check_finite();
         for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
-        update_lists(max_speed_sq);
+        update_lists(max_speed_sq, kicked_disp_sq);
         update_wall_offsets();
-        if (wall_zero_pending_ > 0) {
+        if (wall_zero_pending_ > 0 && !direct_forces()) {
           std::fill(f_wall_.begin(), f_wall_.end(), Vec3::Zero());
           std::fill(t_wall_.begin(), t_wall_.end(), Vec3::Zero());
           --wall_zero_pending_;

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "engine/thread_choice.hpp"
@@ -124,30 +127,47 @@ seed: 2
 TEST(Threads, ShareOfEachThreadChangesNoBitWithBodies) {
   // Any partition of the particles gives the same bits: the cross pairs (grain-grain at the
   // cut, grain-vane across every range) are added in the serial order wherever the cut lies,
-  // also with a range that holds no grain at all.
-  auto run_with = [&](int threads, const std::vector<double>& shares) {
-    auto sim = build_scene(io::parse_dem_config(kRheometer, "."));  // prepared on one thread
-    sim->set_threads(threads);
-    sim->set_adaptive_threads(false);
-    if (!shares.empty()) sim->pin_range_shares(shares);
-    sim->run(800);
-    return sim;
-  };
-  auto one = run_with(1, {});
-  for (const auto& [threads, shares] : std::vector<std::pair<int, std::vector<double>>>{
-           {2, {0.5, 0.5}}, {2, {0.97, 0.03}}, {2, {1e-6, 1.0}}, {3, {0.2, 0.5, 0.3}}}) {
-    auto many = run_with(threads, shares);
-    const std::string what = std::to_string(threads) + " threads, first share " +
-                             std::to_string(shares[0]);
-    for (std::size_t i = 0; i < one->particles().size(); ++i) {
-      ASSERT_EQ(one->particles().x[i], many->particles().x[i]) << what << ", particle " << i;
-      ASSERT_EQ(one->particles().v[i], many->particles().v[i]) << what << ", particle " << i;
-      ASSERT_EQ(one->particles().omega[i], many->particles().omega[i])
-          << what << ", particle " << i;
+  // also with a range that holds no grain at all. With the ledger the force parts are kept
+  // apart and summed per grain; without it each range forms its forces in place (pairs, then
+  // walls), as one thread does, and a switch of the count mid-run changes nothing either.
+  for (const bool ledger : {true, false}) {
+    std::string yaml = kRheometer;
+    if (!ledger) yaml.replace(yaml.find("energy: true"), 12, "energy: false");
+    auto run_with = [&](int threads, const std::vector<double>& shares) {
+      auto sim = build_scene(io::parse_dem_config(yaml, "."));  // prepared on one thread
+      sim->set_threads(threads);
+      sim->set_adaptive_threads(false);
+      if (!shares.empty()) sim->pin_range_shares(shares);
+      sim->run(800);
+      return sim;
+    };
+    auto one = run_with(1, {});
+    auto compare = [&](const Simulation& many, const std::string& what) {
+      for (std::size_t i = 0; i < one->particles().size(); ++i) {
+        ASSERT_EQ(one->particles().x[i], many.particles().x[i]) << what << ", particle " << i;
+        ASSERT_EQ(one->particles().v[i], many.particles().v[i]) << what << ", particle " << i;
+        ASSERT_EQ(one->particles().omega[i], many.particles().omega[i])
+            << what << ", particle " << i;
+      }
+      EXPECT_EQ(one->ledger().work_pair, many.ledger().work_pair) << what;
+      EXPECT_EQ(one->ledger().work_walls_injected, many.ledger().work_walls_injected) << what;
+      EXPECT_EQ(one->wall_power(), many.wall_power()) << what;
+      EXPECT_EQ(one->contact_count(), many.contact_count()) << what;
+    };
+    const std::string mode = ledger ? "ledger, " : "no ledger, ";
+    for (const auto& [threads, shares] : std::vector<std::pair<int, std::vector<double>>>{
+             {2, {0.5, 0.5}}, {2, {0.97, 0.03}}, {2, {1e-6, 1.0}}, {3, {0.2, 0.5, 0.3}}}) {
+      auto many = run_with(threads, shares);
+      compare(*many, mode + std::to_string(threads) + " threads, first share " +
+                         std::to_string(shares[0]));
     }
-    EXPECT_EQ(one->ledger().work_pair, many->ledger().work_pair) << what;
-    EXPECT_EQ(one->ledger().work_walls_injected, many->ledger().work_walls_injected) << what;
-    EXPECT_EQ(one->contact_count(), many->contact_count()) << what;
+    auto switched = build_scene(io::parse_dem_config(yaml, "."));
+    switched->set_adaptive_threads(false);
+    for (const int threads : {2, 1, 3, 2}) {
+      switched->set_threads(threads);
+      switched->run(200);
+    }
+    compare(*switched, mode + "2, 1, 3, 2 threads in turn");
   }
 }
 
