@@ -90,4 +90,17 @@ template <class Factors>
   return m;
 }
 
+[[gnu::target_clones("avx512f", "avx2", "default")]] double max_displacement_sq_flat(
+    std::size_t n, const double* __restrict x, const double* __restrict x0, double floor) {
+  double m = floor;
+#pragma omp simd reduction(max : m)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[3 * i] - x0[3 * i], dy = x[3 * i + 1] - x0[3 * i + 1],
+                 dz = x[3 * i + 2] - x0[3 * i + 2];
+    const double s = (dx * dx + dy * dy) + dz * dz;
+    m = s > m ? s : m;
+  }
+  return m;
+}
+
 }  // namespace vibro

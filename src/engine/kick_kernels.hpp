@@ -31,4 +31,8 @@ unsigned kick_drift_flat(std::size_t count, double* v, double* w, const double* 
 // The largest (vx^2 + vy^2) + vz^2 of `n` particles (v: 3 doubles each), or `floor` if larger.
 double max_speed_sq_flat(std::size_t n, const double* v, double floor);
 
+// The largest |x_i - x0_i|^2 of `n` particles (3 doubles each), formed as Eigen's squaredNorm
+// forms it, (dx^2 + dy^2) + dz^2, or `floor` if larger.
+double max_displacement_sq_flat(std::size_t n, const double* x, const double* x0, double floor);
+
 }  // namespace vibro

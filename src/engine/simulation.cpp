@@ -203,10 +203,9 @@ double Simulation::wall_displacement() const {
 
 double Simulation::max_displacement_sq(std::size_t i_begin, std::size_t i_end,
                                        double max_sq) const {
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    max_sq = std::max(max_sq, (p_.x[i] - x_at_build_[i]).squaredNorm());
-  }
-  return max_sq;
+  if (i_end <= i_begin) return max_sq;
+  return max_displacement_sq_flat(i_end - i_begin, p_.x[i_begin].data(),
+                                  x_at_build_[i_begin].data(), max_sq);
 }
 
 void Simulation::update_lists(double max_speed_sq, double kicked_disp_sq) {
