@@ -39,6 +39,13 @@ class RigidBody {
   // engine's bound on displacements (a body whose members share one velocity says so without
   // visiting them).
   virtual double max_member_speed_sq(const ParticleState& p) const;
+  // Member k's (index into members()) x, v, omega as initial_integrate() left them, formed from
+  // the body's own state, bit for bit what the particle arrays hold; false if the body cannot
+  // say without them. Threads read a partner member this way instead of from the arrays that
+  // the main thread writes every step (bodies/vertical_slider.hpp).
+  virtual bool member_state(std::size_t /*k*/, Vec3& /*x*/, Vec3& /*v*/, Vec3& /*w*/) const {
+    return false;
+  }
   // Kinetic energy of the body's constrained motion [J].
   virtual double kinetic_energy() const = 0;
   // Power of the body's own external loads (its weight, an applied torque) at the current

@@ -38,6 +38,14 @@ class VerticalSlider : public Lid {
   void place_members(ParticleState& p, double t_s) const override;
   // Every member moves at (0, 0, vz).
   double max_member_speed_sq(const ParticleState&) const override { return vz_ * vz_; }
+  // As place_members() and initial_integrate() write them: (x, y) of the offset, z + its z,
+  // velocity (0, 0, vz), no spin.
+  bool member_state(std::size_t k, Vec3& x, Vec3& v, Vec3& w) const override {
+    x = Vec3(offsets_[k].x(), offsets_[k].y(), z_ + offsets_[k].z());
+    v = Vec3(0.0, 0.0, vz_);
+    w.setZero();
+    return true;
+  }
   void setup_forces(const ParticleState& p, double t_s) override;
   double kinetic_energy() const override { return 0.5 * mass_ * vz_ * vz_; }
   double external_power() const override { return mass_ * gz_ * vz_; }

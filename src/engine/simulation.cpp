@@ -54,6 +54,14 @@ Simulation::Simulation(SimulationSetup s)
       contact_mass_[i] = bodies_[b]->body_mass();
     }
   }
+  member_slot_.assign(n, -1);
+  body_gives_member_state_.assign(bodies_.size(), 0);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const std::vector<int>& members = bodies_[b]->members();
+    for (std::size_t k = 0; k < members.size(); ++k) member_slot_[members[k]] = static_cast<int>(k);
+    Vec3 x, v, w;
+    body_gives_member_state_[b] = !members.empty() && bodies_[b]->member_state(0, x, v, w);
+  }
   gravity_mass_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     gravity_mass_[i] = body_of_[i] < 0 ? p_.mass[i] : 0.0;

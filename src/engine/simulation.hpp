@@ -211,6 +211,8 @@ class Simulation {
   std::vector<std::shared_ptr<RigidBody>> bodies_;
   std::vector<int> body_of_;            // -1: free grain
   std::vector<int> members_;            // every body member, increasing
+  std::vector<int> member_slot_;        // per particle: its index in its body's members(), or -1
+  std::vector<char> body_gives_member_state_;  // per body: RigidBody::member_state() works
   std::size_t kick_count_ = 0;          // the kicks visit [0, kick_count_) (all free grains)
   std::vector<double> contact_mass_;    // m used in m*: the grain's, or its body's
   std::vector<double> gravity_mass_;    // m for free grains, 0 for members (bodies apply theirs)
@@ -279,6 +281,10 @@ class Simulation {
   // entry by entry from another core's cache costs several times more), and each cross entry's
   // slot in it.
   std::vector<std::vector<int>> halo_particle_, cross_halo_slot_;
+  // Per range and halo slot: the body whose member_state() gives the partner's state (members
+  // of such a body are read from their body, whose few numbers the main thread updates, rather
+  // than from particle arrays it has just written), or -1.
+  std::vector<std::vector<int>> halo_body_;
   std::vector<std::vector<double>> halo_state_;  // per range: 9 doubles a slot
   std::vector<double> ledger_terms_;  // per grain x 3 (pair, wall, gravity), threaded ledger
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.

@@ -216,9 +216,17 @@ void Simulation::cross_pair_pass(int r, bool update_history, ContactBlock& b) {
   Vec3* shear = pruned_.shear_data();
   {
     const std::vector<int>& halo_particle = halo_particle_[static_cast<std::size_t>(r)];
+    const std::vector<int>& halo_body = halo_body_[static_cast<std::size_t>(r)];
     double* h = halo_state_[static_cast<std::size_t>(r)].data();
-    for (const int j : halo_particle) {
-      const Vec3 &xj = p_.x[j], &vj = p_.v[j], &wj = p_.omega[j];
+    for (std::size_t s = 0; s < halo_particle.size(); ++s) {
+      const int j = halo_particle[s];
+      Vec3 xj, vj, wj;
+      if (halo_body[s] >= 0) {
+        bodies_[static_cast<std::size_t>(halo_body[s])]->member_state(
+            static_cast<std::size_t>(member_slot_[static_cast<std::size_t>(j)]), xj, vj, wj);
+      } else {
+        xj = p_.x[j], vj = p_.v[j], wj = p_.omega[j];
+      }
       h[0] = xj.x(), h[1] = xj.y(), h[2] = xj.z();
       h[3] = vj.x(), h[4] = vj.y(), h[5] = vj.z();
       h[6] = wj.x(), h[7] = wj.y(), h[8] = wj.z();

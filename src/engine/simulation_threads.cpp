@@ -154,6 +154,7 @@ void Simulation::set_range_cuts() {
   cross_entries_.resize(ranges);
   cross_halo_slot_.resize(ranges);
   halo_particle_.resize(ranges);
+  halo_body_.resize(ranges);
   halo_state_.resize(ranges);
   std::vector<int> slot_of(n, -1);
   const int* partner = pruned_.partners();
@@ -178,6 +179,12 @@ void Simulation::set_range_cuts() {
       slots.push_back(slot);
     }
     for (const int j : halo) slot_of[static_cast<std::size_t>(j)] = -1;
+    std::vector<int>& halo_body = halo_body_[r];
+    halo_body.assign(halo.size(), -1);
+    for (std::size_t s = 0; s < halo.size(); ++s) {
+      const int b = body_of_[static_cast<std::size_t>(halo[s])];
+      if (b >= 0 && body_gives_member_state_[static_cast<std::size_t>(b)]) halo_body[s] = b;
+    }
     halo_state_[r].resize(9 * halo.size());
   }
 }
