@@ -73,7 +73,11 @@ void register_dem_command(CLI::App& root) {
     std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "
               << get("particles") << " grains, " << get("steps") << " steps to t = "
               << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
-              << get("particle_steps_per_s") << " particle-steps/s); K = " << get("K")
+              << get("particle_steps_per_s") << " particle-steps/s)"
+              << (options->threads > 1 ? "; " + get("multithreaded_steps") + " steps with " +
+                                             std::to_string(options->threads) + " threads"
+                                       : std::string())
+              << "; K = " << get("K")
               << " J; mean contacts " << get("contacts_mean") << "; wrote "
               << options->out_path << "\n";
     if (config.kind == "rheometer") {

@@ -117,6 +117,8 @@ class Simulation {
   // now and then and steps with the faster (results do not depend on the count), so a loaded
   // machine falls back to one thread.
   int active_threads() const { return threads_; }
+  // Steps this object has stepped with more than one thread (not checkpointed: a process value).
+  std::int64_t multithreaded_steps() const { return multithreaded_steps_; }
   void set_adaptive_threads(bool on) { adaptive_threads_ = on; }
   // Fixes each thread's share of the work (one positive number per thread of the current
   // count, normalised here; by default the shares follow the threads' measured times).
@@ -247,11 +249,13 @@ class Simulation {
   int threads_ = 1;            // stepping now
   int requested_threads_ = 1;  // set_threads()
   bool adaptive_threads_ = true;
-  // Timing of the thread counts: steps left in the current probe window, its start, and the
-  // seconds per step measured with the requested count in the last window.
+  // Timing of the thread counts (choose_threads): steps left in the current probe window, its
+  // start, and the seconds per step measured with the requested count in the first timed
+  // window and with one thread.
   std::int64_t probe_left_ = 0, next_probe_step_ = 0;
   int probe_phase_ = 0;
-  double probe_start_s_ = 0.0, threaded_s_per_step_ = 0.0;
+  double probe_start_s_ = 0.0, threaded_s_per_step_ = 0.0, single_s_per_step_ = 0.0;
+  std::int64_t multithreaded_steps_ = 0;
   void activate_threads(int threads);
   void choose_threads();
   std::unique_ptr<ThreadTeam> team_;

@@ -22,8 +22,12 @@ double now_s() {
       .count();
 }
 
-// Steps per timing window, and steps between two timings of the thread counts.
-constexpr std::int64_t kProbeSteps = 400;
+// The timing of the thread counts: an untimed warm-up with the requested count (its ranges
+// learn their shares, its caches fill), then windows of the requested count, one thread and the
+// requested count again; the mean of the two bracketing windows cancels a drift of the bed's
+// cost during the probe. Then the faster count steps until the next probe.
+constexpr std::int64_t kWarmSteps = 200;
+constexpr std::int64_t kProbeSteps = 300;
 constexpr std::int64_t kProbeEvery = 40000;
 
 // Steps a range must have been timed for before its share of the work is adjusted.
@@ -81,32 +85,42 @@ void Simulation::activate_threads(int threads) {
 }
 
 void Simulation::choose_threads() {
-  // Phase 0: due for a timing; 1: timing the requested count; 2: timing one thread. The
-  // requested count goes first: the first window after a start or a resume runs on cold caches
-  // and fresh lists, and that bias must favour one thread, the safe choice. (Timed the other way
-  // round, a one-thread window at the start of the bench scene took 0.214 ms a step against
-  // 0.176 ms later, and two threads, at 0.24 ms a step, were picked for the whole run.)
+  // Phases: 0 due for a probe at next_probe_step_; 1 warm-up of the requested count; 2 and 4
+  // timing it; 3 timing one thread. (A first window timed straight after a start, on cold
+  // caches and equal shares, took 0.109 ms a step with two threads against 0.08 later, and one
+  // thread was picked where two were 1.5x faster: bench/NOTES.md, "Threads, fourth round".)
   if (probe_phase_ == 0) {
     if (step_ < next_probe_step_) return;
     activate_threads(requested_threads_);
     probe_phase_ = 1;
-    probe_left_ = kProbeSteps;
-    probe_start_s_ = now_s();
+    probe_left_ = kWarmSteps;
     return;
   }
   if (--probe_left_ > 0) return;
-  const double per_step = (now_s() - probe_start_s_) / static_cast<double>(kProbeSteps);
-  if (probe_phase_ == 1) {
-    threaded_s_per_step_ = per_step;
-    activate_threads(1);
-    probe_phase_ = 2;
-    probe_left_ = kProbeSteps;
-    probe_start_s_ = now_s();
-    return;
+  const double now = now_s();
+  const double per_step = (now - probe_start_s_) / static_cast<double>(kProbeSteps);
+  switch (probe_phase_) {
+    case 1:
+      break;
+    case 2:
+      threaded_s_per_step_ = per_step;
+      activate_threads(1);
+      break;
+    case 3:
+      single_s_per_step_ = per_step;
+      activate_threads(requested_threads_);
+      break;
+    default: {
+      const double threaded = 0.5 * (threaded_s_per_step_ + per_step);
+      if (!more_threads_pay(threaded, single_s_per_step_)) activate_threads(1);
+      probe_phase_ = 0;
+      next_probe_step_ = step_ + kProbeEvery;
+      return;
+    }
   }
-  if (more_threads_pay(threaded_s_per_step_, per_step)) activate_threads(requested_threads_);
-  probe_phase_ = 0;
-  next_probe_step_ = step_ + kProbeEvery;
+  ++probe_phase_;
+  probe_left_ = kProbeSteps;
+  probe_start_s_ = now_s();
 }
 
 void Simulation::set_range_cuts() {
@@ -281,6 +295,7 @@ void Simulation::step_threaded() {
   if (!setup_done_) setup();
   begin_ledger_step();
   ++step_;
+  ++multithreaded_steps_;
   const std::size_t nk = kick_count_, n = p_.size();
   if (track_energy_) ledger_terms_.resize(3 * n);
   std::exception_ptr error;

@@ -723,6 +723,9 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   v["loop_cpu_time_s"] = loop_cpu_s;      // process CPU time, all threads
   v["prepare_cpu_time_s"] = prepare_cpu_s;
   v["particle_steps_per_s"] = loop_s > 0 ? n * steps_here / loop_s : 0.0;
+  // With several threads requested, how many steps they stepped (the rest one thread, which
+  // the engine's timing found faster, or the preparation's own steps).
+  v["multithreaded_steps"] = static_cast<double>(sim->multithreaded_steps());
   if (config.track_energy) {
     v["work_walls_injected"] = sim->ledger().work_walls_injected;
     v["dissipated_energy"] = sim->dissipated_energy();

@@ -60,6 +60,7 @@ std::string summary_unit(const std::string& key) {
       {"loop_cpu_time_s", "s"},
       {"prepare_cpu_time_s", "s"},
       {"particle_steps_per_s", "s-1"},
+      {"multithreaded_steps", "1"},
       {"work_walls_injected", "J"},
       {"dissipated_energy", "J"},
       {"ledger_max_relative_residual", "1"},

@@ -17,6 +17,7 @@ EXCLUDED = {
     ("/summary", "loop_cpu_time_s"),
     ("/summary", "prepare_cpu_time_s"),
     ("/summary", "particle_steps_per_s"),
+    ("/summary", "multithreaded_steps"),
     ("/provenance", "wall_time_s"),
     ("/provenance", "start_time_utc"),
     ("/provenance", "hostname"),

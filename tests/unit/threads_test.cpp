@@ -50,6 +50,7 @@ TEST(Threads, FixedThreadCountIsBitwiseReproducible) {
   auto a = make(2), b = make(2);
   a->run(1500);
   b->run(1500);
+  EXPECT_EQ(a->multithreaded_steps(), 1500);
   for (std::size_t i = 0; i < a->particles().size(); ++i) {
     ASSERT_EQ(a->particles().x[i], b->particles().x[i]) << "grain " << i;
     ASSERT_EQ(a->particles().omega[i], b->particles().omega[i]) << "grain " << i;
@@ -82,10 +83,15 @@ TEST(Threads, AdaptiveThreadsTimeBothCountsAndChangeNoBit) {
   auto one = make(1), adaptive = make(2);
   adaptive->set_adaptive_threads(true);
   one->run(1500);
-  // 400 steps timed with one thread, 400 with two, then the faster keeps stepping.
+  // A warm-up of 200 steps with two threads, 300 timed with two, 300 with one, 300 with two;
+  // then the faster keeps stepping.
   adaptive->run(1500);
   EXPECT_EQ(adaptive->threads(), 2);
   EXPECT_TRUE(adaptive->active_threads() == 1 || adaptive->active_threads() == 2);
+  // The probe's 800 steps with two threads, then 400 more if two were chosen.
+  const std::int64_t chosen = adaptive->active_threads() == 2 ? 400 : 0;
+  EXPECT_EQ(adaptive->multithreaded_steps(), 800 + chosen);
+  EXPECT_EQ(one->multithreaded_steps(), 0);
   for (std::size_t i = 0; i < one->particles().size(); ++i) {
     ASSERT_EQ(one->particles().x[i], adaptive->particles().x[i]) << "grain " << i;
   }
