@@ -22,11 +22,14 @@ double now_s() {
       .count();
 }
 
-// The timing of the thread counts: an untimed warm-up with the requested count (its ranges
-// learn their shares, its caches fill), then windows of the requested count, one thread and the
-// requested count again; the mean of the two bracketing windows cancels a drift of the bed's
-// cost during the probe. Then the faster count steps until the next probe.
-constexpr std::int64_t kWarmSteps = 200;
+// The timing of the thread counts: a window of one thread, an untimed warm-up of the requested
+// count (its caches fill; its ranges' shares, kept from the last probe, adjust), a window of it,
+// and one thread again. The requested count is kept only if it beats the faster one-thread
+// window by 5 %: a window slowed by another job (this VM's runs vary by up to 2x from one
+// second to the next) then leans to one thread, the safe choice. On a loaded machine only the
+// steps with the requested count cost more than one thread would, and a count far slower than
+// one thread is dropped before its windows end.
+constexpr std::int64_t kWarmSteps = 100;
 constexpr std::int64_t kProbeSteps = 300;
 constexpr std::int64_t kProbeEvery = 40000;
 
@@ -85,34 +88,49 @@ void Simulation::activate_threads(int threads) {
 }
 
 void Simulation::choose_threads() {
-  // Phases: 0 due for a probe at next_probe_step_; 1 warm-up of the requested count; 2 and 4
-  // timing it; 3 timing one thread. (A first window timed straight after a start, on cold
-  // caches and equal shares, took 0.109 ms a step with two threads against 0.08 later, and one
-  // thread was picked where two were 1.5x faster: bench/NOTES.md, "Threads, fourth round".)
+  // Phases: 0 due for a probe at next_probe_step_; 1 and 4 timing one thread; 2 warm-up of the
+  // requested count; 3 timing it. (A first window of two threads timed straight after a start,
+  // on cold caches and equal shares, took 0.109 ms a step against 0.08 later, and one thread was
+  // kept where two were 1.5x faster: bench/NOTES.md, "Threads, fourth round".)
   if (probe_phase_ == 0) {
     if (step_ < next_probe_step_) return;
-    activate_threads(requested_threads_);
+    activate_threads(1);
     probe_phase_ = 1;
-    probe_left_ = kWarmSteps;
+    probe_left_ = kProbeSteps;
+    probe_start_s_ = now_s();
     return;
   }
+  if (probe_phase_ == 2 || probe_phase_ == 3) {
+    // A count far slower than one thread (a loaded machine: 6x at one busy core) is dropped
+    // before its windows end; the warm-up may be cold, so it gets twice one thread's time.
+    const double limit = probe_phase_ == 2 ? 2.0 * static_cast<double>(kWarmSteps)
+                                           : 1.5 * static_cast<double>(kProbeSteps);
+    if (now_s() - probe_start_s_ > limit * single_s_per_step_) {
+      activate_threads(1);
+      probe_phase_ = 0;
+      next_probe_step_ = step_ + kProbeEvery;
+      return;
+    }
+  }
   if (--probe_left_ > 0) return;
-  const double now = now_s();
-  const double per_step = (now - probe_start_s_) / static_cast<double>(kProbeSteps);
+  const double per_step = (now_s() - probe_start_s_) / static_cast<double>(kProbeSteps);
   switch (probe_phase_) {
     case 1:
-      break;
+      single_s_per_step_ = per_step;
+      activate_threads(requested_threads_);
+      probe_phase_ = 2;
+      probe_left_ = kWarmSteps;
+      probe_start_s_ = now_s();
+      return;
     case 2:
+      break;
+    case 3:
       threaded_s_per_step_ = per_step;
       activate_threads(1);
       break;
-    case 3:
-      single_s_per_step_ = per_step;
-      activate_threads(requested_threads_);
-      break;
     default: {
-      const double threaded = 0.5 * (threaded_s_per_step_ + per_step);
-      if (!more_threads_pay(threaded, single_s_per_step_)) activate_threads(1);
+      const double single = std::min(single_s_per_step_, per_step);
+      if (more_threads_pay(threaded_s_per_step_, single)) activate_threads(requested_threads_);
       probe_phase_ = 0;
       next_probe_step_ = step_ + kProbeEvery;
       return;

@@ -83,14 +83,19 @@ TEST(Threads, AdaptiveThreadsTimeBothCountsAndChangeNoBit) {
   auto one = make(1), adaptive = make(2);
   adaptive->set_adaptive_threads(true);
   one->run(1500);
-  // A warm-up of 200 steps with two threads, 300 timed with two, 300 with one, 300 with two;
-  // then the faster keeps stepping.
+  // 300 steps timed with one thread, a warm-up of 100 with two, 300 timed with two, 300 with
+  // one; then the faster keeps stepping.
   adaptive->run(1500);
   EXPECT_EQ(adaptive->threads(), 2);
   EXPECT_TRUE(adaptive->active_threads() == 1 || adaptive->active_threads() == 2);
-  // The probe's 800 steps with two threads, then 400 more if two were chosen.
-  const std::int64_t chosen = adaptive->active_threads() == 2 ? 400 : 0;
-  EXPECT_EQ(adaptive->multithreaded_steps(), 800 + chosen);
+  // The probe's 400 steps with two threads, then 500 more if two were chosen; fewer if two
+  // threads were far slower (a loaded machine) and dropped early.
+  if (adaptive->active_threads() == 2) {
+    EXPECT_EQ(adaptive->multithreaded_steps(), 900);
+  } else {
+    EXPECT_GE(adaptive->multithreaded_steps(), 1);
+    EXPECT_LE(adaptive->multithreaded_steps(), 400);
+  }
   EXPECT_EQ(one->multithreaded_steps(), 0);
   for (std::size_t i = 0; i < one->particles().size(); ++i) {
     ASSERT_EQ(one->particles().x[i], adaptive->particles().x[i]) << "grain " << i;
