@@ -22,13 +22,15 @@ double now_s() {
       .count();
 }
 
-// The timing of the thread counts: a window of one thread, an untimed warm-up of the requested
-// count (its caches fill; its ranges' shares, kept from the last probe, adjust), a window of it,
-// and one thread again. The requested count is kept only if it beats the faster one-thread
-// window by 5 %: a window slowed by another job (this VM's runs vary by up to 2x from one
-// second to the next) then leans to one thread, the safe choice. On a loaded machine only the
-// steps with the requested count cost more than one thread would, and a count far slower than
-// one thread is dropped before its windows end.
+// The timing of the thread counts: one thread, the requested count, one thread again, each
+// timed window after an untimed warm-up of its count (a switch of the count moves the ranges'
+// data between the cores' caches: timed at once, the window after it pays for that move; the
+// requested count's shares, kept from the last probe, also adjust in its warm-up). The
+// requested count is kept only if it beats the faster one-thread window by 5 %: a window slowed
+// by another job (this VM's runs vary by up to 2x from one second to the next) then leans to one
+// thread, the safe choice. On a loaded machine only the steps with the requested count cost
+// more than one thread would, and a count far slower than one thread is dropped before its
+// windows end.
 constexpr std::int64_t kWarmSteps = 100;
 constexpr std::int64_t kProbeSteps = 300;
 constexpr std::int64_t kProbeEvery = 40000;
@@ -88,22 +90,24 @@ void Simulation::activate_threads(int threads) {
 }
 
 void Simulation::choose_threads() {
-  // Phases: 0 due for a probe at next_probe_step_; 1 and 4 timing one thread; 2 warm-up of the
-  // requested count; 3 timing it. (A first window of two threads timed straight after a start,
-  // on cold caches and equal shares, took 0.109 ms a step against 0.08 later, and one thread was
-  // kept where two were 1.5x faster: bench/NOTES.md, "Threads, fourth round".)
+  // Phases: 0 due for a probe at next_probe_step_; then warm-up and window of one thread (1, 2),
+  // of the requested count (3, 4) and of one thread again (5, 6). (A first window of two threads
+  // timed straight after a start, on cold caches and equal shares, took 0.109 ms a step against
+  // 0.08 later, and one thread was kept where two were 1.5x faster; a one-thread window timed
+  // straight after two threads made two threads look 5 % better than they were, and they were
+  // kept at 0.93x: bench/NOTES.md, "Threads, fourth round".)
   if (probe_phase_ == 0) {
     if (step_ < next_probe_step_) return;
     activate_threads(1);
     probe_phase_ = 1;
-    probe_left_ = kProbeSteps;
+    probe_left_ = kWarmSteps;
     probe_start_s_ = now_s();
     return;
   }
-  if (probe_phase_ == 2 || probe_phase_ == 3) {
+  if (probe_phase_ == 3 || probe_phase_ == 4) {
     // A count far slower than one thread (a loaded machine: 6x at one busy core) is dropped
     // before its windows end; the warm-up may be cold, so it gets twice one thread's time.
-    const double limit = probe_phase_ == 2 ? 2.0 * static_cast<double>(kWarmSteps)
+    const double limit = probe_phase_ == 3 ? 2.0 * static_cast<double>(kWarmSteps)
                                            : 1.5 * static_cast<double>(kProbeSteps);
     if (now_s() - probe_start_s_ > limit * single_s_per_step_) {
       activate_threads(1);
@@ -115,29 +119,26 @@ void Simulation::choose_threads() {
   if (--probe_left_ > 0) return;
   const double per_step = (now_s() - probe_start_s_) / static_cast<double>(kProbeSteps);
   switch (probe_phase_) {
-    case 1:
+    case 2:
       single_s_per_step_ = per_step;
       activate_threads(requested_threads_);
-      probe_phase_ = 2;
-      probe_left_ = kWarmSteps;
-      probe_start_s_ = now_s();
-      return;
-    case 2:
       break;
-    case 3:
+    case 4:
       threaded_s_per_step_ = per_step;
       activate_threads(1);
       break;
-    default: {
+    case 6: {
       const double single = std::min(single_s_per_step_, per_step);
       if (more_threads_pay(threaded_s_per_step_, single)) activate_threads(requested_threads_);
       probe_phase_ = 0;
       next_probe_step_ = step_ + kProbeEvery;
       return;
     }
+    default:  // a warm-up ended
+      break;
   }
   ++probe_phase_;
-  probe_left_ = kProbeSteps;
+  probe_left_ = probe_phase_ % 2 == 1 ? kWarmSteps : kProbeSteps;
   probe_start_s_ = now_s();
 }
 

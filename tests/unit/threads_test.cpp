@@ -83,15 +83,15 @@ TEST(Threads, AdaptiveThreadsTimeBothCountsAndChangeNoBit) {
   auto one = make(1), adaptive = make(2);
   adaptive->set_adaptive_threads(true);
   one->run(1500);
-  // 300 steps timed with one thread, a warm-up of 100 with two, 300 timed with two, 300 with
-  // one; then the faster keeps stepping.
+  // A warm-up of 100 steps and 300 timed with one thread, the same with two, the same with one
+  // (1200 steps); then the faster keeps stepping.
   adaptive->run(1500);
   EXPECT_EQ(adaptive->threads(), 2);
   EXPECT_TRUE(adaptive->active_threads() == 1 || adaptive->active_threads() == 2);
-  // The probe's 400 steps with two threads, then 500 more if two were chosen; fewer if two
+  // The probe's 400 steps with two threads, then 300 more if two were chosen; fewer if two
   // threads were far slower (a loaded machine) and dropped early.
   if (adaptive->active_threads() == 2) {
-    EXPECT_EQ(adaptive->multithreaded_steps(), 900);
+    EXPECT_EQ(adaptive->multithreaded_steps(), 700);
   } else {
     EXPECT_GE(adaptive->multithreaded_steps(), 1);
     EXPECT_LE(adaptive->multithreaded_steps(), 400);
