@@ -152,6 +152,21 @@ void check_dt(const io::DemConfig& c, const ParticleState& grains) {
   for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
 }
 
+namespace {
+
+// The grains in `order` (old indices), with ids renumbered 1.. in that order.
+void reorder_and_renumber(ParticleState& p, const std::vector<std::size_t>& order) {
+  ParticleState sorted;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
+               p.mass[i]);
+  }
+  p = std::move(sorted);
+}
+
+}  // namespace
+
 // Orders grains by cell (z, then y, then x, one diameter per cell) so that neighbours sit close
 // in memory; ids are renumbered in the new order, so ids still follow the stored order.
 void sort_spatially(ParticleState& p, double cell) {
@@ -167,13 +182,9 @@ void sort_spatially(ParticleState& p, double cell) {
     key[i] = {(iz * 4096 + iy) * 4096 + ix, i};
   }
   std::sort(key.begin(), key.end());
-  ParticleState sorted;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = key[k].second;
-    sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
-               p.mass[i]);
-  }
-  p = std::move(sorted);
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = key[k].second;
+  reorder_and_renumber(p, order);
 }
 
 void sort_along_x(ParticleState& p) {
@@ -181,13 +192,7 @@ void sort_along_x(ParticleState& p) {
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return p.x[a].x() < p.x[b].x(); });
-  ParticleState sorted;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::size_t i = order[k];
-    sorted.add(static_cast<std::int64_t>(k) + 1, p.x[i], p.v[i], p.omega[i], p.radius[i],
-               p.mass[i]);
-  }
-  p = std::move(sorted);
+  reorder_and_renumber(p, order);
 }
 
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
