@@ -39,6 +39,20 @@ add_test(NAME workflow_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/s
          $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(workflow_smoke PROPERTIES LABELS "workflow;slow" TIMEOUT 1800)
 
+# Lint (label lint): the layering of src/ (tests/architecture/check_layers.py, docs/architecture.md)
+# and a check that a planted upward include is caught; clang-format; no function over 120 lines.
+add_test(NAME architecture_layers COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --src ${CMAKE_SOURCE_DIR}/src)
+add_test(NAME architecture_layers_self_test COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test
+         --src ${CMAKE_SOURCE_DIR}/src)
+add_test(NAME cpp_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/cpp_format.sh)
+add_test(NAME function_size COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/function_size.sh
+         ${CMAKE_BINARY_DIR})
+set_tests_properties(architecture_layers architecture_layers_self_test cpp_format function_size
+                     PROPERTIES LABELS lint)
+set_tests_properties(function_size PROPERTIES TIMEOUT 1200)
+
 # The fuzzer (tests/fuzz/fuzz.py, docs/robustness.md): mutated configs, CSVs, packings,
 # checkpoints and HDF5 files through every subcommand. `fuzz` (1000 cases, a few minutes on 2
 # cores) runs in CI; `fuzz-long` (20000 cases) only with VIBRO_FUZZ_LONG=1 (else skipped).

@@ -12,16 +12,16 @@
 #include "apps/commands.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "apps/work_budget.hpp"
-#include "observe/dem_run.hpp"
+#include "run/dem_run.hpp"
 
 namespace vibro::apps {
 
 void register_dem_command(CLI::App& root) {
   auto* sub = root.add_subcommand("dem", "Run a DEM simulation and write an H5MD file");
   auto config_path = std::make_shared<std::string>();
-  auto options = std::make_shared<DemRunOptions>();
+  auto options = std::make_shared<run::DemRunOptions>();
   sub->add_option("config", *config_path, "YAML configuration (SI units)")->required();
   sub->add_option("--out", options->out_path, "Output HDF5 (H5MD) file")->required();
   sub->add_option("--final-state", options->final_state_csv,
@@ -48,14 +48,14 @@ void register_dem_command(CLI::App& root) {
                                   "--out file");
     io::check_output_is_not_input(options->out_path, "--out", options->final_state_csv,
                                   "--final-state file");
-    const io::DemConfig config = io::load_dem_config(*config_path);
+    const config::DemConfig config = config::load_dem_config(*config_path);
     for (const std::string& input : {config.rheo.packing_path, config.rheo.save_packing_path}) {
       io::check_output_is_not_input(options->out_path, "--out", input, "packing");
       io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
     }
     check_work_budget(config);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
-    const DemRunSummary s = run_dem(config, *options);
+    const run::DemRunSummary s = run::run_dem(config, *options);
     const auto& v = s.values;
     // A value the run could not measure (too few samples) is absent from the summary: say so
     // instead of printing "nan".

@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
-#include "apps/dump_checks.hpp"
-#include "io/container_surface.hpp"
-#include "io/lammps_dump.hpp"
+#include "convert/dump_checks.hpp"
+#include "convert/container_surface.hpp"
+#include "convert/lammps_dump.hpp"
 
 namespace vibro::apps {
 
@@ -40,18 +40,18 @@ void register_dump_command(CLI::App& root) {
                                  "give --out FILE.dump, --xdmf FILE.xdmf and/or --container "
                                  "FILE.vtk|FILE.stl");
     }
-    check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
+    convert::check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
                        o->snapshots ? "snapshots" : "grains");
     if (!o->dump.empty()) {
-      const auto n = io::write_lammps_dump(
+      const auto n = convert::write_lammps_dump(
           o->h5, o->dump, o->t_min, o->t_max,
-          o->snapshots ? io::DumpSource::kSnapshots : io::DumpSource::kTrajectory);
+          o->snapshots ? convert::DumpSource::kSnapshots : convert::DumpSource::kTrajectory);
       std::cerr << "vibro dump: " << n << (o->snapshots ? " snapshots" : " frames") << " to "
                 << o->dump << "\n";
     }
     if (!o->xdmf.empty()) {
       try {
-        io::write_xdmf_sidecar(o->h5, o->xdmf);
+        convert::write_xdmf_sidecar(o->h5, o->xdmf);
       } catch (...) {
         // Both outputs or neither: a dump without its requested sidecar is a failed command.
         if (!o->dump.empty()) std::remove(o->dump.c_str());
@@ -60,8 +60,8 @@ void register_dump_command(CLI::App& root) {
       std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
     }
     if (!o->container.empty()) {
-      const io::SurfaceMesh mesh = io::container_mesh(io::container_of_run(o->h5), o->segments);
-      io::write_surface(mesh, o->container);
+      const convert::SurfaceMesh mesh = convert::container_mesh(convert::container_of_run(o->h5), o->segments);
+      convert::write_surface(mesh, o->container);
       std::cerr << "vibro dump: container surface (" << mesh.triangles.size() << " triangles) "
                 << o->container << "\n";
     }

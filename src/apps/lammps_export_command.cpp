@@ -1,12 +1,12 @@
 // `vibro lammps-export CONFIG.yaml --dir DIR`: builds the scene exactly as `vibro dem` does
-// (build_scene: for a rheometer, the config's packing or a fresh pour) and writes a LAMMPS data
-// file + input reproducing it (io/lammps_export.hpp).
+// (scenes::build_scene: for a rheometer, the config's packing or a fresh pour) and writes a LAMMPS data
+// file + input reproducing it (convert/lammps_export.hpp).
 #include <iostream>
 
 #include "apps/commands.hpp"
 #include "apps/work_budget.hpp"
-#include "io/dem_config.hpp"
-#include "io/lammps_export.hpp"
+#include "config/dem_config.hpp"
+#include "convert/lammps_export.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro::apps {
@@ -22,12 +22,12 @@ void register_lammps_export_command(CLI::App& root) {
   sub->add_option("--dir", o->dir, "Directory to create (data.lmp, in.lmp, README.txt)")
       ->required();
   sub->callback([o]() {
-    const io::DemConfig c = io::load_dem_config(o->config);
+    const config::DemConfig c = config::load_dem_config(o->config);
     // Refuse unexportable walls and bodies before a (possibly long) scene preparation.
-    io::check_scene_exportable(c);
+    convert::check_scene_exportable(c);
     check_work_budget(c);
-    auto sim = build_scene(c);
-    const auto info = io::write_lammps_export(c, *sim, o->dir);
+    auto sim = scenes::build_scene(c);
+    const auto info = convert::write_lammps_export(c, *sim, o->dir);
     std::cerr << "vibro lammps-export: " << info.grains << " grains, " << info.vane_members
               << " vane members, " << info.lid_members << " lid members, " << info.steps
               << " steps -> " << o->dir << "\n";

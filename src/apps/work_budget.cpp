@@ -10,7 +10,7 @@
 
 namespace vibro::apps {
 
-void check_work_budget(const io::DemConfig& c) {
+void check_work_budget(const config::DemConfig& c) {
   const char* env = std::getenv("VIBRO_MAX_PARTICLE_STEPS");
   if (env == nullptr || *env == '\0') return;
   const double budget = std::strtod(env, nullptr);
@@ -21,7 +21,7 @@ void check_work_budget(const io::DemConfig& c) {
     grains = static_cast<double>(c.box.count);
     steps += c.box.settle_time_s / c.dt_s;
   } else {
-    const io::RheometerSpec& r = c.rheo;
+    const config::RheometerSpec& r = c.rheo;
     grains = static_cast<double>(r.count + r.lid_count + r.vane_long * r.vane_high);
     if (r.packing_path.empty()) {
       steps += (r.settle_time_s + r.compact_time_s + 1.0 / r.compact_frequency_hz +

@@ -7,10 +7,10 @@
 // VIBRO_MAX_TWOBLOCK_PERIODS=N does the same for `twoblock`: a job of more than N drive periods
 // (cases x (transient_periods + measure_periods)) is refused, e.g. a sweep mutated to 2000
 // frequencies (7 s of CPU, 47 s of wall time on the loaded 2-core VM: past the fuzzer's limit).
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "twoblock/twoblock_config.hpp"
 
 namespace vibro::apps {
-void check_work_budget(const io::DemConfig& c);
+void check_work_budget(const config::DemConfig& c);
 void check_work_budget(const twoblock::TwoBlockConfig& c);
 }  // namespace vibro::apps

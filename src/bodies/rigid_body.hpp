@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/particle_state.hpp"
+#include "state/particle_state.hpp"
 #include "geometry/wall.hpp"
 
 namespace vibro {

@@ -8,7 +8,7 @@
 #include "contact/hertz_history.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
-#include "engine/kick_kernels.hpp"
+#include "engine/detail/kick_kernels.hpp"
 
 namespace vibro {
 

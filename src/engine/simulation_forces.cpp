@@ -9,7 +9,7 @@
 #include "contact/hertz_history.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
-#include "engine/force_part_kernels.hpp"
+#include "engine/detail/force_part_kernels.hpp"
 #include "engine/simulation.hpp"
 #include "neighbor/touching_pairs.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/checkpoint_state.hpp"
+#include "state/checkpoint_state.hpp"
 
 namespace vibro::io {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "io/input_text.hpp"
+#include "io/input_file.hpp"
 
 namespace vibro::io {
 

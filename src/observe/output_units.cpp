@@ -1,6 +1,6 @@
 #include "observe/output_units.hpp"
 
-namespace vibro {
+namespace vibro::observe {
 
 namespace {
 
@@ -160,4 +160,4 @@ std::string parameter_unit(const std::string& key) {
   return lookup(units, key);
 }
 
-}  // namespace vibro
+}  // namespace vibro::observe

@@ -7,9 +7,9 @@
 #include <map>
 #include <string>
 
-namespace vibro {
+namespace vibro::observe {
 
-// Every series run_dem may write, with its unit.
+// Every series run::run_dem may write, with its unit.
 const std::map<std::string, std::string>& observable_units();
 
 // The unit of a /summary value or a /parameters value; empty for a key this file does not know
@@ -17,4 +17,4 @@ const std::map<std::string, std::string>& observable_units();
 std::string summary_unit(const std::string& key);
 std::string parameter_unit(const std::string& key);
 
-}  // namespace vibro
+}  // namespace vibro::observe

@@ -7,9 +7,9 @@
 
 #include "core/errors.hpp"
 
-namespace vibro {
+namespace vibro::observe {
 
-SanityLimits sanity_limits(const io::DemConfig& c, const ParticleState& p,
+SanityLimits sanity_limits(const config::DemConfig& c, const ParticleState& p,
                            const std::vector<std::size_t>& grains, double t_s) {
   SanityLimits l;
   double fastest = 0.0;
@@ -19,7 +19,7 @@ SanityLimits sanity_limits(const io::DemConfig& c, const ParticleState& p,
   l.gravity_m_s2 = c.gravity.norm();
   l.start_time_s = t_s;
   if (c.kind == "rheometer") {
-    const io::RheometerSpec& r = c.rheo;
+    const config::RheometerSpec& r = c.rheo;
     // Grains fill the container up to its height; the lid is dropped a gap above the highest
     // grain; the walls move by A. A few radii beyond that is outside by any reading.
     const double margin = 4.0 * std::max(r.radius_m, r.lid_radius_m) + r.lid_gap_m + r.amplitude_m;
@@ -73,4 +73,4 @@ void check_sanity(const SanityLimits& l, const ParticleState& p,
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::observe

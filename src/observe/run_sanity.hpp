@@ -1,5 +1,5 @@
 #pragma once
-// Runtime sanity of a DEM run, checked at every observation (observe/dem_run.cpp): a blow-up
+// Runtime sanity of a DEM run, checked at every observation (run/dem_run.cpp): a blow-up
 // that stays finite (a drive or damping the time step cannot resolve) must end the run with
 // exit 1, not pass as a result. Two checks, both O(N):
 // - speed: no free grain may move faster than
@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
-#include "engine/particle_state.hpp"
-#include "io/dem_config.hpp"
+#include "state/particle_state.hpp"
+#include "config/dem_config.hpp"
 
-namespace vibro {
+namespace vibro::observe {
 
 struct SanityLimits {
   double reference_speed_m_s = 0.0;  // v_ref
@@ -31,7 +31,7 @@ struct SanityLimits {
 
 // Limits for a run whose free grains (`grains`, indices into `p`) are in their start state at
 // time `t_s` (a fresh run's t = 0, or the resumed state).
-SanityLimits sanity_limits(const io::DemConfig& c, const ParticleState& p,
+SanityLimits sanity_limits(const config::DemConfig& c, const ParticleState& p,
                            const std::vector<std::size_t>& grains, double t_s);
 
 // RuntimeFailure naming the grain (or the lid), its value and the limit, if a check fails.
@@ -39,4 +39,4 @@ void check_sanity(const SanityLimits& limits, const ParticleState& p,
                   const std::vector<std::size_t>& grains, std::int64_t step, double t_s,
                   std::optional<double> lid_z_m);
 
-}  // namespace vibro
+}  // namespace vibro::observe

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace vibro {
+namespace vibro::observe {
 
 class TimeAverage {
  public:
@@ -45,4 +45,4 @@ class TimeAverage {
   std::vector<double> samples_;
 };
 
-}  // namespace vibro
+}  // namespace vibro::observe

@@ -11,7 +11,7 @@
 #include "core/errors.hpp"
 #include "scenes/rheometer_packing.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 namespace {
 
@@ -25,7 +25,7 @@ Wall make_wall(const WallShape& shape, const std::string& name) {
 
 // Random sequential insertion of the grains above the funnel (z from cone_height + r to
 // height - r, within R - r of the axis), rejecting overlaps with grains and vane members.
-ParticleState pour_positions(const io::RheometerSpec& r, std::uint64_t seed,
+ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
                              const std::vector<Vec3>& obstacles, double obstacle_radius) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -90,7 +90,7 @@ struct Bodies {
   std::shared_ptr<Lid> lid;
 };
 
-std::shared_ptr<AxisRotor> add_vane(const io::RheometerSpec& r, ParticleState& p,
+std::shared_ptr<AxisRotor> add_vane(const config::RheometerSpec& r, ParticleState& p,
                                     double angle_rad) {
   const auto offsets = AxisRotor::blade_offsets(r.vane_long, r.vane_high, r.vane_spacing_m);
   const double m = sphere_mass(r.vane_radius_m, r.vane_density_kg_m3);
@@ -108,7 +108,7 @@ std::shared_ptr<AxisRotor> add_vane(const io::RheometerSpec& r, ParticleState& p
   return vane;
 }
 
-std::shared_ptr<Lid> add_lid(const io::RheometerSpec& r, const Vec3& g, ParticleState& p,
+std::shared_ptr<Lid> add_lid(const config::RheometerSpec& r, const Vec3& g, ParticleState& p,
                              double z_m, double vz_m_s) {
   if (r.lid_model == "plate") {
     // No member spheres: z is the plate's underside, a wall the engine carries with it.
@@ -133,7 +133,7 @@ std::shared_ptr<Lid> add_lid(const io::RheometerSpec& r, const Vec3& g, Particle
   return lid;
 }
 
-std::unique_ptr<Simulation> make_sim(const io::DemConfig& c, ParticleState p,
+std::unique_ptr<Simulation> make_sim(const config::DemConfig& c, ParticleState p,
                                      const Bodies& b, int threads) {
   SimulationSetup s = common_setup(c);
   s.walls = rheometer_walls(c.rheo);
@@ -183,7 +183,7 @@ double bed_top(const ParticleState& grains) {
 
 // The vane must be buried: its top at least one grain diameter below the bed top (here the
 // top of the highest grain, which is also where the lid lands).
-void check_immersion(const io::RheometerSpec& r, const AxisRotor& vane, double top_m) {
+void check_immersion(const config::RheometerSpec& r, const AxisRotor& vane, double top_m) {
   const double vane_top = vane.top_z();
   if (vane_top > top_m - 2.0 * r.radius_m) {
     std::ostringstream s;
@@ -198,7 +198,7 @@ void check_immersion(const io::RheometerSpec& r, const AxisRotor& vane, double t
 // Shakes the container with dz = A sin(2 pi f t) for a whole number of periods >= `seconds`
 // from t = 0, so the walls end (up to the step's rounding) where they started and switching the
 // drive off moves them by ~nothing; nothing happens when A or the duration is zero.
-void shake_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, double frequency_hz,
+void shake_for(Simulation& sim, const config::DemConfig& c, double amplitude_m, double frequency_hz,
                double seconds, const std::string& phase, const PrepareProgress& progress) {
   if (!(seconds > 0.0 && amplitude_m > 0.0)) return;
   Drive shake;
@@ -216,7 +216,7 @@ void shake_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, doub
 // periods: period k (1..n) shakes at A (n - k + 1) / (n + 1). Each period starts at a
 // displacement of zero, so the walls stay continuous; a slowly decreasing agitation lets the
 // grains settle into a denser state than an abrupt stop (annealing).
-void taper_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, double frequency_hz,
+void taper_for(Simulation& sim, const config::DemConfig& c, double amplitude_m, double frequency_hz,
                double seconds, const std::string& phase, const PrepareProgress& progress) {
   if (!(seconds > 0.0 && amplitude_m > 0.0)) return;
   const auto n = static_cast<std::int64_t>(std::ceil(seconds * frequency_hz));
@@ -235,9 +235,9 @@ void taper_for(Simulation& sim, const io::DemConfig& c, double amplitude_m, doub
   sim.reset_clock();
 }
 
-RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& progress,
+RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgress& progress,
                                  int threads) {
-  const io::RheometerSpec& r = c.rheo;
+  const config::RheometerSpec& r = c.rheo;
   ParticleState vane_probe;
   std::vector<Vec3> obstacles;
   if (r.vane) {
@@ -294,7 +294,7 @@ RheometerPacking prepare_packing(const io::DemConfig& c, const PrepareProgress& 
 
 }  // namespace
 
-std::vector<Wall> rheometer_walls(const io::RheometerSpec& r) {
+std::vector<Wall> rheometer_walls(const config::RheometerSpec& r) {
   std::vector<Wall> walls{make_wall(Disk{Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 1.0), r.disk_radius_m},
                     "container floor (disk)"),
           make_wall(Cone{r.disk_radius_m, r.container_radius_m, 0.0, r.cone_height_m},
@@ -306,16 +306,16 @@ std::vector<Wall> rheometer_walls(const io::RheometerSpec& r) {
   return walls;
 }
 
-double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity) {
+double rheometer_lid_mass(const config::RheometerSpec& r, const Vec3& gravity) {
   const double g = gravity.norm();
   if (!(g > 0.0)) throw InputError("config key 'gravity' is zero: the lid's mass M = p pi R^2 / g "
                                    "needs gravity");
   return r.pressure_pa * std::numbers::pi * r.container_radius_m * r.container_radius_m / g;
 }
 
-std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
+std::unique_ptr<Simulation> build_rheometer(const config::DemConfig& c,
                                             const PrepareProgress& progress, int threads) {
-  const io::RheometerSpec& r = c.rheo;
+  const config::RheometerSpec& r = c.rheo;
   RheometerPacking packing;
   if (!r.packing_path.empty()) {
     packing = read_rheometer_packing(r.packing_path, r);
@@ -338,9 +338,9 @@ std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
   return sim;
 }
 
-std::map<std::string, double> rheometer_packing_summary(const io::DemConfig& c,
+std::map<std::string, double> rheometer_packing_summary(const config::DemConfig& c,
                                                         const Simulation& sim) {
-  const io::RheometerSpec& r = c.rheo;
+  const config::RheometerSpec& r = c.rheo;
   RheometerPacking pk;
   if (!r.packing_path.empty()) {
     pk = read_rheometer_packing(r.packing_path, r);
@@ -381,4 +381,4 @@ std::shared_ptr<Lid> find_lid(const Simulation& sim) {
   return nullptr;
 }
 
-}  // namespace vibro
+}  // namespace vibro::scenes

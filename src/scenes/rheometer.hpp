@@ -21,18 +21,18 @@
 #include "bodies/lid.hpp"
 #include "bodies/vertical_slider.hpp"  // LidLattice, for the parameters record
 #include "engine/simulation.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
-std::vector<Wall> rheometer_walls(const io::RheometerSpec& r);
+std::vector<Wall> rheometer_walls(const config::RheometerSpec& r);
 
 // Lid mass from the pressure: M = p pi R^2 / |g| [kg].
-double rheometer_lid_mass(const io::RheometerSpec& r, const Vec3& gravity);
+double rheometer_lid_mass(const config::RheometerSpec& r, const Vec3& gravity);
 
 // A ready measuring run: drive (A, f) set, the clock at 0, the vane free under its torque.
-std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
+std::unique_ptr<Simulation> build_rheometer(const config::DemConfig& c,
                                             const PrepareProgress& progress = {},
                                             int threads = 1);
 
@@ -41,11 +41,11 @@ std::unique_ptr<Simulation> build_rheometer(const io::DemConfig& c,
 // whether they were recorded at preparation (1) or computed on load from an older packing (0),
 // and the shaken pour it was prepared with (NaN and packing_preparation_known = 0 when the
 // packing predates that record). `sim` must be the freshly built simulation.
-std::map<std::string, double> rheometer_packing_summary(const io::DemConfig& c,
+std::map<std::string, double> rheometer_packing_summary(const config::DemConfig& c,
                                                         const Simulation& sim);
 
 // The bodies of a rheometer simulation, or null where the scene has none.
 std::shared_ptr<AxisRotor> find_vane(const Simulation& sim);
 std::shared_ptr<Lid> find_lid(const Simulation& sim);
 
-}  // namespace vibro
+}  // namespace vibro::scenes

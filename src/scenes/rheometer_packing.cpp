@@ -12,15 +12,15 @@
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_text.hpp"
+#include "config/yaml_document.hpp"
 #include "io/particles_csv.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 namespace {
 
 // The geometry a packing depends on, as (key, value) in a fixed order.
-std::vector<std::pair<std::string, double>> geometry_of(const io::RheometerSpec& r) {
+std::vector<std::pair<std::string, double>> geometry_of(const config::RheometerSpec& r) {
   return {{"count", static_cast<double>(r.count)},
           {"radius", r.radius_m},
           {"density", r.density_kg_m3},
@@ -40,7 +40,7 @@ std::vector<std::pair<std::string, double>> geometry_of(const io::RheometerSpec&
 
 // The lid a packing was settled under: the plate's z is its underside, the sphere lid's its
 // members' centres, so a packing does not carry over between them. `none` settles under spheres.
-std::string settled_under(const io::RheometerSpec& r) {
+std::string settled_under(const config::RheometerSpec& r) {
   return r.lid_model == "plate" ? "plate" : "spheres";
 }
 
@@ -50,7 +50,7 @@ std::string packing_sidecar_path(const std::string& csv_path) {
   return csv_path + ".geometry.yaml";
 }
 
-void write_rheometer_packing(const std::string& csv_path, const io::RheometerSpec& spec,
+void write_rheometer_packing(const std::string& csv_path, const config::RheometerSpec& spec,
                              const RheometerPacking& packing) {
   io::write_particles_csv(csv_path, packing.grains);
   io::AtomicOutputFile out(packing_sidecar_path(csv_path));
@@ -85,14 +85,14 @@ void write_rheometer_packing(const std::string& csv_path, const io::RheometerSpe
 }
 
 RheometerPacking read_rheometer_packing(const std::string& csv_path,
-                                        const io::RheometerSpec& spec) {
+                                        const config::RheometerSpec& spec) {
   const std::string side = packing_sidecar_path(csv_path);
   if (!std::filesystem::exists(side)) {
     throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
                      side + "' is missing, expected a packing written by the rheometer scene");
   }
   const YAML::Node root =
-      io::load_one_yaml_document(io::read_input_text(side, "packing sidecar"),
+      config::load_one_yaml_document(io::read_input_text(side, "packing sidecar"),
                                  "packing sidecar '" + side + "'");
   auto number = [&](const YAML::Node& n, const std::string& key) {
     double v = 0.0;
@@ -214,4 +214,4 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
   return out;
 }
 
-}  // namespace vibro
+}  // namespace vibro::scenes

@@ -9,11 +9,11 @@
 // and its preparation is unknown.
 #include <string>
 
-#include "engine/particle_state.hpp"
-#include "io/dem_config.hpp"
+#include "state/particle_state.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/rheometer_packing_metrics.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 struct RheometerPacking {
   ParticleState grains;  // free grains only
@@ -26,9 +26,9 @@ struct RheometerPacking {
 };
 
 std::string packing_sidecar_path(const std::string& csv_path);
-void write_rheometer_packing(const std::string& csv_path, const io::RheometerSpec& spec,
+void write_rheometer_packing(const std::string& csv_path, const config::RheometerSpec& spec,
                              const RheometerPacking& packing);
 RheometerPacking read_rheometer_packing(const std::string& csv_path,
-                                        const io::RheometerSpec& spec);
+                                        const config::RheometerSpec& spec);
 
-}  // namespace vibro
+}  // namespace vibro::scenes

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <numbers>
 
-namespace vibro {
+namespace vibro::scenes {
 
-PreparationRecord preparation_of(const io::RheometerSpec& r) {
+PreparationRecord preparation_of(const config::RheometerSpec& r) {
   PreparationRecord p;
   p.known = true;
   p.settle_time_s = r.settle_time_s;
@@ -21,7 +21,7 @@ PreparationRecord preparation_of(const io::RheometerSpec& r) {
   return p;
 }
 
-double rheometer_container_volume_below(const io::RheometerSpec& r, double z_m) {
+double rheometer_container_volume_below(const config::RheometerSpec& r, double z_m) {
   if (!(z_m > 0.0)) return 0.0;
   const double pi = std::numbers::pi;
   const double hc = r.cone_height_m, r0 = r.disk_radius_m, R = r.container_radius_m;
@@ -33,11 +33,11 @@ double rheometer_container_volume_below(const io::RheometerSpec& r, double z_m) 
   return funnel + cylinder;
 }
 
-double lid_underside_z(const io::RheometerSpec& r, double lid_z_m, bool plate) {
+double lid_underside_z(const config::RheometerSpec& r, double lid_z_m, bool plate) {
   return plate ? lid_z_m : lid_z_m - r.lid_radius_m;
 }
 
-PackingMetrics measure_packing(const io::RheometerSpec& r, const ParticleState& grains,
+PackingMetrics measure_packing(const config::RheometerSpec& r, const ParticleState& grains,
                                double lid_z_m, bool plate) {
   PackingMetrics m;
   double volume = 0.0, top = -1e300;
@@ -55,4 +55,4 @@ PackingMetrics measure_packing(const io::RheometerSpec& r, const ParticleState& 
   return m;
 }
 
-}  // namespace vibro
+}  // namespace vibro::scenes

@@ -10,10 +10,10 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/particle_state.hpp"
-#include "io/dem_config.hpp"
+#include "state/particle_state.hpp"
+#include "config/dem_config.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 struct PackingMetrics {
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
@@ -40,17 +40,17 @@ struct PreparationRecord {
   double lid_settle_time_s = PackingMetrics::kUnknown;
 };
 
-PreparationRecord preparation_of(const io::RheometerSpec& r);
+PreparationRecord preparation_of(const config::RheometerSpec& r);
 
 // V_c(z): the container's inner volume below height z [m^3] (0 below the floor).
-double rheometer_container_volume_below(const io::RheometerSpec& r, double z_m);
+double rheometer_container_volume_below(const config::RheometerSpec& r, double z_m);
 
 // The lid's underside from the coordinate a packing stores: plate z is the underside, the
 // sphere lid's z its members' centres. `plate` says which lid the packing settled under.
-double lid_underside_z(const io::RheometerSpec& r, double lid_z_m, bool plate);
+double lid_underside_z(const config::RheometerSpec& r, double lid_z_m, bool plate);
 
 // The metrics of a packing: free grains and the lid it settled under at lid_z_m.
-PackingMetrics measure_packing(const io::RheometerSpec& r, const ParticleState& grains,
+PackingMetrics measure_packing(const config::RheometerSpec& r, const ParticleState& grains,
                                double lid_z_m, bool plate);
 
-}  // namespace vibro
+}  // namespace vibro::scenes

@@ -13,7 +13,7 @@
 #include "neighbor/verlet_list.hpp"
 #include "scenes/rheometer.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 namespace {
 
@@ -45,8 +45,8 @@ bool outside(const Wall& w, const Vec3& x, double z_shift) {
   }
 }
 
-void insert_random(const io::DemConfig& c, ParticleState& p) {
-  const io::ShakenBoxSpec& b = c.box;
+void insert_random(const config::DemConfig& c, ParticleState& p) {
+  const config::ShakenBoxSpec& b = c.box;
   std::mt19937_64 rng(c.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double r = b.radius_m;
@@ -103,7 +103,7 @@ double sphere_mass(double radius, double density) {
   return density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
 }
 
-SimulationSetup common_setup(const io::DemConfig& c) {
+SimulationSetup common_setup(const config::DemConfig& c) {
   SimulationSetup s;
   s.walls = c.walls;
   s.material = c.material;
@@ -119,7 +119,7 @@ SimulationSetup common_setup(const io::DemConfig& c) {
 
 // Checks dt against the shortest contact time among the grains: two equal grains of each
 // (radius, mass) meeting at max_impact_velocity.
-void check_dt(const io::DemConfig& c, const ParticleState& grains) {
+void check_dt(const config::DemConfig& c, const ParticleState& grains) {
   // The check below assumes no impact faster than max_impact_velocity: a grain that starts
   // faster (a packing file's row, an explicit list) is refused, not left to tunnel.
   for (std::size_t i = 0; i < grains.size(); ++i) {
@@ -233,7 +233,7 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
   }
 }
 
-std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PrepareProgress& progress,
+std::unique_ptr<Simulation> build_scene(const config::DemConfig& c, const PrepareProgress& progress,
                                         int threads) {
   if (c.kind == "rheometer") return build_rheometer(c, progress, threads);
   SimulationSetup s = common_setup(c);
@@ -273,4 +273,4 @@ std::unique_ptr<Simulation> build_scene(const io::DemConfig& c, const PreparePro
   return sim;
 }
 
-}  // namespace vibro
+}  // namespace vibro::scenes

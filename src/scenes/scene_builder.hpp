@@ -7,24 +7,24 @@
 #include <string>
 
 #include "engine/simulation.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 
-namespace vibro {
+namespace vibro::scenes {
 
 // Progress callback for long preparation phases (settling): (phase, fraction done).
 using PrepareProgress = std::function<void(const std::string&, double)>;
 
 // `threads` is the OpenMP thread count of the Simulation (preparation phases included).
-std::unique_ptr<Simulation> build_scene(const io::DemConfig& config,
+std::unique_ptr<Simulation> build_scene(const config::DemConfig& config,
                                         const PrepareProgress& progress = {}, int threads = 1);
 
 // Input checks shared by scenes: overlaps beyond a tolerance and grains on the wrong side of a
 // wall raise InputError naming the grains.
 // Helpers shared by the scene builders.
 double sphere_mass(double radius, double density);
-SimulationSetup common_setup(const io::DemConfig& c);
+SimulationSetup common_setup(const config::DemConfig& c);
 // Refuses (InputError) a dt too coarse for the shortest contact time among `grains`.
-void check_dt(const io::DemConfig& c, const ParticleState& grains);
+void check_dt(const config::DemConfig& c, const ParticleState& grains);
 // Orders grains by cell (one `cell` per cell, z then y then x) and renumbers ids in that order.
 void sort_spatially(ParticleState& p, double cell);
 // Orders grains by x (ties by their current order) and renumbers ids in that order. Threads own
@@ -36,4 +36,4 @@ void sort_along_x(ParticleState& p);
 void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
                          double overlap_tolerance);
 
-}  // namespace vibro
+}  // namespace vibro::scenes

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "io/input_text.hpp"
+#include "config/yaml_document.hpp"
 
 namespace vibro::twoblock {
 namespace {
@@ -267,7 +267,7 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 
 TwoBlockConfig load_twoblock_config(const std::string& path) {
   const YAML::Node root =
-      io::load_one_yaml_document(io::read_input_text(path, "config file"),
+      config::load_one_yaml_document(io::read_input_text(path, "config file"),
                                  "config file '" + path + "'");
   return parse_twoblock_config(root);
 }

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "io/dem_config.hpp"
-#include "io/lammps_export.hpp"
+#include "config/dem_config.hpp"
+#include "convert/lammps_export.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
 
@@ -137,9 +137,9 @@ std::string particles_yaml() {
 
 TEST(LammpsExport, ParticlesSceneMatchesLammpsToRoundOff) {
   const fs::path dir = scratch("particles");
-  const io::DemConfig c = io::parse_dem_config(particles_yaml(), dir.string());
-  auto sim = build_scene(c);
-  io::write_lammps_export(c, *sim, (dir / "lmp").string());
+  const config::DemConfig c = config::parse_dem_config(particles_yaml(), dir.string());
+  auto sim = scenes::build_scene(c);
+  convert::write_lammps_export(c, *sim, (dir / "lmp").string());
   run_lmp(dir / "lmp", "-var dump_every 50");
   const auto frames = read_dump(dir / "lmp" / "traj.dump");
   ASSERT_EQ(frames.size(), 9u);
@@ -197,12 +197,12 @@ seed: 3
 // 1-DOF bodies over the first 100 steps of a run from the same state.
 TEST(LammpsExport, RheometerVaneAndLidAgreeOverFirstSteps) {
   const fs::path dir = scratch("rheometer");
-  const io::DemConfig c = io::parse_dem_config(kRheometer, dir.string());
-  auto sim = build_scene(c);
-  const auto vane = find_vane(*sim);
-  const auto lid = find_lid(*sim);
+  const config::DemConfig c = config::parse_dem_config(kRheometer, dir.string());
+  auto sim = scenes::build_scene(c);
+  const auto vane = scenes::find_vane(*sim);
+  const auto lid = scenes::find_lid(*sim);
   ASSERT_TRUE(vane && lid);
-  io::write_lammps_export(c, *sim, (dir / "lmp").string());
+  convert::write_lammps_export(c, *sim, (dir / "lmp").string());
   run_lmp(dir / "lmp", "-var steps 100");
   const auto obs = read_observables(dir / "lmp" / "observables.txt");
   ASSERT_EQ(obs.size(), 101u);
@@ -234,10 +234,10 @@ TEST(LammpsExport, UnexportableWallIsRefusedAndNothingWritten) {
   std::string y = particles_yaml();
   y.replace(y.find("    - {type: cone"), 0,
             "    - {type: disk, center: [0, 0, 0.05], radius: 0.01, normal: [0, 0, -1]}\n");
-  const io::DemConfig c = io::parse_dem_config(y, dir.string());
-  auto sim = build_scene(c);
+  const config::DemConfig c = config::parse_dem_config(y, dir.string());
+  auto sim = scenes::build_scene(c);
   try {
-    io::write_lammps_export(c, *sim, (dir / "out").string());
+    convert::write_lammps_export(c, *sim, (dir / "out").string());
     FAIL() << "a free-standing disk was exported";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("scene.walls[1]"), std::string::npos) << e.what();
@@ -247,9 +247,9 @@ TEST(LammpsExport, UnexportableWallIsRefusedAndNothingWritten) {
   // An existing non-empty directory is refused too.
   fs::create_directories(dir / "full");
   std::ofstream(dir / "full" / "x") << "x";
-  const io::DemConfig good = io::parse_dem_config(particles_yaml(), dir.string());
-  auto sim2 = build_scene(good);
-  EXPECT_THROW(io::write_lammps_export(good, *sim2, (dir / "full").string()), InputError);
+  const config::DemConfig good = config::parse_dem_config(particles_yaml(), dir.string());
+  auto sim2 = scenes::build_scene(good);
+  EXPECT_THROW(convert::write_lammps_export(good, *sim2, (dir / "full").string()), InputError);
   fs::remove_all(dir);
 }
 

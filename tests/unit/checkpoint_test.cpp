@@ -7,7 +7,7 @@
 
 #include "core/errors.hpp"
 #include "io/checkpoint_file.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -32,17 +32,17 @@ std::string scratch(const std::string& name) {
 }
 
 TEST(Checkpoint, RestartThroughFileIsBitwiseIdentical) {
-  const io::DemConfig cfg = io::parse_dem_config(kBox, ".");
-  auto straight = build_scene(cfg);
+  const config::DemConfig cfg = config::parse_dem_config(kBox, ".");
+  auto straight = scenes::build_scene(cfg);
   straight->run(3000);
 
-  auto first = build_scene(cfg);
+  auto first = scenes::build_scene(cfg);
   first->run(1234);  // mid-way between list rebuilds, with open contact histories
   const std::string path = scratch("restart.bin");
   io::write_checkpoint(path, first->save_checkpoint(), io::fingerprint(cfg.yaml_text));
   first.reset();
 
-  auto resumed = build_scene(cfg);
+  auto resumed = scenes::build_scene(cfg);
   resumed->restore_checkpoint(io::read_checkpoint(path, io::fingerprint(cfg.yaml_text)));
   EXPECT_EQ(resumed->step_count(), 1234);
   resumed->run(3000 - 1234);
@@ -60,8 +60,8 @@ TEST(Checkpoint, RestartThroughFileIsBitwiseIdentical) {
 }
 
 TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused) {
-  const io::DemConfig cfg = io::parse_dem_config(kBox, ".");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg = config::parse_dem_config(kBox, ".");
+  auto sim = scenes::build_scene(cfg);
   sim->run(10);
   const std::string path = scratch("bad.bin");
   const auto fp = io::fingerprint(cfg.yaml_text);
@@ -93,11 +93,11 @@ TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused) {
 }
 
 TEST(Checkpoint, StateFromAnotherSceneIsRefused) {
-  const io::DemConfig cfg = io::parse_dem_config(kBox, ".");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg = config::parse_dem_config(kBox, ".");
+  auto sim = scenes::build_scene(cfg);
   std::string other = kBox;
   other.replace(other.find("count: 300"), 10, "count: 299");
-  auto different = build_scene(io::parse_dem_config(other, "."));
+  auto different = scenes::build_scene(config::parse_dem_config(other, "."));
   EXPECT_THROW(different->restore_checkpoint(sim->save_checkpoint()), InputError);
 }
 

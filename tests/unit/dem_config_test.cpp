@@ -1,7 +1,7 @@
 // Config validation: every bad input is an InputError that names the key path and the value;
 // the scene builder refuses overlapping grains and grains outside the container by id; a
 // particles_file CSV reaches the simulation unchanged.
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 void expect_input_error(const std::string& yaml, std::initializer_list<std::string> needles,
                         const std::string& base_dir = ".") {
   try {
-    io::parse_dem_config(yaml, base_dir);
+    config::parse_dem_config(yaml, base_dir);
     ADD_FAILURE() << "accepted:\n" << yaml;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -53,7 +53,7 @@ void expect_input_error(const std::string& yaml, std::initializer_list<std::stri
 }
 
 TEST(DemConfig, BaseConfigParsesWithDefaults) {
-  const io::DemConfig c = io::parse_dem_config(kBase, ".");
+  const config::DemConfig c = config::parse_dem_config(kBase, ".");
   EXPECT_EQ(c.kind, "particles");
   ASSERT_EQ(c.particles.size(), 2u);
   EXPECT_EQ(c.particles[1].v, Vec3(-0.1, 0, 0));
@@ -68,7 +68,7 @@ TEST(DemConfig, BaseConfigParsesWithDefaults) {
   EXPECT_EQ(c.material.mu, 0.5);
   EXPECT_EQ(c.gravity, Vec3(0, 0, -9.81));
   // duration instead of steps: steps = duration / dt.
-  const auto d = io::parse_dem_config(
+  const auto d = config::parse_dem_config(
       replace(kBase, "time: {dt: 1.0e-5, steps: 100}", "time: {dt: 1.0e-5, duration: 0.0123}"),
       ".");
   EXPECT_EQ(d.steps, 1230);
@@ -88,7 +88,7 @@ TEST(DemConfig, MisspeltRequiredKeyIsNamed) {
   // The misspelling replaces the required key: the user's key must appear in the message.
   const std::string yaml = replace(kBase, "radius: 0.02}", "radiuss: 0.02}");
   try {
-    io::parse_dem_config(yaml, ".");
+    config::parse_dem_config(yaml, ".");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -161,9 +161,9 @@ TEST(DemConfig, StepsAndDurationBothGiven) {
 // --- Scene builder --------------------------------------------------------------------------
 
 void expect_build_error(const std::string& yaml, std::initializer_list<std::string> needles) {
-  const io::DemConfig c = io::parse_dem_config(yaml, ".");
+  const config::DemConfig c = config::parse_dem_config(yaml, ".");
   try {
-    build_scene(c);
+    scenes::build_scene(c);
     ADD_FAILURE() << "scene built:\n" << yaml;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -180,9 +180,9 @@ TEST(SceneBuilder, RefusesOverlapsBeyondTolerance) {
               "{id: 2, x: [0.005, 0, 0.01]", "{id: 9, x: [0.0039, 0, 0.01]");
   expect_build_error(yaml, {"grains 5 and 9", "overlap", "0.05"});
   // Raised tolerance: accepted.
-  const io::DemConfig ok = io::parse_dem_config(
+  const config::DemConfig ok = config::parse_dem_config(
       replace(yaml, "kind: particles\n", "kind: particles\n  overlap_tolerance: 0.06\n"), ".");
-  EXPECT_NO_THROW(build_scene(ok));
+  EXPECT_NO_THROW(scenes::build_scene(ok));
 }
 
 TEST(SceneBuilder, RefusesGrainsOutsideWalls) {
@@ -221,9 +221,9 @@ TEST(SceneBuilder, ParticlesFileRoundTrip) {
   particles_file: grains.csv
 time: {dt: 1.0e-6, steps: 10}
 )";
-  const io::DemConfig c = io::parse_dem_config(yaml, dir.str());
+  const config::DemConfig c = config::parse_dem_config(yaml, dir.str());
   ASSERT_EQ(c.particles.size(), 2u);
-  auto sim = build_scene(c);
+  auto sim = scenes::build_scene(c);
   const ParticleState& p = sim->particles();
   ASSERT_EQ(p.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {

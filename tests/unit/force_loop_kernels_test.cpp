@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "engine/force_part_kernels.hpp"
-#include "engine/kick_kernels.hpp"
+#include "engine/detail/force_part_kernels.hpp"
+#include "engine/detail/kick_kernels.hpp"
 #include "neighbor/touching_pairs.hpp"
 
 namespace vibro {

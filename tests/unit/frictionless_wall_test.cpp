@@ -3,7 +3,7 @@
 // velocity and its spin exactly, while on a normal floor friction changes both.
 #include <gtest/gtest.h>
 
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -21,7 +21,7 @@ scene:
 time: {dt: 1.0e-6, steps: 1}
 drive: {amplitude: 1.0e-5, frequency: 100}
 )";
-  return build_scene(io::parse_dem_config(yaml, "."));
+  return scenes::build_scene(config::parse_dem_config(yaml, "."));
 }
 
 TEST(FrictionlessWall, KeepsTangentialVelocityAndSpin) {

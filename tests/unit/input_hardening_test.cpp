@@ -8,8 +8,8 @@
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "io/dem_config.hpp"
-#include "io/input_text.hpp"
+#include "config/dem_config.hpp"
+#include "config/yaml_document.hpp"
 #include "io/particles_csv.hpp"
 #include "scratch_dir_fixture.hpp"
 
@@ -26,7 +26,7 @@ time: {dt: 1.0e-5, steps: 10}
 // The InputError message of parsing `yaml` (empty if it parses).
 std::string error_of(const std::string& yaml) {
   try {
-    io::parse_dem_config(yaml, ".");
+    config::parse_dem_config(yaml, ".");
   } catch (const InputError& e) {
     return e.what();
   }

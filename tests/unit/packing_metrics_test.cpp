@@ -12,9 +12,9 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "io/h5_reader.hpp"
-#include "observe/dem_run.hpp"
+#include "run/dem_run.hpp"
 #include "scenes/scene_builder.hpp"
 #include "scenes/rheometer_packing.hpp"
 #include "scenes/rheometer_packing_metrics.hpp"
@@ -25,36 +25,36 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-io::RheometerSpec seed_spec() {
-  io::RheometerSpec r;  // SPEC defaults: funnel 10 -> 45 mm over 15 mm, R = 45 mm
+config::RheometerSpec seed_spec() {
+  config::RheometerSpec r;  // SPEC defaults: funnel 10 -> 45 mm over 15 mm, R = 45 mm
   r.count = 4;
   return r;
 }
 
 TEST(PackingMetrics, ContainerVolumeIsFunnelPlusCylinder) {
-  const io::RheometerSpec r = seed_spec();
+  const config::RheometerSpec r = seed_spec();
   // The whole funnel, a frustum: pi h (r0^2 + r0 R + R^2) / 3 (SPEC: 4.04e-5 m^3).
   const double funnel = kPi * 0.015 * (0.01 * 0.01 + 0.01 * 0.045 + 0.045 * 0.045) / 3.0;
-  EXPECT_NEAR(rheometer_container_volume_below(r, 0.015), funnel, 1e-15);
+  EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.015), funnel, 1e-15);
   EXPECT_NEAR(funnel, 4.04e-5, 0.01e-5);
   // Above it the cylinder: pi R^2 per metre (SPEC: 6.36e-3 m^3 per metre).
-  EXPECT_NEAR(rheometer_container_volume_below(r, 0.031), funnel + kPi * 0.045 * 0.045 * 0.016,
+  EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.031), funnel + kPi * 0.045 * 0.045 * 0.016,
               1e-15);
   // Halfway up the funnel: a frustum from 10 mm to 27.5 mm radius over 7.5 mm.
-  EXPECT_NEAR(rheometer_container_volume_below(r, 0.0075),
+  EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.0075),
               kPi * 0.0075 * (1e-4 + 0.01 * 0.0275 + 0.0275 * 0.0275) / 3.0, 1e-15);
-  EXPECT_EQ(rheometer_container_volume_below(r, 0.0), 0.0);
-  EXPECT_EQ(rheometer_container_volume_below(r, -0.01), 0.0);
+  EXPECT_EQ(scenes::rheometer_container_volume_below(r, 0.0), 0.0);
+  EXPECT_EQ(scenes::rheometer_container_volume_below(r, -0.01), 0.0);
 }
 
 TEST(PackingMetrics, SeedArithmeticOfTheBedHeight) {
   // SPEC section 2: 2600 grains of 2 mm radius (8.71e-5 m^3) under a bed top at 31 mm are "a
   // solid fraction near 0.60", at 35.5 mm "near 0.51"; exactly, 8.71e-5 / (4.04e-5 +
   // 6.36e-3 * 0.016) = 0.612 and 8.71e-5 / (4.04e-5 + 6.36e-3 * 0.0205) = 0.510.
-  io::RheometerSpec r = seed_spec();
+  config::RheometerSpec r = seed_spec();
   const double vg = 2600 * 4.0 / 3.0 * kPi * 8e-9;
-  EXPECT_NEAR(vg / rheometer_container_volume_below(r, 0.031), 0.612, 0.001);
-  EXPECT_NEAR(vg / rheometer_container_volume_below(r, 0.0355), 0.510, 0.001);
+  EXPECT_NEAR(vg / scenes::rheometer_container_volume_below(r, 0.031), 0.612, 0.001);
+  EXPECT_NEAR(vg / scenes::rheometer_container_volume_below(r, 0.0355), 0.510, 0.001);
 }
 
 ParticleState four_grains() {
@@ -68,25 +68,25 @@ ParticleState four_grains() {
 }
 
 TEST(PackingMetrics, BedHeightIsTheLidUnderside) {
-  const io::RheometerSpec r = seed_spec();
+  const config::RheometerSpec r = seed_spec();
   const ParticleState g = four_grains();
   const double vg = 4 * 4.0 / 3.0 * kPi * 8e-9;
   // Sphere lid: its z is the members' centre plane, the underside a member radius lower.
-  const PackingMetrics s = measure_packing(r, g, 0.025, false);
+  const scenes::PackingMetrics s = scenes::measure_packing(r, g, 0.025, false);
   EXPECT_DOUBLE_EQ(s.bed_height_m, 0.025 - r.lid_radius_m);
   EXPECT_DOUBLE_EQ(s.lid_z_m, 0.025);
   EXPECT_DOUBLE_EQ(s.bed_top_m, 0.023);
   EXPECT_NEAR(s.grain_volume_m3, vg, 1e-20);
-  EXPECT_NEAR(s.solid_fraction, vg / rheometer_container_volume_below(r, 0.023), 1e-15);
+  EXPECT_NEAR(s.solid_fraction, vg / scenes::rheometer_container_volume_below(r, 0.023), 1e-15);
   // Plate: z is the underside itself.
-  const PackingMetrics p = measure_packing(r, g, 0.023, true);
+  const scenes::PackingMetrics p = scenes::measure_packing(r, g, 0.023, true);
   EXPECT_DOUBLE_EQ(p.bed_height_m, 0.023);
   EXPECT_DOUBLE_EQ(p.solid_fraction, s.solid_fraction);
 }
 
 // Strips the packing record and the preparation from a sidecar: what vibro wrote before them.
 void make_old_sidecar(const std::string& csv) {
-  std::ifstream in(packing_sidecar_path(csv));
+  std::ifstream in(scenes::packing_sidecar_path(csv));
   std::stringstream old;
   std::string line;
   bool skip = false;
@@ -109,7 +109,7 @@ void make_old_sidecar(const std::string& csv) {
     old << line << "\n";
   }
   in.close();
-  std::ofstream(packing_sidecar_path(csv)) << old.str();
+  std::ofstream(scenes::packing_sidecar_path(csv)) << old.str();
 }
 
 class PackingSidecar : public testing::ScratchDirTest {
@@ -117,25 +117,25 @@ class PackingSidecar : public testing::ScratchDirTest {
   PackingSidecar() : ScratchDirTest("vibro_packing_metrics_") {}
 };
 
-RheometerPacking recorded_packing(const io::RheometerSpec& r) {
-  RheometerPacking pk;
+scenes::RheometerPacking recorded_packing(const config::RheometerSpec& r) {
+  scenes::RheometerPacking pk;
   pk.grains = four_grains();
   pk.lid_z_m = 0.025;
-  pk.metrics = measure_packing(r, pk.grains, pk.lid_z_m, false);
+  pk.metrics = scenes::measure_packing(r, pk.grains, pk.lid_z_m, false);
   pk.metrics_recorded = true;
-  pk.preparation = preparation_of(r);
+  pk.preparation = scenes::preparation_of(r);
   return pk;
 }
 
 TEST_F(PackingSidecar, RecordRoundTrips) {
-  io::RheometerSpec r = seed_spec();
+  config::RheometerSpec r = seed_spec();
   r.pour_shake_amplitude_m = 1e-3;
   r.pour_shake_frequency_hz = 60.0;
   r.pour_shake_duration_s = 0.75;
   r.pour_shake_taper_s = 0.5;
-  const RheometerPacking pk = recorded_packing(r);
-  write_rheometer_packing(path("p.csv"), r, pk);
-  const RheometerPacking back = read_rheometer_packing(path("p.csv"), r);
+  const scenes::RheometerPacking pk = recorded_packing(r);
+  scenes::write_rheometer_packing(path("p.csv"), r, pk);
+  const scenes::RheometerPacking back = scenes::read_rheometer_packing(path("p.csv"), r);
   EXPECT_TRUE(back.metrics_recorded);
   EXPECT_EQ(back.metrics.solid_fraction, pk.metrics.solid_fraction);  // 17 digits: exact
   EXPECT_EQ(back.metrics.bed_height_m, pk.metrics.bed_height_m);
@@ -149,16 +149,16 @@ TEST_F(PackingSidecar, RecordRoundTrips) {
 }
 
 TEST_F(PackingSidecar, OlderSidecarLoadsWithMetricsComputedAndPreparationUnknown) {
-  const io::RheometerSpec r = seed_spec();
-  const RheometerPacking pk = recorded_packing(r);
-  write_rheometer_packing(path("p.csv"), r, pk);
+  const config::RheometerSpec r = seed_spec();
+  const scenes::RheometerPacking pk = recorded_packing(r);
+  scenes::write_rheometer_packing(path("p.csv"), r, pk);
   make_old_sidecar(path("p.csv"));
-  std::ifstream side(packing_sidecar_path(path("p.csv")));
+  std::ifstream side(scenes::packing_sidecar_path(path("p.csv")));
   const std::string text((std::istreambuf_iterator<char>(side)), std::istreambuf_iterator<char>());
   ASSERT_EQ(text.find("solid_fraction"), std::string::npos) << text;
   ASSERT_EQ(text.find("pour_shake"), std::string::npos) << text;
   ASSERT_NE(text.find("lid_z"), std::string::npos) << text;
-  const RheometerPacking back = read_rheometer_packing(path("p.csv"), r);
+  const scenes::RheometerPacking back = scenes::read_rheometer_packing(path("p.csv"), r);
   EXPECT_FALSE(back.metrics_recorded);
   EXPECT_FALSE(back.preparation.known);
   EXPECT_TRUE(std::isnan(back.preparation.pour_shake_duration_s));
@@ -177,21 +177,21 @@ TEST_F(PackingSidecar, RunSummaryCarriesThePackingRecord) {
       "  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, height: 0.07}\n"
       "  lid: {count: 383}\n";
   const std::string csv = path("bed.csv");
-  build_scene(io::parse_dem_config(
+  scenes::build_scene(config::parse_dem_config(
       geometry + "  prepare: {settle_time: 0.15, pour_shake: {amplitude: 5.0e-4, duration: 0.02,"
                  " taper: 0.02},"
                  " compact: {time: 0}, rest_time: 0, lid_settle_time: 0.05}\n  save_packing: " +
           csv + "\ntime: {transient: 1.0e-5, measure: 1.0e-5}\n",
       "."));
-  const RheometerPacking pk = read_rheometer_packing(
-      csv, io::parse_dem_config(geometry + "time: {transient: 1, measure: 1}\n", ".").rheo);
+  const scenes::RheometerPacking pk = scenes::read_rheometer_packing(
+      csv, config::parse_dem_config(geometry + "time: {transient: 1, measure: 1}\n", ".").rheo);
   ASSERT_TRUE(pk.metrics_recorded);
   const std::string run_yaml = geometry + "  packing: " + csv + "\n  amplitude: 1.0e-5\n" +
                                "time: {transient: 2.0e-4, measure: 2.0e-4}\n" +
                                "output: {every: 1000, observe_every: 10, trajectory: false}\n";
-  DemRunOptions opt;
+  run::DemRunOptions opt;
   opt.out_path = path("a.h5");
-  run_dem(io::parse_dem_config(run_yaml, "."), opt);
+  run::run_dem(config::parse_dem_config(run_yaml, "."), opt);
   auto v = io::read_summary(opt.out_path);
   EXPECT_EQ(v["packing_solid_fraction"], pk.metrics.solid_fraction);
   EXPECT_EQ(v["packing_bed_height_m"], pk.metrics.bed_height_m);
@@ -207,7 +207,7 @@ TEST_F(PackingSidecar, RunSummaryCarriesThePackingRecord) {
 
   make_old_sidecar(csv);
   opt.out_path = path("b.h5");
-  run_dem(io::parse_dem_config(run_yaml, "."), opt);
+  run::run_dem(config::parse_dem_config(run_yaml, "."), opt);
   v = io::read_summary(opt.out_path);
   EXPECT_EQ(v["packing_metrics_recorded"], 0.0);
   EXPECT_EQ(v["packing_preparation_known"], 0.0);
@@ -221,7 +221,7 @@ TEST_F(PackingSidecar, RunSummaryCarriesThePackingRecord) {
 TEST(PourShakeConfig, KeysParseAndBadValuesNameTheirKey) {
   const std::string head = "scene:\n  kind: rheometer\n  prepare:\n    pour_shake: ";
   const std::string time = "\ntime: {transient: 1, measure: 1}\n";
-  const io::DemConfig c = io::parse_dem_config(
+  const config::DemConfig c = config::parse_dem_config(
       head + "{amplitude: 1.0e-3, frequency: 40, duration: 0.5, taper: 0.25}" + time, ".");
   EXPECT_EQ(c.rheo.pour_shake_amplitude_m, 1e-3);
   EXPECT_EQ(c.rheo.pour_shake_frequency_hz, 40.0);
@@ -234,7 +234,7 @@ TEST(PourShakeConfig, KeysParseAndBadValuesNameTheirKey) {
         {"{taper: -1}", "scene.prepare.pour_shake.taper"},
         {"{time: 1}", "time"}}) {
     try {
-      io::parse_dem_config(head + value + time, ".");
+      config::parse_dem_config(head + value + time, ".");
       ADD_FAILURE() << "accepted " << value;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -9,7 +9,7 @@
 
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -32,7 +32,7 @@ seed: 5
 }
 
 std::unique_ptr<Simulation> make(const std::string& neighbor) {
-  return build_scene(io::parse_dem_config(box(neighbor), "."));
+  return scenes::build_scene(config::parse_dem_config(box(neighbor), "."));
 }
 
 TEST(PruneMargin, AutomaticMarginGrowsWithTheStep) {
@@ -63,15 +63,15 @@ TEST(PruneMargin, TheMarginChangesNoBit) {
 
 TEST(PruneMargin, AMarginBeyondTheSkinIsRefused) {
   try {
-    io::parse_dem_config(box("neighbor: {skin: 0.001, prune_margin: 0.002}\n"), ".");
+    config::parse_dem_config(box("neighbor: {skin: 0.001, prune_margin: 0.002}\n"), ".");
     FAIL() << "a prune margin beyond the skin was accepted";
   } catch (const InputError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("neighbor.prune_margin"), std::string::npos) << what;
     EXPECT_NE(what.find("at most neighbor.skin"), std::string::npos) << what;
   }
-  EXPECT_THROW(io::parse_dem_config(box("neighbor: {prune_margin: -1.0e-5}\n"), "."), InputError);
-  EXPECT_THROW(io::parse_dem_config(box("neighbor: {prune_margin: 0}\n"), "."), InputError);
+  EXPECT_THROW(config::parse_dem_config(box("neighbor: {prune_margin: -1.0e-5}\n"), "."), InputError);
+  EXPECT_THROW(config::parse_dem_config(box("neighbor: {prune_margin: 0}\n"), "."), InputError);
 }
 
 }  // namespace

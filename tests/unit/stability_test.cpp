@@ -11,7 +11,7 @@
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "engine/timestep_check.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 #include "test_helpers.hpp"
 
@@ -89,7 +89,7 @@ time: {dt: 1.0e-4, steps: 10}
 )";
 
 TEST(Stability, CoarseDtIsRefusedWithTheNumbers) {
-  const io::DemConfig c = io::parse_dem_config(kTwoGrains, ".");
+  const config::DemConfig c = config::parse_dem_config(kTwoGrains, ".");
   // The stiffest contact the check assumes: two default grains at max_impact_velocity = 1 m/s.
   const double m = test::sphere_mass(test::kRadius, test::kDensity);
   const double k = c.material.kn * std::sqrt(0.5 * test::kRadius);
@@ -98,7 +98,7 @@ TEST(Stability, CoarseDtIsRefusedWithTheNumbers) {
   const double steps = t_c / 1e-4;
   ASSERT_LT(steps, 10.0) << "test setup: dt must be too coarse";
   try {
-    build_scene(c);
+    scenes::build_scene(c);
     ADD_FAILURE() << "dt = 1e-4 accepted with " << steps << " steps per contact";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -116,7 +116,7 @@ TEST(Stability, CoarseDtIsRefusedWithTheNumbers) {
   yaml.replace(yaml.find("dt: 1.0e-4"), 10, "dt: 1.0e-5");
   yaml += "drive: {amplitude: 1.0e-7, frequency: 20000}\n";
   try {
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
     ADD_FAILURE() << "5 steps per drive period accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("drive period"), std::string::npos) << e.what();
@@ -141,7 +141,7 @@ time: {dt: 2.0e-5, steps: 10}
   ASSERT_LT(t_light / 2e-5, 10.0) << "test setup: the light pair must be under-resolved";
   bool refused = false;
   try {
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
   } catch (const InputError& e) {
     refused = true;
     EXPECT_NE(std::string(e.what()).find("time.dt"), std::string::npos) << e.what();
@@ -153,9 +153,9 @@ time: {dt: 2.0e-5, steps: 10}
 // Runs `yaml` (a particles scene) for `steps`: either everything stays finite, or the run stops
 // with a RuntimeFailure naming the grains, the step and the overlap. Returns the message.
 std::string run_or_fail_cleanly(const std::string& yaml, int steps, const std::string& who) {
-  const io::DemConfig c = io::parse_dem_config(yaml, ".");
+  const config::DemConfig c = config::parse_dem_config(yaml, ".");
   try {
-    auto sim = build_scene(c);
+    auto sim = scenes::build_scene(c);
     for (int k = 0; k < steps; ++k) {
       sim->step();
       if (!all_finite(sim->particles())) {

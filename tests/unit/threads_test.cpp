@@ -10,7 +10,7 @@
 
 #include "core/errors.hpp"
 #include "engine/thread_choice.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -31,7 +31,7 @@ seed: 3
 )";
 
 std::unique_ptr<Simulation> make(int threads) {
-  auto sim = build_scene(io::parse_dem_config(kBox, "."));
+  auto sim = scenes::build_scene(config::parse_dem_config(kBox, "."));
   sim->set_threads(threads);
   sim->set_adaptive_threads(false);  // really step with `threads`
   return sim;
@@ -145,7 +145,7 @@ TEST(Threads, ShareOfEachThreadChangesNoBitWithBodies) {
     std::string yaml = kRheometer;
     if (!ledger) yaml.replace(yaml.find("energy: true"), 12, "energy: false");
     auto run_with = [&](int threads, const std::vector<double>& shares) {
-      auto sim = build_scene(io::parse_dem_config(yaml, "."));  // prepared on one thread
+      auto sim = scenes::build_scene(config::parse_dem_config(yaml, "."));  // prepared on one thread
       sim->set_threads(threads);
       sim->set_adaptive_threads(false);
       if (!shares.empty()) sim->pin_range_shares(shares);
@@ -172,7 +172,7 @@ TEST(Threads, ShareOfEachThreadChangesNoBitWithBodies) {
       compare(*many, mode + std::to_string(threads) + " threads, first share " +
                          std::to_string(shares[0]));
     }
-    auto switched = build_scene(io::parse_dem_config(yaml, "."));
+    auto switched = scenes::build_scene(config::parse_dem_config(yaml, "."));
     switched->set_adaptive_threads(false);
     for (const int threads : {2, 1, 3, 2}) {
       switched->set_threads(threads);

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "io/container_surface.hpp"
+#include "convert/container_surface.hpp"
 #include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
-#include "io/lammps_dump.hpp"
+#include "convert/lammps_dump.hpp"
 #include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
@@ -64,7 +64,7 @@ void write_split_run(const std::string& file) {
 TEST_F(ViewingOutputTest, TrajectoryPutsEachBodyInItsOwnGroupWithSpeciesAndId) {
   const std::string file = path("run.h5");
   write_split_run(file);
-  EXPECT_EQ(trajectory_groups(file), (std::vector<std::string>{"grains", "lid", "vane"}));
+  EXPECT_EQ(convert::trajectory_groups(file), (std::vector<std::string>{"grains", "lid", "vane"}));
   const std::map<std::string, std::vector<int>> members = {
       {"grains", {0, 2}}, {"vane", {1, 4}}, {"lid", {3}}};
   const std::map<std::string, std::int64_t> species = {{"grains", 1}, {"vane", 2}, {"lid", 3}};
@@ -123,7 +123,7 @@ std::vector<std::map<long, std::vector<double>>> parse_dump(const std::string& f
 TEST_F(ViewingOutputTest, DumpJoinsTheGroupsInIdOrderWithTypeAndRadius) {
   const std::string file = path("run.h5");
   write_split_run(file);
-  EXPECT_EQ(write_lammps_dump(file, path("run.dump")), 2);
+  EXPECT_EQ(convert::write_lammps_dump(file, path("run.dump")), 2);
   const auto frames = parse_dump(path("run.dump"));
   ASSERT_EQ(frames.size(), 2u);
   const std::vector<double> type = {1, 2, 1, 3, 2};
@@ -140,7 +140,7 @@ TEST_F(ViewingOutputTest, DumpJoinsTheGroupsInIdOrderWithTypeAndRadius) {
     }
   }
   // Only frames in [from, to].
-  EXPECT_EQ(write_lammps_dump(file, path("late.dump"), 0.25, 1.0), 1);
+  EXPECT_EQ(convert::write_lammps_dump(file, path("late.dump"), 0.25, 1.0), 1);
 }
 
 TEST_F(ViewingOutputTest, SnapshotTypesFollowTheBodyNamesNotTheirOrder) {
@@ -155,17 +155,17 @@ TEST_F(ViewingOutputTest, SnapshotTypesFollowTheBodyNamesNotTheirOrder) {
   }
   EXPECT_EQ(read_particle_integers(file, "species", "snapshots"),
             (std::vector<std::int64_t>{3, 1, 3}));
-  EXPECT_EQ(write_lammps_dump(file, path("snap.dump"), -1e300, 1e300, DumpSource::kSnapshots), 1);
+  EXPECT_EQ(convert::write_lammps_dump(file, path("snap.dump"), -1e300, 1e300, convert::DumpSource::kSnapshots), 1);
   const auto frames = parse_dump(path("snap.dump"));
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].at(1)[1], 3);
   EXPECT_EQ(frames[0].at(2)[1], 1);
   EXPECT_EQ(frames[0].at(3)[5], 9);
   // This file has no trajectory, and a trajectory-only file no snapshots: named input errors.
-  EXPECT_THROW(write_lammps_dump(file, path("none.dump")), InputError);
+  EXPECT_THROW(convert::write_lammps_dump(file, path("none.dump")), InputError);
   write_split_run(path("run.h5"));
   try {
-    write_lammps_dump(path("run.h5"), path("none.dump"), -1e300, 1e300, DumpSource::kSnapshots);
+    convert::write_lammps_dump(path("run.h5"), path("none.dump"), -1e300, 1e300, convert::DumpSource::kSnapshots);
     ADD_FAILURE() << "no error for a file without snapshots";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("output.snapshots"), std::string::npos) << e.what();
@@ -199,17 +199,17 @@ TEST_F(ViewingOutputTest, XdmfReferencesResolveFromAnyFolder) {
   const fs::path h5 = dir_ / "runs" / "run.h5";
   write_split_run(h5.string());
   // Beside the file, in another branch of the tree, and with a detour in the HDF5 path.
-  write_xdmf_sidecar(h5.string(), (dir_ / "runs" / "run.xdmf").string());
-  write_xdmf_sidecar((dir_ / "views" / ".." / "runs" / "run.h5").string(),
+  convert::write_xdmf_sidecar(h5.string(), (dir_ / "runs" / "run.xdmf").string());
+  convert::write_xdmf_sidecar((dir_ / "views" / ".." / "runs" / "run.h5").string(),
                      (dir_ / "views" / "deep" / "run.xdmf").string());
   expect_references_resolve(dir_ / "runs" / "run.xdmf", h5);
   expect_references_resolve(dir_ / "views" / "deep" / "run.xdmf", h5);
-  EXPECT_EQ(xdmf_reference(h5.string(), (dir_ / "views" / "deep" / "v.xdmf").string()),
+  EXPECT_EQ(convert::xdmf_reference(h5.string(), (dir_ / "views" / "deep" / "v.xdmf").string()),
             "../../runs/run.h5");
-  EXPECT_EQ(xdmf_reference(h5.string(), (dir_ / "runs" / "v.xdmf").string()), "run.h5");
+  EXPECT_EQ(convert::xdmf_reference(h5.string(), (dir_ / "runs" / "v.xdmf").string()), "run.h5");
   // A folder reached through a symbolic link: the reference is from where the link points.
   fs::create_directory_symlink(dir_ / "views" / "deep", dir_ / "link");
-  write_xdmf_sidecar(h5.string(), (dir_ / "link" / "linked.xdmf").string());
+  convert::write_xdmf_sidecar(h5.string(), (dir_ / "link" / "linked.xdmf").string());
   expect_references_resolve(dir_ / "views" / "deep" / "linked.xdmf", h5);
 }
 
@@ -273,7 +273,7 @@ TEST_F(ViewingOutputTest, RheometerWithVaneAndGluedLid) {
   const std::string file = (dir_ / "vane.h5").string();
   expect_every_number_has_a_unit(file);
   // The trajectory holds every particle: 600 grains, the 4 x 10 vane, the glued lid.
-  EXPECT_EQ(trajectory_groups(file), (std::vector<std::string>{"grains", "lid", "vane"}));
+  EXPECT_EQ(convert::trajectory_groups(file), (std::vector<std::string>{"grains", "lid", "vane"}));
   EXPECT_EQ(read_particle_property(file, "radius", "grains").size(), 600u);
   EXPECT_EQ(read_particle_property(file, "radius", "vane").size(), 40u);
   const auto lid_members = read_particle_integers(file, "species", "lid").size();
@@ -305,9 +305,9 @@ TEST_F(ViewingOutputTest, RheometerWithVaneAndGluedLid) {
   EXPECT_EQ(read_string_attributes(file, "/observables/vane_omega/value").at("unit"), "deg s-1");
   EXPECT_EQ(read_string_attributes(file, "/summary/units").at("eta"), "N m s deg-1");
   // The whole scene in one dump, trajectory and snapshots alike: types 1, 2, 3.
-  for (const auto source : {DumpSource::kTrajectory, DumpSource::kSnapshots}) {
+  for (const auto source : {convert::DumpSource::kTrajectory, convert::DumpSource::kSnapshots}) {
     const std::string dump = path("all.dump");
-    write_lammps_dump(file, dump, -1e300, 1e300, source);
+    convert::write_lammps_dump(file, dump, -1e300, 1e300, source);
     const auto frames = parse_dump(dump);
     ASSERT_FALSE(frames.empty());
     std::map<double, std::size_t> types;
@@ -331,7 +331,7 @@ TEST_F(ViewingOutputTest, RheometerWithoutVanePrintsNoNan) {
   const std::string file = (dir_ / "plain.h5").string();
   expect_every_number_has_a_unit(file);
   // The plate lid is no particle: the trajectory holds the grains, the lid its z series.
-  EXPECT_EQ(trajectory_groups(file), (std::vector<std::string>{"grains"}));
+  EXPECT_EQ(convert::trajectory_groups(file), (std::vector<std::string>{"grains"}));
   EXPECT_EQ(read_string_attributes(file, "/observables/lid_z/value").at("unit"), "m");
   EXPECT_FALSE(read_observable(file, "lid_z").empty());
 }
@@ -339,11 +339,11 @@ TEST_F(ViewingOutputTest, RheometerWithoutVanePrintsNoNan) {
 // --- The container surface -------------------------------------------------------------------
 
 // The seed's apparatus (SPEC section 2): disk 10 mm, cone to 45 mm at 15 mm, wall to 100 mm.
-const ContainerDimensions kSeed{0.010, 0.015, 0.045, 0.100};
+const convert::ContainerDimensions kSeed{0.010, 0.015, 0.045, 0.100};
 
 // Which analytic wall a point lies on (0 disk, 1 cone, 2 cylinder), or -1. 1e-15 m: the
 // vertices are r (cos, sin) at 45 mm, a few ulps of error.
-int surface_of(const Vec3& x, const ContainerDimensions& c) {
+int surface_of(const Vec3& x, const convert::ContainerDimensions& c) {
   const double r = std::hypot(x.x(), x.y());
   constexpr double tol = 1e-15;
   if (std::abs(x.z()) < tol && r <= c.disk_radius_m + tol) return 0;
@@ -362,7 +362,7 @@ double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 TEST(ContainerSurface, VerticesLieOnTheWallsAndTheAreaIsTheAnalyticOne) {
   const int segments = 360;
-  const SurfaceMesh mesh = container_mesh(kSeed, segments);
+  const convert::SurfaceMesh mesh = container_mesh(kSeed, segments);
   ASSERT_EQ(mesh.triangles.size(), 5u * segments);  // fan + two triangles per facet, two bands
   for (const Vec3& x : mesh.points) EXPECT_GE(surface_of(x, kSeed), 0) << x.transpose();
   std::array<double, 3> area{};
@@ -392,8 +392,8 @@ TEST(ContainerSurface, VerticesLieOnTheWallsAndTheAreaIsTheAnalyticOne) {
 }
 
 TEST_F(ViewingOutputTest, ContainerSurfaceFilesHoldTheMesh) {
-  const SurfaceMesh mesh = container_mesh(kSeed, 12);
-  write_surface(mesh, path("c.vtk"));
+  const convert::SurfaceMesh mesh = container_mesh(kSeed, 12);
+  convert::write_surface(mesh, path("c.vtk"));
   write_surface(mesh, path("c.stl"));
   EXPECT_THROW(write_surface(mesh, path("c.obj")), InputError);
   // VTK: the points as written, then 3-vertex polygons and the part of each.
@@ -432,7 +432,7 @@ TEST_F(ViewingOutputTest, ContainerSurfaceFilesHoldTheMesh) {
   EXPECT_EQ(vertices, 3 * facets);
   // A run that is not a rheometer has no container to draw.
   write_split_run(path("run.h5"));
-  EXPECT_THROW(container_of_run(path("run.h5")), InputError);
+  EXPECT_THROW(convert::container_of_run(path("run.h5")), InputError);
 }
 
 }  // namespace

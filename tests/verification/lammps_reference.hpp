@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro::testing {
@@ -53,9 +53,9 @@ struct Deviation {
   }
 };
 
-inline Deviation replay_against_reference(const io::DemConfig& cfg,
+inline Deviation replay_against_reference(const config::DemConfig& cfg,
                                           const std::string& trajectory_path) {
-  auto sim = build_scene(cfg);
+  auto sim = scenes::build_scene(cfg);
   const auto rows = read_reference_trajectory(trajectory_path);
   std::array<double, 5> scale{};
   for (const auto& r : rows) {
@@ -86,7 +86,7 @@ inline Deviation replay_against_reference(const io::DemConfig& cfg,
 
 inline Deviation replay_against_reference(const std::string& config_path,
                                           const std::string& trajectory_path) {
-  return replay_against_reference(io::load_dem_config(config_path), trajectory_path);
+  return replay_against_reference(config::load_dem_config(config_path), trajectory_path);
 }
 
 }  // namespace vibro::testing

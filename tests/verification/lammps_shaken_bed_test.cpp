@@ -20,8 +20,8 @@ const std::string kRoot = VIBRO_SOURCE_DIR;
 const std::string kBed = kRoot + "/reference/lammps/shaken_bed_500";
 
 TEST(LammpsShakenBed, TrajectoryAgreesForFirst2000Steps) {
-  const io::DemConfig cfg = io::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg = config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
+  auto sim = scenes::build_scene(cfg);
   const auto rows = read_reference_trajectory(kBed + "/trajectory_all.csv");
   std::map<std::int64_t, std::size_t> index_of;
   const ParticleState& p = sim->particles();
@@ -47,9 +47,9 @@ TEST(LammpsShakenBed, TrajectoryAgreesForFirst2000Steps) {
 // Window means (0.2 s to 1.0 s, every 100 steps) of one vibro run whose initial velocities are
 // perturbed by `perturb` * U(-1, 1) m/s per component (as the LAMMPS repeats were).
 std::array<double, 4> vibro_window_means(double perturb, unsigned seed) {
-  const io::DemConfig cfg =
-      io::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg =
+      config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
+  auto sim = scenes::build_scene(cfg);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (auto& v : sim->mutable_particles().v) {
@@ -107,8 +107,8 @@ TEST(LammpsShakenBed, StatisticsAgreeWithinRunToRunSpread) {
 }
 
 TEST(LammpsShakenBed, EnergyBalanceClosesAndMatchesLammps) {
-  const io::DemConfig cfg = io::load_dem_config(kRoot + "/reference/lammps/vibro_configs/energy_shaken_bed.yaml");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg = config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/energy_shaken_bed.yaml");
+  auto sim = scenes::build_scene(cfg);
   const double ke0 = sim->kinetic_energy_translational() + sim->kinetic_energy_rotational();
   const double pe0 = sim->gravitational_energy();
   sim->run(cfg.steps);

@@ -47,10 +47,10 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(LammpsTwoBodyComparator, DetectsPerturbedPhysics) {
   const std::string root = VIBRO_SOURCE_DIR;
   const std::string csv = root + "/reference/lammps/oblique_sliding/trajectory.csv";
-  io::DemConfig cfg = io::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
+  config::DemConfig cfg = config::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
   cfg.material.kn *= 1.0 + 1e-6;
   EXPECT_GT(replay_against_reference(cfg, csv).worst(), 1e-8);
-  cfg = io::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
+  cfg = config::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
   cfg.material.tangential_damping = false;
   EXPECT_GT(replay_against_reference(cfg, csv).worst(), 1e-4);
 }

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <memory>
 
-#include "engine/checkpoint_state.hpp"
+#include "state/checkpoint_state.hpp"
 #include "engine/simulation.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -22,16 +22,16 @@ struct StraightAndResumed {
 
 // `before` steps, a checkpoint, a fresh scene restored from it, `after` more steps; the
 // straight run takes before + after steps.
-inline StraightAndResumed run_straight_and_resumed(const io::DemConfig& cfg, std::int64_t before,
+inline StraightAndResumed run_straight_and_resumed(const config::DemConfig& cfg, std::int64_t before,
                                                    std::int64_t after) {
   StraightAndResumed out;
-  out.straight = build_scene(cfg);
+  out.straight = scenes::build_scene(cfg);
   out.straight->run(before + after);
-  auto first = build_scene(cfg);
+  auto first = scenes::build_scene(cfg);
   first->run(before);
   const CheckpointState state = first->save_checkpoint();
   first.reset();
-  out.resumed = build_scene(cfg);
+  out.resumed = scenes::build_scene(cfg);
   out.resumed->restore_checkpoint(state);
   out.resumed->run(after);
   return out;

@@ -13,9 +13,9 @@
 
 #include "bodies/plate_lid.hpp"
 #include "core/errors.hpp"
-#include "io/dem_config.hpp"
-#include "io/lammps_export.hpp"
-#include "observe/dem_run.hpp"
+#include "config/dem_config.hpp"
+#include "convert/lammps_export.hpp"
+#include "run/dem_run.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
 #include "restart_check.hpp"
@@ -63,7 +63,7 @@ std::string run_yaml(double amplitude_m, double frequency_hz, double torque_n_m,
 class RheometerPlate : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    build_scene(io::parse_dem_config(scene_yaml(kPrepare) + "  save_packing: " +
+    scenes::build_scene(config::parse_dem_config(scene_yaml(kPrepare) + "  save_packing: " +
                                          packing_path() +
                                          "\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n",
                                      "."));
@@ -73,16 +73,16 @@ class RheometerPlate : public ::testing::Test {
     fs::remove_all(work_dir(), ignored);
   }
   static std::map<std::string, double> run(const std::string& yaml, const std::string& name) {
-    DemRunOptions opt;
+    run::DemRunOptions opt;
     opt.out_path = (work_dir() / (name + ".h5")).string();
-    return run_dem(io::parse_dem_config(yaml, "."), opt).values;
+    return run::run_dem(config::parse_dem_config(yaml, "."), opt).values;
   }
 };
 
 TEST_F(RheometerPlate, SceneHasAPlateAndNoLidMembers) {
-  auto sim = build_scene(io::parse_dem_config(
+  auto sim = scenes::build_scene(config::parse_dem_config(
       run_yaml(0.0, 100.0, 0.0, "time: {transient: 0.01, measure: 0.01}\n"), "."));
-  auto lid = std::dynamic_pointer_cast<PlateLid>(find_lid(*sim));
+  auto lid = std::dynamic_pointer_cast<PlateLid>(scenes::find_lid(*sim));
   ASSERT_TRUE(lid);
   EXPECT_TRUE(lid->members().empty());
   // 600 grains and the 40 vane members are the only particles; the plate is the 4th wall.
@@ -135,35 +135,35 @@ TEST_F(RheometerPlate, EnergyLedgerClosesWithThePlate) {
 // (d) A restart from a checkpoint continues bit for bit with the plate (its height, velocity,
 // reaction and wall-list reference) and the grain-plate tangential histories.
 TEST_F(RheometerPlate, CheckpointRestartIsBitwise) {
-  const io::DemConfig cfg = io::parse_dem_config(
+  const config::DemConfig cfg = config::parse_dem_config(
       run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"),
       ".");
   const auto [straight, resumed] = run_straight_and_resumed(cfg, 700, 800);
   expect_same_particles(*straight, *resumed);
   if (HasFatalFailure()) return;
-  EXPECT_EQ(find_lid(*straight)->z(), find_lid(*resumed)->z());
-  EXPECT_EQ(find_lid(*straight)->vz(), find_lid(*resumed)->vz());
-  EXPECT_EQ(find_lid(*straight)->contact_force_z(), find_lid(*resumed)->contact_force_z());
-  EXPECT_EQ(find_vane(*straight)->angle(), find_vane(*resumed)->angle());
+  EXPECT_EQ(scenes::find_lid(*straight)->z(), scenes::find_lid(*resumed)->z());
+  EXPECT_EQ(scenes::find_lid(*straight)->vz(), scenes::find_lid(*resumed)->vz());
+  EXPECT_EQ(scenes::find_lid(*straight)->contact_force_z(), scenes::find_lid(*resumed)->contact_force_z());
+  EXPECT_EQ(scenes::find_vane(*straight)->angle(), scenes::find_vane(*resumed)->angle());
   EXPECT_EQ(straight->ledger().work_body_contacts, resumed->ledger().work_body_contacts);
 }
 
 // The plate's reaction is summed per thread and then in thread order: bitwise for a fixed
 // thread count, and equal to the one-thread run up to the order of the sums.
 TEST_F(RheometerPlate, ThreadedReactionMatchesOneThread) {
-  const io::DemConfig cfg = io::parse_dem_config(
+  const config::DemConfig cfg = config::parse_dem_config(
       run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"),
       ".");
-  auto one = build_scene(cfg);
-  auto two_a = build_scene(cfg, {}, 2);
-  auto two_b = build_scene(cfg, {}, 2);
+  auto one = scenes::build_scene(cfg);
+  auto two_a = scenes::build_scene(cfg, {}, 2);
+  auto two_b = scenes::build_scene(cfg, {}, 2);
   ASSERT_GT(two_a->threads(), 1) << "built without OpenMP?";
   one->run(1000);
   two_a->run(1000);
   two_b->run(1000);
-  const auto lid1 = find_lid(*one), lid2 = find_lid(*two_a);
-  EXPECT_EQ(lid2->z(), find_lid(*two_b)->z());
-  EXPECT_EQ(lid2->contact_force_z(), find_lid(*two_b)->contact_force_z());
+  const auto lid1 = scenes::find_lid(*one), lid2 = scenes::find_lid(*two_a);
+  EXPECT_EQ(lid2->z(), scenes::find_lid(*two_b)->z());
+  EXPECT_EQ(lid2->contact_force_z(), scenes::find_lid(*two_b)->contact_force_z());
   // Round-off of reordered sums (1e-16 per step) amplified over 1000 steps of a dense bed:
   // as in tests/unit/threads_test.cpp, 1e-11 m is 1000x the expected divergence. The force
   // (~0.14 N, from ~50 stiff contacts) is the more sensitive: 1e-6 relative.
@@ -192,7 +192,7 @@ TEST_F(RheometerPlate, PackingSettledUnderSpheresIsRefused) {
   std::string yaml = run_yaml(0.0, 100.0, 0.0, "time: {transient: 0.01, measure: 0.01}\n");
   yaml.replace(yaml.find("model: plate"), 12, "model: spheres");
   try {
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("scene.lid.model"), std::string::npos) << e.what();
@@ -211,20 +211,20 @@ TEST(RheometerPlateConfig, SphereOnlyKeysAndBadPressureNameTheirKey) {
   };
   for (const auto& [yaml, key] : cases) {
     try {
-      io::parse_dem_config(yaml, ".");
+      config::parse_dem_config(yaml, ".");
       ADD_FAILURE() << "accepted:\n" << yaml;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
   // The gap applies to both lids; a plate config with it is fine.
-  const io::DemConfig c =
-      io::parse_dem_config(base + "  lid: {model: plate, gap: 1.0e-4}\n" + time, ".");
+  const config::DemConfig c =
+      config::parse_dem_config(base + "  lid: {model: plate, gap: 1.0e-4}\n" + time, ".");
   EXPECT_EQ(c.rheo.lid_model, "plate");
   EXPECT_EQ(c.rheo.lid_gap_m, 1.0e-4);
   // LAMMPS has no wall with a mass: the export is refused up front, naming the key.
   try {
-    io::check_scene_exportable(c);
+    convert::check_scene_exportable(c);
     ADD_FAILURE() << "plate lid accepted for export";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("scene.lid.model"), std::string::npos) << e.what();

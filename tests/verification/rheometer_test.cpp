@@ -14,8 +14,8 @@
 #include <unistd.h>
 
 #include "core/errors.hpp"
-#include "io/dem_config.hpp"
-#include "observe/dem_run.hpp"
+#include "config/dem_config.hpp"
+#include "run/dem_run.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/rheometer_packing.hpp"
 #include "scenes/scene_builder.hpp"
@@ -57,7 +57,7 @@ class Rheometer : public ::testing::Test {
         "  prepare: {settle_time: 0.15, compact: {amplitude: 3.0e-4, frequency: 50, time: 0.1},"
         " rest_time: 0.05, lid_settle_time: 0.1}\n  save_packing: " +
         packing_path() + "\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n");
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
   }
   static void TearDownTestSuite() {
     std::error_code ignored;
@@ -72,9 +72,9 @@ class Rheometer : public ::testing::Test {
       << "\n  frequency: " << frequency_hz << "\n  torque: " << torque_n_m
       << "\ntime: {dt: 1.0e-5, transient: 0.05, measure: 0.15}\n"
       << "output: {every: 100000, observe_every: 50, trajectory: false, energy: false}\n";
-    DemRunOptions opt;
+    run::DemRunOptions opt;
     opt.out_path = (work_dir() / (name + ".h5")).string();
-    auto v = run_dem(io::parse_dem_config(y.str(), "."), opt).values;
+    auto v = run::run_dem(config::parse_dem_config(y.str(), "."), opt).values;
     std::cout << name << ": <Omega> = " << v["mean_omega_deg_s"] << " +- "
               << v["mean_omega_stderr_deg_s"] << " deg/s, final angle "
               << v["vane_final_angle_deg"] << " deg, K = " << v["K"] << " J, K_container = "
@@ -105,7 +105,7 @@ TEST_F(Rheometer, StrongVibrationTurnsTheVane) {
 
 TEST_F(Rheometer, StaticBedCarriesTheLidsWeight) {
   auto v = run(0.0, 100.0, 0.0, "lid");
-  const double weight = rheometer_lid_mass(io::parse_dem_config(scene_yaml("") +
+  const double weight = scenes::rheometer_lid_mass(config::parse_dem_config(scene_yaml("") +
                                                "time: {transient: 1, measure: 1}\n", ".").rheo,
                                            Vec3(0, 0, -9.81)) * 9.81;
   EXPECT_NEAR(v["lid_weight"], weight, 1e-12 * weight);
@@ -134,12 +134,12 @@ TEST_F(Rheometer, RunFromAPackingIsDeterministic) {
 }
 
 // A prepared packing lists its grains along x (the threads' index ranges are then cut by
-// planes, see sort_along_x), and the order is a labelling only: the same packing listed in
+// planes, see scenes::sort_along_x), and the order is a labelling only: the same packing listed in
 // reverse forms every contact sum in another order, so a run from it agrees to round-off.
 TEST_F(Rheometer, PackingIsListedAlongXAndTheOrderIsALabelling) {
-  const io::DemConfig base =
-      io::parse_dem_config(scene_yaml("") + "time: {transient: 1, measure: 1}\n", ".");
-  const RheometerPacking packing = read_rheometer_packing(packing_path(), base.rheo);
+  const config::DemConfig base =
+      config::parse_dem_config(scene_yaml("") + "time: {transient: 1, measure: 1}\n", ".");
+  const scenes::RheometerPacking packing = scenes::read_rheometer_packing(packing_path(), base.rheo);
   const ParticleState& g = packing.grains;
   ASSERT_EQ(g.size(), 600u);
   for (std::size_t i = 0; i < g.size(); ++i) {
@@ -148,22 +148,22 @@ TEST_F(Rheometer, PackingIsListedAlongXAndTheOrderIsALabelling) {
       EXPECT_LE(g.x[i - 1].x(), g.x[i].x()) << "grain " << i;
     }
   }
-  RheometerPacking reversed = packing;
+  scenes::RheometerPacking reversed = packing;
   reversed.grains = ParticleState{};
   for (std::size_t k = g.size(); k-- > 0;) {
     reversed.grains.add(static_cast<std::int64_t>(g.size() - k), g.x[k], g.v[k], g.omega[k],
                         g.radius[k], g.mass[k]);
   }
   const std::string reversed_path = (work_dir() / "packing_reversed.csv").string();
-  write_rheometer_packing(reversed_path, base.rheo, reversed);
+  scenes::write_rheometer_packing(reversed_path, base.rheo, reversed);
   auto run_from = [&](const std::string& path, const std::string& name) {
     std::ostringstream y;
     y << scene_yaml("") << "  packing: " << path << "\n  amplitude: 2.0e-4\n  frequency: 50"
       << "\ntime: {dt: 1.0e-5, transient: 0.001, measure: 0.004}\n"
       << "output: {every: 100000, observe_every: 10, trajectory: false, energy: false}\n";
-    DemRunOptions opt;
+    run::DemRunOptions opt;
     opt.out_path = (work_dir() / (name + ".h5")).string();
-    return run_dem(io::parse_dem_config(y.str(), "."), opt).values;
+    return run::run_dem(config::parse_dem_config(y.str(), "."), opt).values;
   };
   auto a = run_from(packing_path(), "order_x");
   auto b = run_from(reversed_path, "order_reversed");
@@ -187,7 +187,7 @@ TEST_F(Rheometer, PackingFromAnotherGeometryIsRefused) {
   yaml.replace(yaml.find("center_z: 0.014"), 15, "center_z: 0.013");
   yaml += "time: {transient: 0.01, measure: 0.01}\n";
   try {
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("blade.center_z"), std::string::npos) << e.what();
@@ -212,14 +212,14 @@ TEST(RheometerConfig, BadValuesNameTheirKey) {
   };
   for (const auto& [yaml, key] : cases) {
     try {
-      io::parse_dem_config(yaml, ".");
+      config::parse_dem_config(yaml, ".");
       ADD_FAILURE() << "accepted:\n" << yaml;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
   // The defaults are the SPEC's.
-  const io::DemConfig c = io::parse_dem_config(base + time, ".");
+  const config::DemConfig c = config::parse_dem_config(base + time, ".");
   EXPECT_EQ(c.rheo.count, 2600);
   EXPECT_EQ(c.rheo.pressure_pa, 92.0);
   EXPECT_EQ(c.rheo.torque_n_m, 0.006);
@@ -235,7 +235,7 @@ TEST(RheometerScene, ShallowBedFailsTheImmersionCheck) {
       "lid_settle_time: 0.0}\ntime: {transient: 0.01, measure: 0.01}\n");
   yaml.replace(yaml.find("count: 600"), 10, "count: 150");
   try {
-    build_scene(io::parse_dem_config(yaml, "."));
+    scenes::build_scene(config::parse_dem_config(yaml, "."));
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("scene.blade.center_z"), std::string::npos) << e.what();
@@ -250,9 +250,9 @@ TEST_F(Rheometer, EnergyLedgerClosesWithBodies) {
   y << scene_yaml("") << "  packing: " << packing_path() << "\n  amplitude: 2.0e-4"
     << "\n  frequency: 50\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.04}\n"
     << "output: {every: 100000, observe_every: 50, trajectory: false, energy: true}\n";
-  DemRunOptions opt;
+  run::DemRunOptions opt;
   opt.out_path = (work_dir() / "ledger.h5").string();
-  auto v = run_dem(io::parse_dem_config(y.str(), "."), opt).values;
+  auto v = run::run_dem(config::parse_dem_config(y.str(), "."), opt).values;
   std::cout << "ledger with bodies: max relative residual " << v["ledger_max_relative_residual"]
             << "\n";
   // Exact discrete identities summed over ~1e3 grains and 5e3 steps: round-off only.
@@ -265,12 +265,12 @@ TEST_F(Rheometer, CheckpointRestartIsBitwiseWithBodies) {
   std::ostringstream y;
   y << scene_yaml("") << "  packing: " << packing_path() << "\n  amplitude: 2.0e-4"
     << "\n  frequency: 50\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n";
-  const io::DemConfig cfg = io::parse_dem_config(y.str(), ".");
+  const config::DemConfig cfg = config::parse_dem_config(y.str(), ".");
   const auto [straight, resumed] = run_straight_and_resumed(cfg, 700, 800);
   expect_same_particles(*straight, *resumed);
   if (HasFatalFailure()) return;
-  EXPECT_EQ(find_vane(*straight)->angle(), find_vane(*resumed)->angle());
-  EXPECT_EQ(find_lid(*straight)->z(), find_lid(*resumed)->z());
+  EXPECT_EQ(scenes::find_vane(*straight)->angle(), scenes::find_vane(*resumed)->angle());
+  EXPECT_EQ(scenes::find_lid(*straight)->z(), scenes::find_lid(*resumed)->z());
 }
 
 
@@ -297,13 +297,13 @@ TEST_F(Rheometer, WallPowerVariantWithoutLidVaneAndWallFriction) {
               "  frequency: 50\n") +
           "time: {dt: 1.0e-5, transient: 0.02, measure: 0.05}\n" +
           "output: {every: 100000, observe_every: 50, trajectory: false, energy: true}\n";
-  const io::DemConfig cfg = io::parse_dem_config(yaml, ".");
-  auto sim = build_scene(cfg);
+  const config::DemConfig cfg = config::parse_dem_config(yaml, ".");
+  auto sim = scenes::build_scene(cfg);
   EXPECT_TRUE(sim->bodies().empty());
   for (const auto& w : sim->walls()) EXPECT_FALSE(w.tangential) << w.name;
-  DemRunOptions opt;
+  run::DemRunOptions opt;
   opt.out_path = (work_dir() / "wall_power.h5").string();
-  auto v = run_dem(cfg, opt).values;
+  auto v = run::run_dem(cfg, opt).values;
   std::cout << "no lid, no vane, frictionless walls: K = " << v["K"] << " J, mean wall power "
             << v["wall_power_mean"] << " W, ledger residual " << v["ledger_max_relative_residual"]
             << "\n";

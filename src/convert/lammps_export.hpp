@@ -11,9 +11,9 @@
 
 #include "engine/simulation.hpp"
 #include "geometry/wall.hpp"
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 
-namespace vibro::io {
+namespace vibro::convert {
 
 struct LammpsExportInfo {
   int grains = 0, vane_members = 0, lid_members = 0;
@@ -26,13 +26,13 @@ void check_walls_exportable(const std::vector<Wall>& walls);
 
 // InputError if the scene has a part LAMMPS cannot express: the plate lid (scene.lid.model:
 // plate) is a wall with a mass and a degree of freedom, and LAMMPS walls carry neither.
-void check_scene_exportable(const DemConfig& c);
+void check_scene_exportable(const config::DemConfig& c);
 
 // The walls `vibro dem` would build for this config (checked before any scene preparation).
-std::vector<Wall> config_walls(const DemConfig& c);
+std::vector<Wall> config_walls(const config::DemConfig& c);
 
-// Writes the three files for a prepared scene (the Simulation build_scene returned).
-LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
+// Writes the three files for a prepared scene (the Simulation scenes::build_scene returned).
+LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulation& sim,
                                      const std::string& dir);
 
-}  // namespace vibro::io
+}  // namespace vibro::convert

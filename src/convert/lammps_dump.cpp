@@ -1,4 +1,4 @@
-#include "io/lammps_dump.hpp"
+#include "convert/lammps_dump.hpp"
 
 #include <hdf5.h>
 
@@ -13,7 +13,7 @@
 #include "io/h5_handle.hpp"
 #include "io/h5_reader.hpp"
 
-namespace vibro::io {
+namespace vibro::convert {
 
 namespace {
 
@@ -26,11 +26,11 @@ struct GroupStatics {
 
 GroupStatics group_statics(const std::string& h5_path, const std::string& group) {
   GroupStatics g;
-  g.radius = read_particle_property(h5_path, "radius", group);
+  g.radius = io::read_particle_property(h5_path, "radius", group);
   const std::string base = "/particles/" + group + "/";
-  if (has_object(h5_path, base + "species") && has_object(h5_path, base + "id")) {
-    g.species = read_particle_integers(h5_path, "species", group);
-    g.id = read_particle_integers(h5_path, "id", group);
+  if (io::has_object(h5_path, base + "species") && io::has_object(h5_path, base + "id")) {
+    g.species = io::read_particle_integers(h5_path, "species", group);
+    g.id = io::read_particle_integers(h5_path, "id", group);
   } else {
     g.species.assign(g.radius.size(), 1);
     g.id.resize(g.radius.size());
@@ -69,21 +69,21 @@ std::string xml_escaped(const std::string& text) {
 
 std::vector<std::string> trajectory_groups(const std::string& h5_path) {
   std::vector<std::string> names;
-  if (!has_object(h5_path, "/particles")) return names;
-  h5::silence_error_printing();
-  const h5::Handle file(
-      h5::check<InputError>(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), h5_path, "open"),
+  if (!io::has_object(h5_path, "/particles")) return names;
+  io::h5::silence_error_printing();
+  const io::h5::Handle file(
+      io::h5::check<InputError>(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), h5_path, "open"),
       H5Fclose);
   auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
     static_cast<std::vector<std::string>*>(out)->emplace_back(name);
     return 0;
   };
   std::vector<std::string> children;
-  h5::check<InputError>(H5Literate_by_name(file.get(), "/particles", H5_INDEX_NAME, H5_ITER_INC,
+  io::h5::check<InputError>(H5Literate_by_name(file.get(), "/particles", H5_INDEX_NAME, H5_ITER_INC,
                                            nullptr, collect, &children, H5P_DEFAULT),
                         h5_path, "list /particles");
   for (const auto& child : children) {
-    if (child != "snapshots" && has_object(h5_path, "/particles/" + child + "/position/value")) {
+    if (child != "snapshots" && io::has_object(h5_path, "/particles/" + child + "/position/value")) {
       names.push_back(child);
     }
   }
@@ -94,7 +94,7 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
                                double t_min, double t_max, DumpSource source) {
   std::vector<std::string> groups;
   if (source == DumpSource::kSnapshots) {
-    if (!has_object(h5_path, "/particles/snapshots/position/value")) {
+    if (!io::has_object(h5_path, "/particles/snapshots/position/value")) {
       throw InputError("HDF5 file '" + h5_path +
                        "' has no snapshots (/particles/snapshots): its "
                        "run's config sets no output.snapshots; dump its trajectory (every "
@@ -110,16 +110,16 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
     }
   }
   // Frames are sampled together: every group shares the first group's steps and times.
-  const auto steps = read_frame_steps(h5_path, "position", groups[0]);
-  const auto times = read_frame_times(h5_path, "position", groups[0]);
+  const auto steps = io::read_frame_steps(h5_path, "position", groups[0]);
+  const auto times = io::read_frame_times(h5_path, "position", groups[0]);
   std::vector<GroupStatics> statics;
   std::size_t total = 0;
   for (const auto& g : groups) {
     statics.push_back(group_statics(h5_path, g));
     total += statics.back().radius.size();
-    if (frame_count(h5_path, "position", g) != static_cast<std::int64_t>(steps.size())) {
+    if (io::frame_count(h5_path, "position", g) != static_cast<std::int64_t>(steps.size())) {
       throw InputError("HDF5 file '" + h5_path + "': /particles/" + g + " has " +
-                       std::to_string(frame_count(h5_path, "position", g)) +
+                       std::to_string(io::frame_count(h5_path, "position", g)) +
                        " frames, /particles/" + groups[0] + " " + std::to_string(steps.size()));
     }
   }
@@ -138,7 +138,7 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
   }
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
 
-  AtomicOutputFile out(dump_path);
+  io::AtomicOutputFile out(dump_path);
   auto& s = out.stream();
   s << std::setprecision(17);
   std::int64_t written = 0;
@@ -147,9 +147,9 @@ std::int64_t write_lammps_dump(const std::string& h5_path, const std::string& du
     std::vector<std::vector<Vec3>> x, v, w;
     for (const auto& g : groups) {
       const auto frame = static_cast<std::int64_t>(k);
-      x.push_back(read_frame(h5_path, "position", frame, g));
-      v.push_back(read_frame(h5_path, "velocity", frame, g));
-      w.push_back(read_frame(h5_path, "angular_velocity", frame, g));
+      x.push_back(io::read_frame(h5_path, "position", frame, g));
+      v.push_back(io::read_frame(h5_path, "velocity", frame, g));
+      w.push_back(io::read_frame(h5_path, "angular_velocity", frame, g));
     }
     Vec3 lo = Vec3::Constant(0.0), hi = lo;
     for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -191,23 +191,23 @@ std::string xdmf_reference(const std::string& h5_path, const std::string& xdmf_p
 
 void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path) {
   std::vector<std::string> groups = trajectory_groups(h5_path);
-  if (has_object(h5_path, "/particles/snapshots/position/value")) groups.push_back("snapshots");
+  if (io::has_object(h5_path, "/particles/snapshots/position/value")) groups.push_back("snapshots");
   if (groups.empty()) {
     throw InputError("HDF5 file '" + h5_path +
                      "' has no trajectory (/particles/<group>/position) "
                      "and no snapshots (/particles/snapshots) to describe");
   }
   const std::string h5_name = xml_escaped(xdmf_reference(h5_path, xdmf_path));
-  AtomicOutputFile out(xdmf_path);
+  io::AtomicOutputFile out(xdmf_path);
   auto& s = out.stream();
   s << std::setprecision(17);
   s << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n";
   for (const std::string& group : groups) {
-    const std::int64_t frames = frame_count(h5_path, "position", group);
-    const auto times = read_frame_times(h5_path, "position", group);
+    const std::int64_t frames = io::frame_count(h5_path, "position", group);
+    const auto times = io::read_frame_times(h5_path, "position", group);
     const std::string base = h5_name + ":/particles/" + group + "/";
-    const std::size_t n = read_particle_property(h5_path, "radius", group).size();
-    const bool has_species = has_object(h5_path, "/particles/" + group + "/species");
+    const std::size_t n = io::read_particle_property(h5_path, "radius", group).size();
+    const bool has_species = io::has_object(h5_path, "/particles/" + group + "/species");
     auto slab = [&](const std::string& element, std::int64_t k, int components) {
       std::ostringstream o;
       o << "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n << ' ' << components
@@ -250,4 +250,4 @@ void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path
   out.commit();
 }
 
-}  // namespace vibro::io
+}  // namespace vibro::convert

@@ -1,4 +1,4 @@
-#include "engine/kick_kernels.hpp"
+#include "engine/detail/kick_kernels.hpp"
 
 namespace vibro {
 

@@ -9,7 +9,7 @@
 
 #include "core/vec3.hpp"
 
-namespace vibro::io {
+namespace vibro::convert {
 
 struct ContainerDimensions {
   double disk_radius_m = 0.0;
@@ -36,4 +36,4 @@ ContainerDimensions container_of_run(const std::string& h5_path);
 // triangle as cell data) or ASCII STL (.stl); InputError for any other extension.
 void write_surface(const SurfaceMesh& mesh, const std::string& path);
 
-}  // namespace vibro::io
+}  // namespace vibro::convert

@@ -9,8 +9,9 @@
 #include "core/vec3.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
+#include "state/particle_spec.hpp"
 
-namespace vibro::io {
+namespace vibro::config {
 
 // Bounds on what a config may ask for, refused at parse time with the bound in the message.
 // 1e10 steps: the paper's longest run is 4.6e6 steps (46 s at 1e-5 s); 1e10 steps of even a
@@ -18,17 +19,6 @@ namespace vibro::io {
 inline constexpr std::int64_t kMaxRunSteps = 10'000'000'000;
 // Grains of one scene: 3,800 times the seed's 2600; the insertion grid is O(count).
 inline constexpr std::int64_t kMaxGrains = 10'000'000;
-// |coordinate| of an initial position [m]: the apparatus is 0.1 m; a coordinate beyond 1 km is
-// a unit error, and positions near 1e300 overflow the neighbour grid's extent.
-inline constexpr double kMaxCoordinate_m = 1.0e3;
-
-struct ParticleSpec {
-  std::int64_t id = 0;
-  Vec3 x, v, omega;
-  double radius_m = 0.0;
-  double density_kg_m3 = 0.0;
-};
-
 // scene.kind: shaken_box — grains inserted at random, settled, then shaken.
 struct ShakenBoxSpec {
   std::int64_t count = 0;
@@ -134,4 +124,4 @@ struct DemConfig {
 DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base_dir);
 DemConfig load_dem_config(const std::string& path);
 
-}  // namespace vibro::io
+}  // namespace vibro::config

@@ -1,4 +1,4 @@
-#include "apps/dump_checks.hpp"
+#include "convert/dump_checks.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,7 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/h5_reader.hpp"
 
-namespace vibro::apps {
+namespace vibro::convert {
 
 void check_dump_request(const std::string& h5, const std::string& dump, const std::string& xdmf,
                         double t_min, double t_max, const std::string& group) {
@@ -45,4 +45,4 @@ void check_dump_request(const std::string& h5, const std::string& dump, const st
   }
 }
 
-}  // namespace vibro::apps
+}  // namespace vibro::convert

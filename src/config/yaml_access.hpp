@@ -13,7 +13,7 @@
 #include "core/errors.hpp"
 #include "core/vec3.hpp"
 
-namespace vibro::io {
+namespace vibro::config {
 
 class YamlMap {
  public:
@@ -51,4 +51,4 @@ class YamlMap {
 
 std::string describe(const YAML::Node& n);
 
-}  // namespace vibro::io
+}  // namespace vibro::config

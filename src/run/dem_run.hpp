@@ -4,9 +4,9 @@
 #include <map>
 #include <string>
 
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 
-namespace vibro {
+namespace vibro::run {
 
 struct DemRunOptions {
   std::string out_path;
@@ -33,6 +33,6 @@ struct DemRunSummary {
 
 // Throws InputError for bad input (before anything is written) and RuntimeFailure for runtime
 // failures; either way no output file remains (a checkpointed run keeps its last checkpoint).
-DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options);
+DemRunSummary run_dem(const config::DemConfig& config, const DemRunOptions& options);
 
-}  // namespace vibro
+}  // namespace vibro::run

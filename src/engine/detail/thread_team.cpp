@@ -1,4 +1,4 @@
-#include "engine/thread_team.hpp"
+#include "engine/detail/thread_team.hpp"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>

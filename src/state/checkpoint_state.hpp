@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "engine/energy_ledger.hpp"
+#include "state/energy_ledger.hpp"
 
 namespace vibro {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace vibro::io {
+namespace vibro::convert {
 
 // Which frames a dump takes: the trajectory (every particle group under /particles but the
 // snapshots: free grains, vane and lid members) or the snapshots.
@@ -37,4 +37,4 @@ std::string xdmf_reference(const std::string& h5_path, const std::string& xdmf_p
 // xdmf_reference(). InputError if the file has neither trajectory nor snapshots.
 void write_xdmf_sidecar(const std::string& h5_path, const std::string& xdmf_path);
 
-}  // namespace vibro::io
+}  // namespace vibro::convert

@@ -1,4 +1,4 @@
-#include "engine/force_part_kernels.hpp"
+#include "engine/detail/force_part_kernels.hpp"
 
 namespace vibro {
 

@@ -4,7 +4,7 @@
 // agree in shape (a reader indexing them by the position's shape stays in bounds).
 #include <string>
 
-namespace vibro::apps {
+namespace vibro::convert {
 void check_dump_request(const std::string& h5, const std::string& dump, const std::string& xdmf,
                         double t_min, double t_max, const std::string& group);
-}  // namespace vibro::apps
+}  // namespace vibro::convert

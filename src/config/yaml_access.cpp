@@ -1,9 +1,9 @@
-#include "io/yaml_access.hpp"
+#include "config/yaml_access.hpp"
 
 #include <cmath>
 #include <sstream>
 
-namespace vibro::io {
+namespace vibro::config {
 
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
@@ -196,4 +196,4 @@ void YamlMap::finish() const {
   }
 }
 
-}  // namespace vibro::io
+}  // namespace vibro::config

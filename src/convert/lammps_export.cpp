@@ -1,4 +1,4 @@
-#include "io/lammps_export.hpp"
+#include "convert/lammps_export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "scenes/rheometer.hpp"
 
-namespace vibro::io {
+namespace vibro::convert {
 
 namespace fs = std::filesystem;
 
@@ -116,7 +116,7 @@ void check_walls_exportable(const std::vector<Wall>& walls) {
   }
 }
 
-void check_scene_exportable(const DemConfig& c) {
+void check_scene_exportable(const config::DemConfig& c) {
   if (c.kind == "rheometer" && c.rheo.lid_model == "plate") {
     throw InputError("config key 'scene.lid.model' is 'plate': the plate lid has no LAMMPS "
                      "equivalent (fix wall/gran walls have no mass and no equation of motion); "
@@ -125,8 +125,8 @@ void check_scene_exportable(const DemConfig& c) {
   check_walls_exportable(config_walls(c));
 }
 
-std::vector<Wall> config_walls(const DemConfig& c) {
-  if (c.kind == "rheometer") return rheometer_walls(c.rheo);
+std::vector<Wall> config_walls(const config::DemConfig& c) {
+  if (c.kind == "rheometer") return scenes::rheometer_walls(c.rheo);
   return c.walls;
 }
 
@@ -143,7 +143,7 @@ void finish_text_file(std::ofstream& out, const fs::path& path) {
 }
 }  // namespace
 
-LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
+LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulation& sim,
                                      const std::string& dir) {
   check_scene_exportable(c);  // before the walls: a plate lid's wall would pass as a plane
   const std::vector<Wall>& walls = sim.walls();
@@ -177,8 +177,8 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
   } cleanup{partial};
 
   const ParticleState& p = sim.particles();
-  const auto vane = find_vane(sim);
-  const auto lid = find_lid(sim);
+  const auto vane = scenes::find_vane(sim);
+  const auto lid = scenes::find_lid(sim);
   std::vector<int> type(p.size(), 1);
   LammpsExportInfo info;
   if (vane) {
@@ -376,9 +376,9 @@ LammpsExportInfo write_lammps_export(const DemConfig& c, const Simulation& sim,
     finish_text_file(r, partial / "README.txt");
   }
   if (fs::exists(final_dir, ec)) fs::remove(final_dir, ec);  // an empty directory
-  commit_partial(partial.string(), dir);
+  io::commit_partial(partial.string(), dir);
   cleanup.armed = false;
   return info;
 }
 
-}  // namespace vibro::io
+}  // namespace vibro::convert

@@ -1,4 +1,4 @@
-#include "observe/dem_run.hpp"
+#include "run/dem_run.hpp"
 
 #include <unistd.h>
 
@@ -33,7 +33,7 @@
 #include "scenes/scene_builder.hpp"
 #include "vibro/version.hpp"
 
-namespace vibro {
+namespace vibro::run {
 
 namespace {
 
@@ -63,7 +63,7 @@ struct ResolvedParameters {
   std::map<std::string, std::int64_t> i;
 };
 
-ResolvedParameters resolved_parameters(const io::DemConfig& c) {
+ResolvedParameters resolved_parameters(const config::DemConfig& c) {
   std::map<std::string, std::string> s{{"scene.kind", c.kind},
                                        {"drive.velocity", c.drive.velocity ==
                                                                   WallVelocity::kAnalytic
@@ -100,7 +100,7 @@ ResolvedParameters resolved_parameters(const io::DemConfig& c) {
   }
   if (c.kind == "rheometer") {
     // Every assumed dimension of the apparatus is recorded with the value used.
-    const io::RheometerSpec& r = c.rheo;
+    const config::RheometerSpec& r = c.rheo;
     s["scene.lid.model"] = r.lid_model;
     s["scene.packing"] = r.packing_path;
     d["scene.amplitude"] = r.amplitude_m;
@@ -119,7 +119,7 @@ ResolvedParameters resolved_parameters(const io::DemConfig& c) {
     d["scene.blade.density"] = r.vane_density_kg_m3;
     d["scene.lid.radius"] = r.lid_radius_m;
     d["scene.lid.gap"] = r.lid_gap_m;
-    d["scene.lid.mass"] = rheometer_lid_mass(r, c.gravity);
+    d["scene.lid.mass"] = scenes::rheometer_lid_mass(r, c.gravity);
     d["scene.prepare.settle_time"] = r.settle_time_s;
     d["scene.prepare.pour_shake.amplitude"] = r.pour_shake_amplitude_m;
     d["scene.prepare.pour_shake.frequency"] = r.pour_shake_frequency_hz;
@@ -147,18 +147,18 @@ ResolvedParameters resolved_parameters(const io::DemConfig& c) {
   return {s, d, i};
 }
 
-void record_parameters(io::H5mdWriter& w, const io::DemConfig& c) {
+void record_parameters(io::H5mdWriter& w, const config::DemConfig& c) {
   const ResolvedParameters r = resolved_parameters(c);
   std::map<std::string, std::string> units;
-  for (const auto& [key, value] : r.d) units[key] = parameter_unit(key);
-  for (const auto& [key, value] : r.i) units[key] = parameter_unit(key);
+  for (const auto& [key, value] : r.d) units[key] = observe::parameter_unit(key);
+  for (const auto& [key, value] : r.i) units[key] = observe::parameter_unit(key);
   std::erase_if(units, [](const auto& entry) { return entry.second.empty(); });
   w.write_parameters(c.yaml_text, r.s, r.d, r.i, units);
 }
 
 // One flat key -> text map of everything that decides a run's output, for telling a user how
 // a checkpoint's configuration differs from theirs.
-std::map<std::string, std::string> flat_parameters(const io::DemConfig& c) {
+std::map<std::string, std::string> flat_parameters(const config::DemConfig& c) {
   const ResolvedParameters r = resolved_parameters(c);
   std::map<std::string, std::string> flat = r.s;
   // Shortest round-trip text: equal text means equal bits, and it reads as given (2.5e-4).
@@ -270,7 +270,7 @@ struct RunState {
   std::int64_t checkpoint_every = 0;
   std::uint64_t spool_length = 0, spool_hash = 0;
   double max_ledger_residual = 0.0;
-  std::vector<std::vector<double>> averages;  // samples of each TimeAverage, in a fixed order
+  std::vector<std::vector<double>> averages;  // samples of each observe::TimeAverage, in a fixed order
   std::string git_describe;
 };
 
@@ -319,7 +319,7 @@ RunState decode(const std::vector<unsigned char>& data, const std::string& path)
 }
 
 // InputError naming what differs between a checkpoint's run and this one, if anything does.
-void require_same_run(const RunState& saved, const io::DemConfig& config,
+void require_same_run(const RunState& saved, const config::DemConfig& config,
                       const std::string& ckpt_path) {
   const std::string prefix = "checkpoint '" + ckpt_path + "' was written for another run: ";
   const auto now = flat_parameters(config);
@@ -426,7 +426,7 @@ class RunOutput {
 std::string checkpoint_path_for(const std::string& out_path) { return out_path + ".ckpt"; }
 std::string spool_path_for(const std::string& out_path) { return out_path + ".spool"; }
 
-DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options) {
+DemRunSummary run_dem(const config::DemConfig& config, const DemRunOptions& options) {
   io::check_output_path_writable(options.out_path);
   if (!options.final_state_csv.empty()) io::check_output_path_writable(options.final_state_csv);
   if (options.checkpoint_every < 0) {
@@ -472,7 +472,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
 
   // The preparation (pour, settling, ...) is repeated on a resume: it is a deterministic
   // function of the config (for any thread count), and the checkpoint then overwrites the state.
-  auto sim = build_scene(
+  auto sim = scenes::build_scene(
       config,
       [&](const std::string& phase, double frac) {
         if (options.progress_to_terminal) {
@@ -485,7 +485,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   sim->set_adaptive_threads(options.adaptive_threads);
   // The packing's density and preparation, read before a resume overwrites the state.
   const std::map<std::string, double> packing_record =
-      config.kind == "rheometer" ? rheometer_packing_summary(config, *sim)
+      config.kind == "rheometer" ? scenes::rheometer_packing_summary(config, *sim)
                                  : std::map<std::string, double>{};
   if (restored) sim->restore_checkpoint(restored->state);
   const double prepare_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -531,7 +531,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   // The file's fixed part; written first in both modes so the writer sees the same calls.
   auto write_static = [&](io::H5mdWriter& w) {
     record_parameters(w, config);
-    w.set_observable_units(observable_units());
+    w.set_observable_units(observe::observable_units());
     w.write_static_particle_data(p.radius, p.mass, body_of, body_names);
     if (snapshots_on) w.write_snapshot_static(p.radius, p.mass, body_of, body_names);
   };
@@ -543,14 +543,14 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   RunOutput output(writer ? &*writer : nullptr, spool ? &*spool : nullptr);
 
   const bool rheometer = config.kind == "rheometer";
-  const auto vane = find_vane(*sim);
-  const auto lid = find_lid(*sim);
+  const auto vane = scenes::find_vane(*sim);
+  const auto lid = scenes::find_lid(*sim);
   // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run.
   const double t_measure_start = rheometer ? config.rheo.transient_s : 0.0;
   // A fixed order: the checkpoint stores their samples in it.
   constexpr std::size_t kAverages = 7;
-  std::array<TimeAverage, kAverages> averages;
-  TimeAverage &k_lab = averages[0], &k_container = averages[1], &power = averages[2],
+  std::array<observe::TimeAverage, kAverages> averages;
+  observe::TimeAverage &k_lab = averages[0], &k_container = averages[1], &power = averages[2],
               &contacts = averages[3], &omega_deg = averages[4], &lid_z = averages[5],
               &lid_force = averages[6];
   double max_ledger_residual = 0.0;
@@ -560,16 +560,16 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
                        std::to_string(saved->averages.size()) + " accumulators, expected " +
                        std::to_string(kAverages));
     }
-    for (std::size_t a = 0; a < kAverages; ++a) averages[a] = TimeAverage(saved->averages[a]);
+    for (std::size_t a = 0; a < kAverages; ++a) averages[a] = observe::TimeAverage(saved->averages[a]);
     max_ledger_residual = saved->max_ledger_residual;
   }
   constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
-  const SanityLimits sanity = sanity_limits(config, p, grains, sim->time());
+  const observe::SanityLimits sanity = observe::sanity_limits(config, p, grains, sim->time());
 
   auto observe = [&]() {
     const std::int64_t s = sim->step_count();
     const double t = sim->time();
-    check_sanity(sanity, p, grains, s, t, lid ? std::optional<double>(lid->z()) : std::nullopt);
+    observe::check_sanity(sanity, p, grains, s, t, lid ? std::optional<double>(lid->z()) : std::nullopt);
     double ke_t = 0.0, ke_r = 0.0;
     for (std::size_t i : grains) {
       ke_t += 0.5 * p.mass[i] * p.v[i].squaredNorm();
@@ -732,7 +732,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
     v["ledger_max_relative_residual"] = max_ledger_residual;
   }
   if (rheometer) {
-    const io::RheometerSpec& r = config.rheo;
+    const config::RheometerSpec& r = config.rheo;
     v["measure_samples"] = static_cast<double>(k_lab.count());
     v["gamma"] = config.drive.gamma(config.gravity.norm());
     v["pressure_pa"] = r.pressure_pa;
@@ -773,7 +773,7 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   }
   std::map<std::string, std::string> summary_units;
   for (const auto& [key, value] : v) {
-    if (const std::string unit = summary_unit(key); !unit.empty()) summary_units[key] = unit;
+    if (const std::string unit = observe::summary_unit(key); !unit.empty()) summary_units[key] = unit;
   }
   writer->write_summary(v, {{"scene", config.kind}}, summary_units);
   io::Provenance prov;
@@ -810,4 +810,4 @@ DemRunSummary run_dem(const io::DemConfig& config, const DemRunOptions& options)
   return summary;
 }
 
-}  // namespace vibro
+}  // namespace vibro::run

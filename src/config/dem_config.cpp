@@ -1,4 +1,4 @@
-#include "io/dem_config.hpp"
+#include "config/dem_config.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "io/input_text.hpp"
+#include "config/yaml_document.hpp"
 #include "io/particles_csv.hpp"
-#include "io/yaml_access.hpp"
+#include "config/yaml_access.hpp"
 
-namespace vibro::io {
+namespace vibro::config {
 
 namespace {
 
@@ -238,7 +238,7 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
     if (file) {
       std::filesystem::path p(scene.text("particles_file"));
       if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-      c.particles = read_particles_csv(p.string());
+      c.particles = io::read_particles_csv(p.string());
     } else {
       const YAML::Node list = scene.raw("particles");
       if (!list.IsSequence()) {
@@ -465,9 +465,9 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
 }
 
 DemConfig load_dem_config(const std::string& path) {
-  const std::string text = read_input_text(path, "config file");
+  const std::string text = io::read_input_text(path, "config file");
   const auto dir = std::filesystem::path(path).parent_path().string();
   return parse_dem_config(text, dir.empty() ? "." : dir);
 }
 
-}  // namespace vibro::io
+}  // namespace vibro::config

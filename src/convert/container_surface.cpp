@@ -1,4 +1,4 @@
-#include "io/container_surface.hpp"
+#include "convert/container_surface.hpp"
 
 #include <Eigen/Geometry>  // cross products
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/h5_reader.hpp"
 
-namespace vibro::io {
+namespace vibro::convert {
 
 SurfaceMesh container_mesh(const ContainerDimensions& c, int segments) {
   if (segments < 3)
@@ -46,13 +46,13 @@ SurfaceMesh container_mesh(const ContainerDimensions& c, int segments) {
 }
 
 ContainerDimensions container_of_run(const std::string& h5_path) {
-  const auto kind = read_string_attributes(h5_path, "/parameters");
+  const auto kind = io::read_string_attributes(h5_path, "/parameters");
   if (kind.count("scene.kind") == 0 || kind.at("scene.kind") != "rheometer") {
     throw InputError("HDF5 file '" + h5_path + "': /parameters@scene.kind is '" +
                      (kind.count("scene.kind") ? kind.at("scene.kind") : std::string()) +
                      "', expected 'rheometer' for a container surface");
   }
-  const auto p = read_number_attributes(h5_path, "/parameters");
+  const auto p = io::read_number_attributes(h5_path, "/parameters");
   auto get = [&](const std::string& key) {
     const auto found = p.find(key);
     if (found == p.end()) {
@@ -70,7 +70,7 @@ void write_surface(const SurfaceMesh& mesh, const std::string& path) {
     throw InputError("container surface '" + path + "': extension '" + ext +
                      "', expected .vtk (legacy VTK polydata) or .stl (ASCII STL)");
   }
-  AtomicOutputFile out(path);
+  io::AtomicOutputFile out(path);
   auto& s = out.stream();
   s << std::setprecision(17);
   if (ext == ".vtk") {
@@ -99,4 +99,4 @@ void write_surface(const SurfaceMesh& mesh, const std::string& path) {
   out.commit();
 }
 
-}  // namespace vibro::io
+}  // namespace vibro::convert
