@@ -1,4 +1,8 @@
-"""Shared fixtures of the workflow tests: the repository root and workflow/scripts on sys.path."""
+"""Shared fixtures of the workflow tests: the repository root, and workflow/scripts on sys.path.
+
+The one path setting of the tests: with workflow/scripts first on sys.path a test imports the
+shared package as the entry scripts do (`from lib import claims`, `from lib.points import ...`)
+and an entry script by its name (`import report_inputs`)."""
 import sys
 from pathlib import Path
 

@@ -1,15 +1,14 @@
 """The claims evaluator gives verdicts from the data: holds on data built to satisfy a claim,
 fails on data built to contradict it, insufficient data when the table is missing."""
 import os
-import sys
 
 import numpy as np
 import pandas as pd
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
-from claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402
+
+from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402  (after ROOT)
 
 CLAIMS = {c["id"]: c for c in yaml.safe_load(open(os.path.join(ROOT, "reference", "claims.yaml")))["claims"]}
 
@@ -66,7 +65,7 @@ def test_missing_table_is_insufficient(tmp_path):
 
 
 def test_every_claim_has_a_known_check():
-    from claims import CHECKS
+    from lib.claims import CHECKS
     for c in CLAIMS.values():
         assert c["check"] in CHECKS, c["id"]
 

@@ -15,8 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from conftest import REPO  # noqa: E402
-from claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402
-from errorbar_marks import clipped_lower, mark_clipped  # noqa: E402
+from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402
+from lib.errorbar_marks import clipped_lower, mark_clipped  # noqa: E402
 
 SCRIPTS = REPO / "workflow" / "scripts"
 CLAIMS = {c["id"]: c for c in yaml.safe_load(open(REPO / "reference" / "claims.yaml"))["claims"]}

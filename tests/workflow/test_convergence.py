@@ -1,5 +1,5 @@
-"""The convergence study's arithmetic (workflow/scripts/convergence.py) and its job configs
-(convergence_config.py), on series and sections built so the answer is known."""
+"""The convergence study's arithmetic (workflow/scripts/lib/convergence.py) and its job configs
+(make_convergence_config.py), on series and sections built so the answer is known."""
 import json
 import math
 import subprocess
@@ -9,7 +9,7 @@ import numpy as np
 import yaml
 
 from conftest import REPO
-from convergence import (agreement_time, difference_in_se, running_means, sliding_means,
+from lib.convergence import (agreement_time, difference_in_se, running_means, sliding_means,
                          window_for_precision, window_mean)
 
 SCRIPTS = REPO / "workflow" / "scripts"
@@ -60,7 +60,7 @@ def test_difference_in_standard_errors():
 
 def test_job_configs_carry_the_preparation_and_the_windows(tmp_path):
     sec = yaml.safe_load(open(REPO / "workflow" / "config" / "smoke.yaml"))["convergence"]
-    common = [sys.executable, str(SCRIPTS / "convergence_config.py")]
+    common = [sys.executable, str(SCRIPTS / "make_convergence_config.py")]
     pack = tmp_path / "pack.yaml"
     subprocess.run(common + ["pack", str(REPO / sec["base"]), "--section", json.dumps(sec),
                              "--prep", "compacted", "--kind", "vane", "--packing",

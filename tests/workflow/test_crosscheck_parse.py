@@ -4,7 +4,7 @@ import re
 
 import pytest
 
-import crosscheck_parse as cp
+from lib import crosscheck as cp
 from conftest import REPO
 
 TWO_BODY_OUT = """Running main() from ./googletest/src/gtest_main.cc

@@ -1,12 +1,12 @@
-"""DEM analysis helpers (workflow/scripts/dem_analysis.py) on synthetic data with known answers."""
+"""DEM analysis helpers (workflow/scripts/lib/dem_analysis.py, lib/stats.py) on synthetic data with known answers."""
 import math
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from dem_analysis import (block_mean_stderr, eta_min_collapse, eta_min_table, mean_over_seeds,
-                          power_law_fit)
+from lib.dem_analysis import eta_min_collapse, eta_min_table
+from lib.stats import block_mean_stderr, mean_over_seeds, power_law_fit
 
 
 def test_power_law_fit_recovers_exponent_within_its_error():

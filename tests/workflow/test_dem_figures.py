@@ -88,8 +88,7 @@ def seed_window_table(path):
 
 
 def test_seed_window_marks_derive_eta_and_gamma(tmp_path):
-    sys.path.insert(0, str(SCRIPTS))
-    import seed_window_marks as swm
+    from lib import seed_window_marks as swm
     seed_window_table(tmp_path / "conv.csv")
     m = swm.load([tmp_path / "conv.csv"])
     eta = swm.select(m, "eta", "vane").set_index("prep")

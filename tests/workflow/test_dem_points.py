@@ -9,7 +9,7 @@ import pandas as pd
 import yaml
 
 from conftest import REPO, SNAKEMAKE
-from dem_points import all_points, dem_num, packing_kind, packings
+from lib.points import all_points, dem_num, packing_kind, packings
 
 DEM = {"studies": {
     "a": {"variant": "vane", "amplitudes_m": [58e-6, 26e-6], "frequencies_Hz": [100, 200],
@@ -98,8 +98,8 @@ def test_fast_mode_cost_scales_the_study_runs_only(tmp_path):
 @pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
 def test_cost_table_counts_what_the_dry_run_makes(scale):
     """The packing and run counts of the cost table are the dry run's job counts."""
-    import plan
-    from dem_points import all_packings
+    from lib import plan
+    from lib.points import all_packings
     cfg = yaml.safe_load((REPO / f"workflow/config/{scale}.yaml").read_text())
     r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "--nolock",
                         "--configfile", f"workflow/config/{scale}.yaml"], cwd=REPO,

@@ -10,7 +10,7 @@ import jsonschema
 import pytest
 import yaml
 
-import deposit
+from lib import deposit
 from conftest import REPO, SCRIPTS
 
 ZENODO_SCHEMA = json.loads((REPO / "workflow/schemas/zenodo.schema.json").read_text())

@@ -6,8 +6,7 @@ import sys
 
 from conftest import REPO
 
-sys.path.insert(0, str(REPO / "tests/workflow"))
-import doc_commands as dc  # noqa: E402
+import doc_commands as dc  # tests/workflow is on sys.path (pytest, rootdir-relative imports)
 
 
 def test_lines_continuations_and_comments():

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from conftest import REPO, SNAKEMAKE
-from dem_points import packing_kind, packings
+from lib.points import packing_kind, packings
 
 
 def test_packing_kinds_follow_the_lid():
@@ -35,11 +35,11 @@ def test_no_glued_lid_packing_for_the_studies_in_the_fast_mode():
 def test_run_config_puts_the_plate_where_there_is_a_lid(lid, expected):
     # The fast mode's plate replaces the glued lid of the vane and no-vane runs; the lid-less
     # wall-power runs stay without one.
-    import dem_config
+    from lib import jobconfig
     base = yaml.safe_load((REPO / "workflow/config/dem/rheometer.yaml").read_text())
     for variant, model in expected.items():
-        text = dem_config.run_config(base, variant, "58", 100.0, 92.0, 1, None, 0.01, 0.02,
-                                     lid=lid)
+        text = jobconfig.run_config(base, variant, "58", 100.0, 92.0, 1, None, 0.01, 0.02,
+                                    lid=lid)
         assert yaml.safe_load(text)["scene"]["lid"] == {"model": model}, (lid, variant)
 
 
@@ -62,7 +62,7 @@ def test_fast_mode_run_configs(tmp_path):
     for line in run_cmds:
         variant = re.search(r"--variant (\w+)", line).group(1)
         assert "--set time.dt=2.5e-05" in line, line
-        # Every run config gets the scale's lid; dem_config.py puts the plate only where the
+        # Every run config gets the scale's lid; make_dem_config.py puts the plate only where the
         # variant has a lid (test_run_config_puts_the_plate_where_there_is_a_lid).
         assert "--lid plate" in line, line
         kind = re.search(r"/dem/packings/(\w+)_p", line).group(1)

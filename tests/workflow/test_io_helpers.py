@@ -1,13 +1,14 @@
 """Atomic outputs, config merging and sidecars."""
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
-import twoblock_config
-import wfio
 from conftest import REPO, SCRIPTS
+from lib import wfio
+from lib.jobconfig import twoblock_merge
 
 
 def test_atomic_output_leaves_nothing_on_failure(tmp_path):
@@ -25,7 +26,7 @@ def test_atomic_output_leaves_nothing_on_failure(tmp_path):
 def test_merge_rules():
     base = {"model": {"beta": 1.5, "k1": 1}, "drive": {"A": [0.1], "F_P": 0.01},
             "sweep": {"Gamma": {"min": 0.1, "max": 1, "n": 3}}, "tolerance": 1e-9}
-    out = twoblock_config.merge(base, {"model": {"k1": 2}, "drive": {"A": [0.3]},
+    out = twoblock_merge(base, {"model": {"k1": 2}, "drive": {"A": [0.3]},
                                        "sweep": {"f": [0.2]}})
     assert out["model"] == {"beta": 1.5, "k1": 2}
     assert out["drive"] == {"A": [0.3], "F_P": 0.01}
@@ -38,16 +39,17 @@ def test_figure_writes_png_pdf_and_sidecar(tmp_path):
     data.write_text("A,F_P\n1,2\n")
     script = tmp_path / "tiny_fig.py"
     script.write_text(
-        "import sys\n"
-        f"sys.path.insert(0, {str(SCRIPTS)!r})\n"
-        "import figlib, matplotlib.pyplot as plt\n"
+        "import matplotlib.pyplot as plt\n"
+        "from lib import figlib\n"
         "p = figlib.figure_parser('t'); p.add_argument('--data'); a = p.parse_args()\n"
         "fig, ax = plt.subplots(); ax.plot([1, 2], [3, 4])\n"
         "figlib.finish(fig, a, [a.data])\n")
     stem = tmp_path / "figX_test"
     cmd = [sys.executable, str(script), "--data", str(data), "--out", str(stem), "--scale",
            "smoke", "--section", json.dumps({"k": 1})]
-    subprocess.run(cmd, check=True, cwd=REPO)
+    # A figure script outside workflow/scripts finds the package through PYTHONPATH.
+    env = dict(os.environ, PYTHONPATH=str(SCRIPTS))
+    subprocess.run(cmd, check=True, cwd=REPO, env=env)
     first = (tmp_path / "figX_test.pdf").read_bytes()
     side = json.loads((tmp_path / "figX_test.json").read_text())
     assert side["scale"] == "smoke" and side["config"] == {"k": 1}
@@ -55,7 +57,7 @@ def test_figure_writes_png_pdf_and_sidecar(tmp_path):
     assert side["git_commit"]
     assert set(side["outputs_sha256"]) == {"figX_test.png", "figX_test.pdf"}
     assert not [p for p in tmp_path.iterdir() if ".partial" in p.name]
-    subprocess.run(cmd, check=True, cwd=REPO)
+    subprocess.run(cmd, check=True, cwd=REPO, env=env)
     assert (tmp_path / "figX_test.pdf").read_bytes() == first    # byte-reproducible PDF
 
 
@@ -68,7 +70,7 @@ def test_error_bars_that_are_all_nan_are_left_out(tmp_path):
     import numpy as np
     import pandas as pd
 
-    import figlib
+    from lib import figlib
     assert figlib.bars(None) is None
     assert figlib.bars(pd.Series([math.nan, math.nan])) is None
     partial = pd.Series([math.nan, 0.1])

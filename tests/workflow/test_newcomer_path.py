@@ -1,4 +1,4 @@
-"""The newcomer's path: one point by hand (dem_config.py), the plan printed before a target
+"""The newcomer's path: one point by hand (make_dem_config.py), the plan printed before a target
 runs (plan.py), the deposit's self-check (deposit.py --check) and the publish guard."""
 import json
 import subprocess
@@ -7,15 +7,16 @@ import sys
 import pytest
 import yaml
 
-import deposit
 import plan
 from conftest import REPO, SCRIPTS
+from lib import deposit
+from lib import plan as lib_plan
 
 BASE = REPO / "workflow/config/dem/rheometer.yaml"
 
 
 def dem_config(*args):
-    return subprocess.run([sys.executable, str(SCRIPTS / "dem_config.py"), *map(str, args)],
+    return subprocess.run([sys.executable, str(SCRIPTS / "make_dem_config.py"), *map(str, args)],
                           capture_output=True, text=True, timeout=60)
 
 
@@ -82,12 +83,12 @@ def test_plan_costs_dem_jobs_from_per_step_costs():
     jobs = [("dem_run", {"variant": "vane"}), ("dem_run", {"variant": "wallpower"}),
             ("dem_pack", {}), ("speed_run", {"dt": "2e-05"}), ("fig1_K_map", {})]
     # 2e5 steps x (0.2 + 0.1) ms + 8 s + 2000 steps x 0.2 ms = 60 + 8 + 0.4 s.
-    cpu = sum(plan.job_cpu_s(r, w, CFG, COSTS) or 0 for r, w in jobs)
+    cpu = sum(lib_plan.job_cpu_s(r, w, CFG, COSTS) or 0 for r, w in jobs)
     assert cpu == pytest.approx(68.4, rel=1e-12)
-    lines = plan.summary(jobs, CFG, cores=2, costs=COSTS)
+    lines = lib_plan.summary(jobs, CFG, cores=2, costs=COSTS)
     assert "5 jobs" in lines[0] and "dem_run 2" in lines[0]
     assert "68 s of CPU" in lines[1] and "34 s of wall time on 2 cores" in lines[1]
-    assert plan.summary([], CFG, costs=COSTS) == ["plan: nothing to run"]
+    assert lib_plan.summary([], CFG, costs=COSTS) == ["plan: nothing to run"]
 
 
 def test_plan_reads_a_dry_run_listing():
@@ -101,7 +102,7 @@ rule dem_run:
 localrule verify:
     jobid: 0
 """
-    assert plan.parse_dry_run(text) == [
+    assert lib_plan.parse_dry_run(text) == [
         ("dem_run", {"variant": "novane", "p": "92", "seed": "1", "A": "58", "f": "150"}),
         ("verify", {})]
 
@@ -110,9 +111,9 @@ def test_plan_prefers_the_scales_own_measurement(tmp_path):
     (tmp_path / "cost").mkdir()
     (tmp_path / "cost/scales.csv").write_text(
         "scale,measured_at,cpu_ms_per_step_vane,cpu_s_per_packing\nsmoke,smoke,0.5,3\n")
-    c = plan.load_costs(tmp_path)
+    c = lib_plan.load_costs(tmp_path)
     assert c["ms"] == {"vane": 0.5} and c["s_pack"] == 3.0 and "smoke" in c["source"]
-    assert plan.load_costs(tmp_path / "none")["ms"]["vane"] > 0   # the committed measurement
+    assert lib_plan.load_costs(tmp_path / "none")["ms"]["vane"] > 0   # the committed measurement
 
 
 def make_deposit(tmp_path, packing_ref="../../packings/vane.csv", extra=""):

@@ -1,7 +1,7 @@
 """reference/parameters.yaml: checked on load, and README's table is generated from it."""
 import pytest
 
-import parameters
+from lib import parameters
 from conftest import REPO
 
 

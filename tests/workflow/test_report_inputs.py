@@ -10,21 +10,22 @@ import pytest
 
 import report_inputs as ri
 from conftest import REPO, SCRIPTS
+from lib import latex, report
 
 
 def test_escape_every_special_character():
-    assert ri.escape("a_b & 50% $x$ #1 {y} ~ ^ \\") == (
+    assert latex.escape("a_b & 50% $x$ #1 {y} ~ ^ \\") == (
         r"a\_b \& 50\% \$x\$ \#1 \{y\} \textasciitilde{} \textasciicircum{} \textbackslash{}")
-    assert ri.escape("<mu> > 1") == r"\textless{}mu\textgreater{} \textgreater{} 1"
-    assert ri.escape(float("nan")) == "" and ri.escape(None) == ""
+    assert latex.escape("<mu> > 1") == r"\textless{}mu\textgreater{} \textgreater{} 1"
+    assert latex.escape(float("nan")) == "" and latex.escape(None) == ""
 
 
 def test_escape_leaves_no_unescaped_specials():
-    text = "".join(ri._SPECIAL) * 3 + "plain"
-    out = ri.escape(text)
+    text = "".join(latex._SPECIAL) * 3 + "plain"
+    out = latex.escape(text)
     # every remaining special character belongs to an escape sequence
     stripped = out
-    for seq in ri._SPECIAL.values():
+    for seq in latex._SPECIAL.values():
         stripped = stripped.replace(seq, "")
     assert set(stripped) == set("plain")
 
@@ -34,20 +35,20 @@ def test_escape_leaves_no_unescaped_specials():
     (2.3e5, r"$2.3\times10^{5}$"), (92.0, "92"), (float("nan"), "--"), ("on", "on"),
     (True, "yes"), (1.23456e-15, r"$1.23\times10^{-15}$")])
 def test_number(value, text):
-    assert ri.number(value) == text
+    assert latex.number(value) == text
 
 
 def test_number_or_text():
-    assert ri.number_or_text("5e-06") == r"$5\times10^{-6}$"
-    assert ri.number_or_text("plate_lid") == r"plate\_lid"
+    assert latex.number_or_text("5e-06") == r"$5\times10^{-6}$"
+    assert latex.number_or_text("plate_lid") == r"plate\_lid"
 
 
 def test_unit():
-    assert ri.unit("kg/m^3") == "kg/m$^{3}$"
-    assert ri.unit("m/s^-2") == "m/s$^{-2}$"
-    assert ri.unit("N m") == r"N\,m"
-    assert ri.unit("-") == "--" and ri.unit("") == "--"
-    assert ri.unit("standard errors") == r"standard\,errors"
+    assert latex.unit("kg/m^3") == "kg/m$^{3}$"
+    assert latex.unit("m/s^-2") == "m/s$^{-2}$"
+    assert latex.unit("N m") == r"N\,m"
+    assert latex.unit("-") == "--" and latex.unit("") == "--"
+    assert latex.unit("standard errors") == r"standard\,errors"
 
 
 def write_inputs(tmp_path, verdicts=("holds", "fails", "insufficient data"), scale="smoke"):
@@ -223,12 +224,12 @@ def test_convergence_table_from_a_committed_study(tmp_path):
     assert r"\vbdef{conv:target:K}{5}" in m and r"\vbdef{conv:target:omega}{10}" in m
     # the largest quick-window bias on <Omega>, in percent, from the table itself
     worst = table[table.quantity == "omega_deg_s"].rel_diff.abs().max()
-    assert rf"\vbdef{{conv:bias:omega:max}}{{{ri.number(100 * worst, 2)}}}" in m
+    assert rf"\vbdef{{conv:bias:omega:max}}{{{latex.number(100 * worst, 2)}}}" in m
     body = [ln for ln in out["convergence.tex"].splitlines() if "Hz &" in ln]
     assert len(body) == len(table)                    # one row per run and quantity
     loose_K = next(ln for ln in body if "$K$" in ln and "& loose &" in ln)
     row = table[(table.prep == "loose") & (table.quantity == "K")].iloc[0]
-    assert ri.value_pm(row.value_seed, row.se_seed) in loose_K
+    assert report.value_pm(row.value_seed, row.se_seed) in loose_K
     assert "not reached" in loose_K                   # agree_after_s is empty in this study
 
 
@@ -255,9 +256,9 @@ def test_generated_convergence_and_packing_tables_compile(tmp_path):
 def test_cost_table_gains_the_fast_mode_columns_only_when_measured():
     base = dict(scale="paper", runs=2020, packings=33, steps_per_run=4600000, core_hours=245.0,
                 wall_hours_2_cores=122.5, wall_hours_64_cores=3.83)
-    plain = ri.cost_tex(pd.DataFrame([base]))
+    plain = report.cost_tex(pd.DataFrame([base]))
     assert "fast" not in plain
-    fast = ri.cost_tex(pd.DataFrame([dict(base, core_hours_fast=98.0, wall_hours_2_cores_fast=49.0)]))
+    fast = report.cost_tex(pd.DataFrame([dict(base, core_hours_fast=98.0, wall_hours_2_cores_fast=49.0)]))
     header = next(line for line in fast.splitlines() if "core-hours, fast" in line)
     assert "hours on 2 cores, fast" in header
     # The fast columns follow the default mode's, in the same row.

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from conftest import REPO, SNAKEMAKE
-from thread_choice import choose_threads, probe_config
+from lib.threads import choose_threads, probe_config
 
 SCRIPT = REPO / "workflow" / "scripts" / "thread_choice.py"
 

@@ -5,7 +5,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from twoblock_analysis import collapse_spread, collapse_table, curve_extremum, mu_min_from_sweep
+from lib.stats import curve_extremum
+from lib.twoblock_analysis import collapse_spread, collapse_table, mu_min_from_sweep
 
 
 def test_extremum_of_parabola_in_log_x_is_exact():

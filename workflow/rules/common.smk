@@ -1,9 +1,12 @@
 # Shared names for the rules: interpreter, scale, folders, and the helpers that pass a config
 # section to a script (it goes into the figure's provenance sidecar).
+import ast
+import functools
 import json
 import os
 import shlex
 import sys
+from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
@@ -16,7 +19,69 @@ RES = f"{config['results']}/{SCALE}"
 FIG = f"{RES}/figures"
 REPORT = f"{RES}/report"
 VIBRO = config["vibro"]
-FIGLIB = ["workflow/scripts/figlib.py", "workflow/scripts/wfio.py"]
+
+# The workflow's Python code: entry scripts in workflow/scripts/, shared modules in the package
+# workflow/scripts/lib/ (lib/__init__.py). A script run as `{PY} workflow/scripts/X.py` finds
+# `lib` beside itself; the Snakefile imports it too (lib.points in rules/dem.smk, lib.plan in
+# rules/plan.smk), through this one entry on sys.path (paths are relative to the repository
+# root, the folder Snakemake runs in, as every path of these rules).
+SCRIPTS = "workflow/scripts"
+sys.path.insert(0, SCRIPTS)
+
+
+def _module_file(parts):
+    """The file of module workflow/scripts/<parts> (a .py or a package's __init__.py), or None."""
+    base = Path(SCRIPTS, *parts)
+    for f in (base.with_suffix(".py"), base / "__init__.py"):
+        if f.is_file():
+            return f
+    return None
+
+
+@functools.lru_cache(maxsize=None)
+def _imported_lib_files(path):
+    """The lib modules one file imports directly (`from lib... import`, `import lib...`, and
+    relative imports inside lib), with the packages on their way."""
+    path = Path(path)
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            mods = [a.name.split(".") for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                pkg = path.parent
+                for _ in range(node.level - 1):
+                    pkg = pkg.parent
+                head = list(pkg.relative_to(SCRIPTS).parts) + (node.module or "").split(".")
+            else:
+                head = (node.module or "").split(".")
+            head = [h for h in head if h]
+            # `from P import x` imports P, and P.x when x is a module
+            mods = [head] + [head + [a.name] for a in node.names]
+        else:
+            continue
+        for parts in mods:
+            if not parts or parts[0] != "lib":
+                continue
+            for k in range(1, len(parts) + 1):
+                f = _module_file(parts[:k])
+                if f is not None:
+                    found.add(str(f))
+    return frozenset(found)
+
+
+def lib_modules(script):
+    """Every workflow/scripts/lib module `script` imports, directly or through other lib modules
+    (sorted paths): a rule lists them as inputs, so a change to one reruns the rules whose
+    scripts use it."""
+    todo, seen = [script], set()
+    while todo:
+        for f in _imported_lib_files(todo.pop()):
+            if f not in seen:
+                seen.add(f)
+                todo.append(f)
+    return sorted(seen)
+
 
 DEM_ENABLED = config["dem"]["enabled"]
 
@@ -58,5 +123,5 @@ def figure_files(name):
 
 
 def figure_args(name, rule, section):
-    """The arguments every figure script takes (see figlib.figure_parser)."""
+    """The arguments every figure script takes (see lib/figlib.figure_parser)."""
     return f"--out {FIG}/{name} --scale {SCALE} --rule {rule} --section {json_arg(section)}"

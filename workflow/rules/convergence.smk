@@ -21,8 +21,8 @@ def conv_runs():
 
 
 CONV_SECTION = json_arg(CONV)
-CONV_LIB = ["workflow/scripts/convergence_config.py", "workflow/scripts/dem_config.py",
-            "workflow/scripts/wfio.py"]
+CONV_LIB = (["workflow/scripts/make_convergence_config.py"]
+            + lib_modules("workflow/scripts/make_convergence_config.py"))
 
 
 localrules: conv_pack_config, conv_run_config, conv_analysis, conv_figure, conv_report_figure,
@@ -41,7 +41,7 @@ rule conv_pack_config:
     params:
         packing=lambda w: f"{CONV_DIR}/packings/{w.prep}_{w.ckind}.csv",
     shell:
-        "{PY} workflow/scripts/convergence_config.py pack {input.base} --section {CONV_SECTION}"
+        "{PY} workflow/scripts/make_convergence_config.py pack {input.base} --section {CONV_SECTION}"
         " --prep {wildcards.prep} --kind {wildcards.ckind} --packing {params.packing} --out {output}"
 
 
@@ -83,7 +83,7 @@ rule conv_run_config:
         cvariant="vane|novane",
         prep="[A-Za-z0-9]+",
     shell:
-        "{PY} workflow/scripts/convergence_config.py run {input.base} --section {CONV_SECTION}"
+        "{PY} workflow/scripts/make_convergence_config.py run {input.base} --section {CONV_SECTION}"
         " --prep {wildcards.prep} --variant {wildcards.cvariant} --amplitude-um {wildcards.A}"
         " --frequency {wildcards.f} --packing {input.packing} --out {output}"
 
@@ -125,8 +125,7 @@ rule conv_analysis:
     input:
         runs=[conv_run_file(p, v, pt) for p, v, pt in conv_runs()],
         script="workflow/scripts/convergence_analysis.py",
-        lib=["workflow/scripts/convergence.py", "workflow/scripts/dem_analysis.py",
-             "workflow/scripts/wfio.py"],
+        lib=lib_modules("workflow/scripts/convergence_analysis.py"),
     output:
         series=f"{CONV_DIR}/running_means.csv",
         table=f"{CONV_DIR}/table.csv",
@@ -144,7 +143,7 @@ rule conv_figure:
         series=f"{CONV_DIR}/running_means.csv",
         table=f"{CONV_DIR}/table.csv",
         script="workflow/scripts/convergence_figure.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/convergence_figure.py"),
     output:
         **figure_files("convergence"),
     params:
@@ -161,7 +160,7 @@ rule conv_report_figure:
         series=REPORT_CONVERGENCE_FILES["running_means"],
         table=REPORT_CONVERGENCE_FILES["table"],
         script="workflow/scripts/convergence_figure.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/convergence_figure.py"),
     output:
         **figure_files("convergence_seed"),
     params:

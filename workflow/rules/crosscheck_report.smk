@@ -28,6 +28,7 @@ rule crosscheck_test:
     input:
         binary=lambda w: ancient(CROSSCHECK_TESTS[w.kind]),
         script="workflow/scripts/crosscheck_run.py",
+        lib=lib_modules("workflow/scripts/crosscheck_run.py"),
     output:
         json=f"{RES}/crosscheck/{{kind}}.json",
         stdout=f"{RES}/crosscheck/{{kind}}.txt",
@@ -49,7 +50,7 @@ rule crosscheck_table:
         runs=expand(f"{RES}/crosscheck/{{kind}}.{{ext}}", kind=sorted(CROSSCHECK_TESTS),
                     ext=["txt", "json"]),
         script="workflow/scripts/crosscheck_table.py",
-        lib=["workflow/scripts/crosscheck_parse.py", "workflow/scripts/wfio.py"],
+        lib=lib_modules("workflow/scripts/crosscheck_table.py"),
     output:
         f"{RES}/crosscheck/table.csv",
     params:
@@ -63,7 +64,7 @@ rule crosscheck_figure:
     input:
         table=f"{RES}/crosscheck/table.csv",
         script="workflow/scripts/crosscheck_figure.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/crosscheck_figure.py"),
     output:
         **figure_files("crosscheck_lammps"),
     params:

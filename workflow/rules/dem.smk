@@ -4,10 +4,9 @@
 # A in micrometres, f in Hz and p in Pa, so a run shared by two studies is made once.
 DEM = config["dem"]
 
-
-sys.path.insert(0, "workflow/scripts")
-from dem_points import (PACKING_KINDS, all_points, dem_num,  # noqa: E402
-                        packing_kind as _packing_kind, packings, study_points)
+# The runs and packings of the config (workflow/scripts/lib/points.py, also used by scale_cost.py).
+from lib.points import (PACKING_KINDS, all_points, dem_num, packing_kind as _packing_kind,
+                        packings, study_points)
 
 # The scale's lid (config dem.lid): `plate` with dem.time.dt = 2.5e-5 s is the fast mode
 # (docs/rheometer.md, "Fast mode"): lidded variants run under the plate, from plate packings.
@@ -40,7 +39,7 @@ def dem_run_file(pt, ext="h5"):
 
 
 def set_args(overrides):
-    """dem_config.py --set arguments for a mapping of dotted vibro keys to values."""
+    """make_dem_config.py --set arguments for a mapping of dotted vibro keys to values."""
     return " ".join(f"--set {k}={json_arg(v)}" for k, v in overrides.items())
 
 
@@ -111,7 +110,8 @@ localrules: dem_pack_config, dem_run_config, dem_summarize, dem_cost
 rule dem_pack_config:
     input:
         base=DEM["base"],
-        script="workflow/scripts/dem_config.py",
+        script="workflow/scripts/make_dem_config.py",
+        lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/dem/packings/{{kind}}_p{{p}}_s{{seed}}.yaml",
     params:
@@ -155,7 +155,8 @@ rule dem_run_config:
     input:
         base=DEM["base"],
         packing=lambda w: f"{RES}/dem/packings/{dem_packing_kind(w.variant)}_p{w.p}_s{w.seed}.csv",
-        script="workflow/scripts/dem_config.py",
+        script="workflow/scripts/make_dem_config.py",
+        lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/dem/runs/{{variant}}/p{{p}}_s{{seed}}/A{{A}}um_f{{f}}Hz.yaml",
     params:
@@ -212,6 +213,7 @@ checkpoint dem_thread_choice:
         packing=lambda w: dem_snapshot_packing(),
         vibro=ancient(VIBRO),
         script="workflow/scripts/thread_choice.py",
+        lib=lib_modules("workflow/scripts/thread_choice.py"),
     output:
         DEM_THREAD_CHOICE,
     log:
@@ -239,8 +241,7 @@ rule dem_summarize:
     input:
         runs=lambda w: [dem_run_file(pt) for pt in dem_study_points(w.study)],
         script="workflow/scripts/dem_summarize.py",
-        lib=["workflow/scripts/dem_analysis.py", "workflow/scripts/wfio.py",
-             "workflow/scripts/dem_points.py"],
+        lib=lib_modules("workflow/scripts/dem_summarize.py"),
     output:
         runs=f"{RES}/tables/{{study}}_runs.csv",
         mean=f"{RES}/tables/{{study}}.csv",
@@ -265,7 +266,7 @@ rule dem_cost:
         # (rules/speed.smk, defined after this file: hence the functions).
         modes=lambda w: fast_mode_runs(),
         script="workflow/scripts/scale_cost.py",
-        lib="workflow/scripts/dem_points.py",
+        lib=lib_modules("workflow/scripts/scale_cost.py"),
     output:
         f"{RES}/cost/scales.csv",
     params:

@@ -35,7 +35,7 @@ DEPOSIT_FILES = {
 }
 # (destination folder, pattern): a list, since one folder takes several patterns. The dem/ and
 # speed/ trees keep their layout, so the packing paths in the job configs (relative to each
-# config's folder, scripts/dem_config.py) resolve inside the deposit.
+# config's folder, scripts/make_dem_config.py) resolve inside the deposit.
 DEPOSIT_GLOBS = [
     ("data/tables", f"{RES}/tables/*.csv"),     # per study; *_runs.csv holds every run's /summary
     ("data/speed", f"{RES}/speed/*.csv"),
@@ -77,7 +77,7 @@ rule deposit:
     input:
         files=[src for srcs in DEPOSIT_FILES.values() for src in srcs],
         script="workflow/scripts/deposit.py",
-        lib="workflow/scripts/wfio.py",
+        lib=lib_modules("workflow/scripts/deposit.py"),
     output:
         # The manifest stands for the folder (a directory() output would get Snakemake's
         # .snakemake_timestamp, a file the manifest cannot list); deposit.py replaces the

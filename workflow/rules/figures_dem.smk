@@ -18,7 +18,7 @@ rule dem_eta_analysis:
         fig3_eta=f"{TAB}/fig3_eta_gamma.csv",
         fig3_K=f"{TAB}/fig3_K_gamma.csv",
         script="workflow/scripts/dem_eta_analysis.py",
-        lib=["workflow/scripts/dem_analysis.py", "workflow/scripts/twoblock_analysis.py"],
+        lib=lib_modules("workflow/scripts/dem_eta_analysis.py"),
     output:
         eta_min=f"{TAB}/fig4_eta_min.csv",
         collapse=f"{TAB}/fig4_collapse.csv",
@@ -34,7 +34,7 @@ rule fig1_K_map:
         table=f"{TAB}/fig1_K_map.csv",
         seed_window=SEED_WINDOW_TABLE,
         script="workflow/scripts/fig1_K_map.py",
-        lib=FIGLIB + ["workflow/scripts/seed_window_marks.py"],
+        lib=lib_modules("workflow/scripts/fig1_K_map.py"),
     output:
         **figure_files("fig1_K_map"),
     params:
@@ -48,7 +48,7 @@ rule fig2_apparatus:
     input:
         run=dem_run_file(dem_snapshot_point()),
         script="workflow/scripts/fig2_apparatus.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/fig2_apparatus.py"),
     output:
         **figure_files("fig2_apparatus"),
     params:
@@ -67,7 +67,7 @@ rule fig3_eta_gamma:
         experiment=lambda w: [p for p in [config["experiment"]["fig3a"]] if os.path.isfile(p)],
         seed_window=SEED_WINDOW_TABLE,
         script="workflow/scripts/fig3_eta_gamma.py",
-        lib=FIGLIB + ["workflow/scripts/seed_window_marks.py"],
+        lib=lib_modules("workflow/scripts/fig3_eta_gamma.py"),
     output:
         **figure_files("fig3_eta_gamma"),
     params:
@@ -88,7 +88,7 @@ rule fig4_eta_min:
         collapse=f"{TAB}/fig4_collapse.csv",
         fit=f"{TAB}/eta_K_fit.csv",
         script="workflow/scripts/fig4_eta_min.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/fig4_eta_min.py"),
     output:
         **figure_files("fig4_eta_min"),
     params:
@@ -102,7 +102,7 @@ rule fig5_K_pressure:
     input:
         table=f"{TAB}/fig5_K_pressure.csv",
         script="workflow/scripts/fig5_K_pressure.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/fig5_K_pressure.py"),
     output:
         **figure_files("fig5_K_pressure"),
     params:
@@ -115,7 +115,7 @@ rule fig6_wall_power:
     input:
         table=f"{TAB}/fig6_wall_power.csv",
         script="workflow/scripts/fig6_wall_power.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/fig6_wall_power.py"),
     output:
         **figure_files("fig6_wall_power"),
     params:

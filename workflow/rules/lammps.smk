@@ -8,7 +8,11 @@ LAMMPS_SMALL = ["head_on_slow", "head_on_mid", "head_on_fast", "oblique_sliding"
                 "wall_cylinder_static", "wall_cylinder_moving", "wall_cone_static",
                 "wall_cone_moving"]
 LAMMPS_CASES = LAMMPS_SMALL + ["shaken_bed_500", "energy_shaken_bed"]
-LAMMPS_SCRIPTS = ["workflow/scripts/lammps_run.py", "workflow/scripts/lammps_reduce.py"]
+# The runner and the reduction it calls (lib/lammps/; lammps_reduce.py, which redoes only the
+# reduction from existing raw output, shares that code), and the two files the reduction takes
+# the grains and the contact law from (lib/material.py).
+LAMMPS_SCRIPTS = (["workflow/scripts/lammps_run.py"] + lib_modules("workflow/scripts/lammps_run.py")
+                  + ["workflow/config/dem/rheometer.yaml", "reference/parameters.yaml"])
 LAMMPS_PARTS = glob_wildcards("workflow/lammps/parts/{part}.lmp").part
 LAMMPS_BIN = config.get("lmp", "lmp")
 

@@ -115,7 +115,7 @@ rule report_inputs:
         twoblock=expand(f"{RES}/twoblock/{{job}}.yaml", job=sorted(TWOBLOCK)),
         sidecars=REPORT_FIGURE_SIDECARS,
         script="workflow/scripts/report_inputs.py",
-        lib=["workflow/scripts/parameters.py", "workflow/scripts/wfio.py"],
+        lib=lib_modules("workflow/scripts/report_inputs.py"),
     output:
         REPORT_GENERATED,
     params:
@@ -144,6 +144,7 @@ rule paper:
         generated=REPORT_GENERATED,
         figures=REPORT_FIGURE_PDFS,
         script="workflow/scripts/build_pdf.py",
+        lib=lib_modules("workflow/scripts/build_pdf.py"),
     output:
         f"{REPORT}/report.pdf",
     log:

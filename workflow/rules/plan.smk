@@ -3,8 +3,7 @@
 # same without running anything.
 import sys as _sys
 
-_sys.path.insert(0, "workflow/scripts")
-from plan import summary as plan_summary  # noqa: E402
+from lib.plan import summary as plan_summary  # workflow/scripts on sys.path: rules/common.smk
 
 
 def _needrun_jobs():

@@ -28,6 +28,7 @@ rule publish:
         figures=PUBLISH_FIGURES if SCALE == "quick" else [],
         tables=PUBLISH_TABLES if SCALE == "quick" else [],
         script="workflow/scripts/publish.py",
+        lib=lib_modules("workflow/scripts/publish.py"),
     params:
         files=publish_args(),
     shell:

@@ -59,7 +59,8 @@ rule speed_run_config:
     input:
         base=DEM["base"],
         packing=lambda w: speed_packing(w.lid),
-        script="workflow/scripts/dem_config.py",
+        script="workflow/scripts/make_dem_config.py",
+        lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/speed/runs/dt{{dt}}_skin{{skin}}_{{lid}}.yaml",
     params:
@@ -105,6 +106,7 @@ rule speed_impact:
         base=DEM["base"],
         vibro=ancient(VIBRO),
         script="workflow/scripts/speed_impact.py",
+        lib=lib_modules("workflow/scripts/speed_impact.py"),
     output:
         f"{RES}/speed/impact.csv",
     params:
@@ -122,6 +124,7 @@ rule speed_table:
         runs=sorted({speed_run_file(k, v) for k, v in speed_cases()}),
         impact=f"{RES}/speed/impact.csv",
         script="workflow/scripts/speed_table.py",
+        lib=lib_modules("workflow/scripts/speed_table.py"),
     output:
         f"{RES}/speed/speed_vs_error.csv",
     params:
@@ -137,7 +140,7 @@ rule speed_vs_error_figure:
     input:
         table=f"{RES}/speed/speed_vs_error.csv",
         script="workflow/scripts/speed_vs_error_figure.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/speed_vs_error_figure.py"),
     output:
         **figure_files("speed_vs_error"),
     params:

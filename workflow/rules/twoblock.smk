@@ -16,7 +16,8 @@ rule twoblock_config:
     """The vibro config of one job: base config + the scale's overrides."""
     input:
         base=lambda w: TWOBLOCK[w.job]["base"],
-        script="workflow/scripts/twoblock_config.py",
+        script="workflow/scripts/make_twoblock_config.py",
+        lib=lib_modules("workflow/scripts/make_twoblock_config.py"),
     output:
         f"{RES}/twoblock/{{job}}.yaml",
     params:
@@ -52,7 +53,7 @@ rule twoblock_collapse:
         hertz=f"{RES}/twoblock/fig8_hertz.csv",
         hooke=f"{RES}/twoblock/fig8_hooke.csv",
         script="workflow/scripts/twoblock_collapse.py",
-        lib=["workflow/scripts/twoblock_analysis.py", "workflow/scripts/wfio.py"],
+        lib=lib_modules("workflow/scripts/twoblock_collapse.py"),
     output:
         f"{RES}/twoblock/fig8_collapse.csv",
     shell:
@@ -64,7 +65,7 @@ rule fig7_twoblock_mu:
         data=f"{RES}/twoblock/fig7.csv",
         config=f"{RES}/twoblock/fig7.yaml",
         script="workflow/scripts/fig7_twoblock_mu.py",
-        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+        lib=lib_modules("workflow/scripts/fig7_twoblock_mu.py"),
     output:
         **figure_files("fig7_twoblock_mu"),
     params:
@@ -80,7 +81,7 @@ rule fig8_twoblock_mumin:
         collapse=f"{RES}/twoblock/fig8_collapse.csv",
         configs=[f"{RES}/twoblock/fig8_hertz.yaml", f"{RES}/twoblock/fig8_hooke.yaml"],
         script="workflow/scripts/fig8_twoblock_mumin.py",
-        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+        lib=lib_modules("workflow/scripts/fig8_twoblock_mumin.py"),
     output:
         **figure_files("fig8_twoblock_mumin"),
     params:
@@ -96,7 +97,7 @@ rule fig9_twoblock_schematic:
     input:
         config=f"{RES}/twoblock/fig7.yaml",
         script="workflow/scripts/fig9_twoblock_schematic.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/fig9_twoblock_schematic.py"),
     output:
         **figure_files("fig9_twoblock_schematic"),
     params:
@@ -110,7 +111,7 @@ rule one_particle_energy_figure:
         data=f"{RES}/twoblock/one_particle_energy.csv",
         config=f"{RES}/twoblock/one_particle_energy.yaml",
         script="workflow/scripts/one_particle_energy.py",
-        lib=FIGLIB + ["workflow/scripts/twoblock_analysis.py"],
+        lib=lib_modules("workflow/scripts/one_particle_energy.py"),
     output:
         **figure_files("one_particle_energy"),
     params:

@@ -24,7 +24,7 @@ rule claims:
         tables=VERIFY_TABLES,
         dem_tables=VERIFY_DEM_TABLES,
         script="workflow/scripts/verify_claims.py",
-        lib="workflow/scripts/claims.py",
+        lib=lib_modules("workflow/scripts/verify_claims.py"),
     output:
         f"{RES}/verify/claims.csv",
     shell:
@@ -36,7 +36,7 @@ rule verify:
     input:
         claims="reference/claims.yaml",
         script="workflow/scripts/verify_existing.py",
-        lib=["workflow/scripts/claims.py", "workflow/scripts/wfio.py"],
+        lib=lib_modules("workflow/scripts/verify_existing.py"),
         # --config verify_runs=true arrives as the text "true".
         full=f"{RES}/verify/claims.csv" if str(config.get("verify_runs")).lower() == "true" else [],
     params:

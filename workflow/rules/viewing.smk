@@ -20,7 +20,8 @@ rule viewing_run_config:
     input:
         base=DEM["base"],
         packing=lambda w: dem_snapshot_packing(),
-        script="workflow/scripts/dem_config.py",
+        script="workflow/scripts/make_dem_config.py",
+        lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{VIEW}/run.yaml",
     params:
@@ -64,6 +65,7 @@ rule viewing_bundle:
         run=f"{VIEW}/run.h5",
         vibro=ancient(VIBRO),
         script="workflow/scripts/viewing_bundle.py",
+        lib=lib_modules("workflow/scripts/viewing_bundle.py"),
     output:
         dump=f"{VIEW}/run.dump",
         xdmf=f"{VIEW}/run.xdmf",
@@ -81,7 +83,7 @@ rule fig2_movie:
     input:
         run=f"{VIEW}/run.h5",
         script="workflow/scripts/render_movie.py",
-        lib=FIGLIB,
+        lib=lib_modules("workflow/scripts/render_movie.py"),
     output:
         gif=f"{FIG}/fig2_movie.gif",
         png=f"{FIG}/fig2_movie.png",

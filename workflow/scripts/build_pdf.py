@@ -2,8 +2,8 @@
 into place only when every pass succeeded, so an interrupted or failed build leaves no
 complete-looking PDF.
 
-    build_pdf.py paper/report.tex --workdir results/smoke/report --out results/smoke/report/report.pdf
-                 --log LOG [--passes 2]
+    build_pdf.py paper/report.tex --workdir results/smoke/report
+                 --out results/smoke/report/report.pdf --log LOG [--passes 2]
 
 pdflatex runs in WORKDIR (default: the document's folder; relative \\input and figure paths
 resolve there, so one report.tex serves every scale's generated parts and figures) with
@@ -21,8 +21,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wfio import REPO  # noqa: E402
+from lib.wfio import REPO
 
 
 def source_date_epoch():
@@ -39,7 +38,8 @@ def source_date_epoch():
 
 
 def show_failure(log_text, why):
-    errors = [ln for ln in log_text.splitlines() if ln.startswith("!") or re.match(r"^\S+:\d+: ", ln)]
+    errors = [ln for ln in log_text.splitlines()
+              if ln.startswith("!") or re.match(r"^\S+:\d+: ", ln)]
     print(f"build_pdf: {why}", file=sys.stderr)
     if errors:
         print("build_pdf: errors:\n  " + "\n  ".join(errors[:20]), file=sys.stderr)
@@ -87,7 +87,8 @@ def main(argv=None):
                 return 1
         undefined = re.findall(r"LaTeX Warning: (?:Reference|Citation) `([^']+)' .*undefined", text)
         if undefined or "There were undefined references" in text:
-            show_failure(text, f"undefined references in {tex}: {', '.join(sorted(set(undefined)))}")
+            show_failure(text, f"undefined references in {tex}: "
+                         f"{', '.join(sorted(set(undefined)))}")
             return 1
         pdf = tmp / f"{tex.stem}.pdf"
         if not pdf.exists():

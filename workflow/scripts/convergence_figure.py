@@ -4,18 +4,16 @@ time with bands of +-1 block standard error, the running mean from t0 as a thick
 its band, and the seed's t0 and the compared (quick-scale) window marked. The windows and the
 preparations come from the study's table (--table), so a figure drawn from a committed study
 (reference/convergence) shows the windows that study was made with."""
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
 
 # (quantity, variant, label); K from the runs without the vane, as the seed measures it, or
 # from the vane runs where a study ran only those.
-COLUMNS = [("K", ("novane", "vane"), "K [J]"), ("omega_deg_s", ("vane",), r"$\Omega$ [deg/s] (vane)"),
+COLUMNS = [("K", ("novane", "vane"), "K [J]"),
+           ("omega_deg_s", ("vane",), r"$\Omega$ [deg/s] (vane)"),
            ("lid_z", ("vane", "novane"), "lid z [m]")]
 
 
@@ -28,7 +26,8 @@ def main():
     figlib.use_style()
     df = pd.concat([pd.read_csv(s) for s in args.series], ignore_index=True)
     table = pd.concat([pd.read_csv(t) for t in args.table], ignore_index=True)
-    points = sorted({(a, f) for a, f in zip(df["A_um"], df["f_Hz"])}, key=lambda af: (af[0], -af[1]))
+    points = sorted({(a, f) for a, f in zip(df["A_um"], df["f_Hz"])},
+                    key=lambda af: (af[0], -af[1]))
     preps = list(dict.fromkeys(table["prep"]))
     colors = dict(zip(preps, ["tab:orange", "tab:blue", "tab:green", "tab:red"]))
     windows = {c: sorted(set(table[c])) for c in ("t0_s", "compare_t0_s", "compare_T_s")}
@@ -56,7 +55,8 @@ def main():
                     if h.empty:
                         continue
                     ax.plot(h["t_s"], h["mean"], "-", lw=lw, color=colors[prep],
-                            label=f"{prep}, {'running mean from t0' if kind == 'running' else 'window'}")
+                            label=f"{prep}, "
+                                  f"{'running mean from t0' if kind == 'running' else 'window'}")
                     ax.fill_between(h["t_s"], h["mean"] - h["se"], h["mean"] + h["se"],
                                     color=colors[prep], alpha=alpha, lw=0)
             ax.axvline(t0, color="k", ls="--", lw=0.7)

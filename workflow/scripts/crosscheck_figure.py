@@ -7,15 +7,12 @@ by its tolerance (trajectory in m and m/s, statistics in standard errors, energi
 one axis holds them all; below 1 passes. A red bar marks a value outside tolerance or a failing
 GoogleTest.
 """
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
 
 FLOOR = 1e-20
 QUANTITY_LABELS = {"x": "position", "v": "velocity", "omega": "angular velocity", "f": "force",

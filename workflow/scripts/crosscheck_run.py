@@ -12,8 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wfio import atomic_output  # noqa: E402
+from lib.wfio import atomic_output
 
 
 def main():

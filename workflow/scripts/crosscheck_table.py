@@ -9,9 +9,8 @@ from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from crosscheck_parse import PARSERS, gtest_results  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
+from lib.crosscheck import PARSERS, gtest_results
+from lib.wfio import write_csv_atomic
 
 
 def main():

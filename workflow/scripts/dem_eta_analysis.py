@@ -15,42 +15,11 @@ on A/p and A^2/p, and the exponents alpha of the seed's power laws, each as the 
 Without the Figure 3 tables the K row is a fit over no points (insufficient data).
 """
 import argparse
-import sys
-from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from dem_analysis import eta_min_collapse, eta_min_table, power_law_fit  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
-
-
-def fluid_branch(df, minima):
-    """Rows of df with Gamma >= Gamma_m of their own (A, p) curve."""
-    gm = {(r["A_m"], r["p_Pa"]): r["Gamma_m"] for r in minima}
-    keep = [row.Gamma >= gm.get((row.A_m, row.p_Pa), np.inf) for row in df.itertuples()]
-    return df[np.array(keep, dtype=bool)]
-
-
-def fig3_pairs(eta_table, k_table):
-    """eta of the vane runs beside K of the no-vane runs at the same (A, f, p)."""
-    key = ["A_m", "f_Hz", "p_Pa"]
-    eta = eta_table[key + ["Gamma", "eta", "eta_err"]]
-    k = k_table[key + ["K", "K_err"]]
-    return eta.merge(k, on=key, how="inner").sort_values(key).reset_index(drop=True)
-
-
-def fit_row(variable, x, y, y_err, selection):
-    x = np.asarray(x, dtype=float)
-    if len(np.unique(x[np.isfinite(x) & (x > 0)])) < 2:
-        # One x value (or none): no slope to fit.
-        alpha, err, c, n = np.nan, np.nan, np.nan, int(np.sum(np.isfinite(x) & (x > 0)))
-    else:
-        alpha, err, c, n = power_law_fit(x, y, y_err)
-    return {"variable": variable, "alpha": alpha, "alpha_err": err, "prefactor": c,
-            "n_points": n, "x_min": float(np.nanmin(x)) if len(x) else np.nan,
-            "x_max": float(np.nanmax(x)) if len(x) else np.nan, "selection": selection}
+from lib.dem_analysis import eta_min_collapse, eta_min_table, fig3_pairs, fit_row, fluid_branch
+from lib.wfio import write_csv_atomic
 
 
 def main():

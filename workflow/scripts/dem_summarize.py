@@ -9,21 +9,17 @@ of the seeds' spread, or the run's own error for one seed), and the seeds' min a
 """
 import argparse
 import math
-import sys
-from pathlib import Path
 
-import h5py
-import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from dem_analysis import block_mean_stderr, mean_over_seeds  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
+from lib.runfile import read_observable, read_parameters, read_summary
+from lib.stats import block_mean_stderr, mean_over_seeds
+from lib.wfio import write_csv_atomic
 
 # (table column, /summary attribute, its standard error attribute)
 SUMMARY = [("K", "K", "K_stderr"), ("K_container", "K_container", "K_container_stderr"),
-           ("Kbar", "Kbar", "Kbar_stderr"), ("omega_deg_s", "mean_omega_deg_s",
-                                              "mean_omega_stderr_deg_s"),
+           ("Kbar", "Kbar", "Kbar_stderr"),
+           ("omega_deg_s", "mean_omega_deg_s", "mean_omega_stderr_deg_s"),
            ("eta", "eta", "eta_stderr"), ("lid_z", "lid_z_mean", "lid_z_stderr")]
 # The packing a run started from (vibro's /summary packing_*; nan for runs of older vibro):
 # solid fraction, bed height (the lid's underside) and lid height at the end of preparation.
@@ -32,23 +28,21 @@ PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
 
 
 def read_run(path):
-    with h5py.File(path, "r") as f:
-        s = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["summary"].attrs.items()}
-        par = dict(f["parameters"].attrs)
-        t0 = float(par["time.transient"]) if "time.transient" in par else math.nan
-        row = {"Gamma": float(s["gamma"]), "Kp": float(s["Kp"]), "particles": int(s["particles"]),
-               "loop_wall_time_s": float(s["loop_wall_time_s"]), "steps": int(s["steps"])}
-        for col, key, err in SUMMARY:
-            row[col] = float(s.get(key, math.nan))
-            row[col + "_err"] = float(s.get(err, math.nan))
-        for col, key in PACKING:
-            row[col] = float(s.get(key, math.nan))
-        # w_d = (N dt)^-1 sum_i F_i^wall . dS_i: the wall power per grain over the window.
-        obs = f["observables/wall_power"]
-        t = obs["time"][:]
-        sel = t >= (t0 if math.isfinite(t0) else t[0])
-        wd, wd_err = block_mean_stderr(obs["value"][:][sel] / row["particles"])
-        row["w_d"], row["w_d_err"] = wd, wd_err
+    s = read_summary(path)
+    par = read_parameters(path)
+    t0 = float(par["time.transient"]) if "time.transient" in par else math.nan
+    row = {"Gamma": float(s["gamma"]), "Kp": float(s["Kp"]), "particles": int(s["particles"]),
+           "loop_wall_time_s": float(s["loop_wall_time_s"]), "steps": int(s["steps"])}
+    for col, key, err in SUMMARY:
+        row[col] = float(s.get(key, math.nan))
+        row[col + "_err"] = float(s.get(err, math.nan))
+    for col, key in PACKING:
+        row[col] = float(s.get(key, math.nan))
+    # w_d = (N dt)^-1 sum_i F_i^wall . dS_i: the wall power per grain over the window.
+    t, value = read_observable(path, "wall_power")
+    sel = t >= (t0 if math.isfinite(t0) else t[0])
+    wd, wd_err = block_mean_stderr(value[sel] / row["particles"])
+    row["w_d"], row["w_d_err"] = wd, wd_err
     return row
 
 

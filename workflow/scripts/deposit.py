@@ -1,5 +1,7 @@
 """Assembles a data deposit (what a Zenodo record holds) in a folder, with MANIFEST.sha256.
 
+Functions in lib/deposit.py.
+
     deposit.py --out DIR [--root ROOT] [--file DEST=SRC ...] [--glob DEST=PATTERN ...]
                [--text DEST=TEXT ...]
     deposit.py --check DIR
@@ -19,162 +21,10 @@ working directory, the repository root, $HOME); every path a vibro config in it 
 of the deposit. Exit 1 with every problem listed.
 """
 import argparse
-import glob
-import os
-import shutil
 import sys
 from pathlib import Path
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wfio import sha256_of  # noqa: E402
-
-MANIFEST = "MANIFEST.sha256"
-
-
-class DepositError(ValueError):
-    pass
-
-
-def _split(item, option):
-    dest, sep, src = item.partition("=")
-    if not sep or not dest or not src:
-        raise DepositError(f"{option} {item!r}: expected DEST=SOURCE")
-    return dest, src
-
-
-def _fixed_prefix(pattern):
-    parts = Path(pattern).parts
-    fixed = []
-    for p in parts:
-        if any(ch in p for ch in "*?["):
-            break
-        fixed.append(p)
-    return Path(*fixed) if fixed else Path(".")
-
-
-def plan(files=(), globs=(), root="."):
-    """{destination relative path: source path} for the --file and --glob items."""
-    root = Path(root)
-    out = {}
-
-    def add(dest, src):
-        dest = str(Path(dest))
-        if dest == MANIFEST:
-            raise DepositError(f"{src}: {MANIFEST} is written by the deposit itself")
-        if dest in out and Path(out[dest]).resolve() != Path(src).resolve():
-            raise DepositError(f"two sources for {dest}: {out[dest]} and {src}")
-        out[dest] = str(src)
-
-    for item in files:
-        dest, src = _split(item, "--file")
-        if not Path(src).is_file():
-            raise DepositError(f"--file {item}: {src} does not exist")
-        add(str(Path(dest) / Path(src).name) if dest.endswith("/") else dest, src)
-    for item in globs:
-        dest, pattern = _split(item, "--glob")
-        base = root / _fixed_prefix(pattern)
-        matches = sorted(p for p in glob.glob(str(root / pattern), recursive=True)
-                         if Path(p).is_file() and ".partial" not in Path(p).name)
-        if not matches:
-            print(f"deposit: no file matches {pattern} (under {root})", file=sys.stderr)
-        for m in matches:
-            add(str(Path(dest) / Path(m).relative_to(base)), m)
-    return out
-
-
-def manifest_text(folder):
-    """sha256sum lines for every file under folder except the manifest, sorted by path."""
-    folder = Path(folder)
-    paths = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*")
-                   if p.is_file() and p.relative_to(folder).as_posix() != MANIFEST)
-    return "".join(f"{sha256_of(folder / p)}  {p}\n" for p in paths)
-
-
-def build(out, entries, texts=None):
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.partial.{os.getpid()}")
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    try:
-        for dest, src in sorted(entries.items()):
-            target = tmp / dest
-            target.parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(src, target)
-        for dest, text in sorted((texts or {}).items()):
-            if dest in entries:
-                raise DepositError(f"two sources for {dest}: {entries[dest]} and --text")
-            (tmp / dest).parent.mkdir(parents=True, exist_ok=True)
-            (tmp / dest).write_text(text)
-        (tmp / MANIFEST).write_text(manifest_text(tmp))
-        if out.exists():
-            shutil.rmtree(out)
-        os.replace(tmp, out)
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp)
-    return out
-
-
-CONFIG_PATH_KEYS = ("packing", "save_packing", "particles_file")
-
-
-def machine_paths():
-    """Absolute folders of this machine that must not leak into a deposit."""
-    from wfio import REPO
-    paths = {os.getcwd(), str(REPO), os.path.realpath(os.getcwd()), str(REPO.resolve())}
-    home = os.environ.get("HOME", "")
-    if len(home) > 1:
-        paths.add(home)
-    return sorted(p for p in paths if len(p) > 1)
-
-
-def check(folder):
-    """Problems of a finished deposit (an empty list when it is sound)."""
-    import yaml
-    folder = Path(folder)
-    problems = []
-    manifest = folder / MANIFEST
-    if not manifest.is_file():
-        return [f"{manifest} is missing"]
-    listed = {}
-    for n, line in enumerate(manifest.read_text().splitlines(), 1):
-        digest, sep, path = line.partition("  ")
-        if not sep or len(digest) != 64:
-            problems.append(f"{MANIFEST} line {n} is not 'SHA256  PATH': {line!r}")
-            continue
-        listed[path] = digest
-        target = folder / path
-        if Path(path).is_absolute() or ".." in Path(path).parts:
-            problems.append(f"{MANIFEST} lists {path!r}: not a path inside the deposit")
-        elif not target.is_file():
-            problems.append(f"{MANIFEST} lists {path}, which does not exist")
-        elif sha256_of(target) != digest:
-            problems.append(f"{path}: sha256 differs from {MANIFEST}")
-    present = {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
-    for path in sorted(present - set(listed) - {MANIFEST}):
-        problems.append(f"{path} is in the deposit but not in {MANIFEST}")
-    leaks = [m.encode() for m in machine_paths()]
-    for path in sorted(present):
-        data = (folder / path).read_bytes()
-        for m in leaks:
-            if m in data:
-                problems.append(f"{path} holds the absolute path {m.decode()!r}")
-        if path.endswith(".yaml"):
-            try:
-                doc = yaml.safe_load(data)
-            except yaml.YAMLError:
-                continue
-            scene = doc.get("scene") if isinstance(doc, dict) else None
-            for key in CONFIG_PATH_KEYS if isinstance(scene, dict) else ():
-                if key not in scene:
-                    continue
-                ref = Path(str(scene[key]))
-                if ref.is_absolute():
-                    problems.append(f"{path}: scene.{key} is the absolute path {str(ref)!r}")
-                elif not ((folder / path).parent / ref).is_file():
-                    problems.append(f"{path}: scene.{key} '{ref}' does not resolve in the deposit")
-    return problems
+from lib.deposit import MANIFEST, DepositError, split_pair, build, check, plan
 
 
 def main(argv=None):
@@ -198,7 +48,7 @@ def main(argv=None):
     if not a.out:
         p.error("--out DIR is required (or --check DIR)")
     entries = plan(a.file, a.glob, a.root)
-    texts = dict(_split(t, "--text") for t in a.text)
+    texts = dict(split_pair(t, "--text") for t in a.text)
     out = build(a.out, entries, texts)
     n = len((out / MANIFEST).read_text().splitlines())
     print(f"deposit: {out}: {n} files listed in {MANIFEST}")

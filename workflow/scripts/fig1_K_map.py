@@ -5,16 +5,13 @@ axes). Right: K(f) per A with the runs' standard errors, the Gamma = 1 frequency
 Given --seed-window (the convergence study's table.csv), the points the study ran over the
 seed's windows are drawn as open markers beside the scale's values (and ringed on the map).
 """
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-import seed_window_marks as swm  # noqa: E402
+from lib import figlib
+from lib import seed_window_marks as swm
 
 
 def main():
@@ -45,8 +42,8 @@ def main():
     colors = plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("f_Hz")
-        ax1.errorbar(g["f_Hz"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4, capsize=2,
-                     label=rf"A = {a:g} $\mu$m")
+        ax1.errorbar(g["f_Hz"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4,
+                     capsize=2, label=rf"A = {a:g} $\mu$m")
         f1 = float((g["f_Hz"] / np.sqrt(g["Gamma"])).iloc[0])  # Gamma grows as f^2: Gamma(f1) = 1
         if freqs[0] <= f1 <= freqs[-1]:
             ax1.axvline(f1, color=c, ls=":", lw=0.8)
@@ -69,7 +66,8 @@ def main():
     ax1.set_title(r"(b) K(f); dotted: $\Gamma = 1$")
     ax1.legend(fontsize=7)
     p_text = ", ".join(f"{v:g}" for v in sorted(df["p_Pa"].unique()))
-    fig.text(0.99, 0.005, f"p = {p_text} Pa, scale {args.scale}", fontsize=8, ha="right", va="bottom")
+    fig.text(0.99, 0.005, f"p = {p_text} Pa, scale {args.scale}", fontsize=8, ha="right",
+             va="bottom")
     figlib.finish(fig, args, inputs)
 
 

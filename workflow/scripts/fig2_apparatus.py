@@ -4,16 +4,13 @@ vane's plane and coloured by speed, the vane's members and the lid's members.
 
 Input: the run's RUN.h5: its last snapshot (/particles/snapshots, every particle with its body
 id), the lid's height at that snapshot and /parameters for the container's geometry."""
-import sys
-from pathlib import Path
 
-import h5py
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
+from lib.runfile import read_last_snapshot, read_parameters
 
 
 def container_lines(ax, rd, rc, hc, top):
@@ -31,19 +28,13 @@ def main():
     p.add_argument("--run", required=True)
     args = p.parse_args()
     figlib.use_style()
-    with h5py.File(args.run, "r") as f:
-        par = dict(f["parameters"].attrs)
-        if "particles/snapshots" not in f:
-            raise SystemExit(f"fig2: {args.run} has no /particles/snapshots (the run's config "
-                             "needs output.snapshots; workflow/scripts/dem_config.py sets it)")
-        snap = f["particles/snapshots"]
-        x = snap["position/value"][-1]
-        v = snap["velocity/value"][-1]
-        t_end = float(snap["position/time"][-1])
-        body = snap["body"][:]
-        names = [n.decode() if isinstance(n, bytes) else str(n) for n in snap["body"].attrs["names"]]
-        lid_obs = f.get("observables/snapshots/lid_z/value")
-        lid_z = float(lid_obs[-1]) if lid_obs is not None else None
+    par = read_parameters(args.run)
+    snap = read_last_snapshot(args.run)
+    if snap is None:
+        raise SystemExit(f"fig2: {args.run} has no /particles/snapshots (the run's config "
+                         "needs output.snapshots; workflow/scripts/make_dem_config.py sets it)")
+    x, v, t_end, body, names = snap["x"], snap["v"], snap["time"], snap["body"], snap["names"]
+    lid_z = snap["lid_z"]
     st = pd.DataFrame(dict(x=x[:, 0], y=x[:, 1], z=x[:, 2], vx=v[:, 0], vy=v[:, 1], vz=v[:, 2],
                            body=body))
     n = int((body < 0).sum())
@@ -80,7 +71,8 @@ def main():
     ax.view_init(elev=14, azim=-90)
     ax.legend(loc="upper left", fontsize=8, bbox_to_anchor=(0.02, 0.98))
     fig.suptitle(f"{n} grains (back half shown) at t = {t_end:.3g} s; A = "
-                 f"{float(par['scene.amplitude']) * 1e6:.3g} um, f = {float(par['scene.frequency']):g} Hz, "
+                 f"{float(par['scene.amplitude']) * 1e6:.3g} um, "
+                 f"f = {float(par['scene.frequency']):g} Hz, "
                  f"p = {float(par['scene.pressure']):g} Pa", fontsize=9, x=0.5, y=0.985)
     figlib.finish(fig, args, [args.run])
 

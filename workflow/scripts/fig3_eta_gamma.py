@@ -11,18 +11,16 @@ Panel (a): the seed's experimental data (Gnoli et al. 2018) is not distributed w
 cannot be fetched offline. A user who has it adds a CSV with columns Gamma, eta [, eta_err]
 at the path given by --experiment (config experiment.fig3a); the panel then plots it.
 """
-import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from dem_eta_analysis import fig3_pairs  # noqa: E402
-from errorbar_marks import draw_fit, mark_clipped  # noqa: E402
-import seed_window_marks as swm  # noqa: E402
+from lib import figlib
+from lib.dem_analysis import fig3_pairs
+from lib.errorbar_marks import draw_fit, mark_clipped
+from lib import seed_window_marks as swm
 
 
 def spread_bars(g, col):
@@ -56,8 +54,9 @@ def main():
         if missing:
             raise SystemExit(f"fig3: experimental file {exp} lacks column(s) {sorted(missing)}; "
                              "expected Gamma, eta and optionally eta_err")
-        ax_a.errorbar(e["Gamma"], e["eta"], yerr=figlib.bars(e["eta_err"]) if "eta_err" in e else None,
-                      fmt="ks", ms=4, capsize=2)
+        ax_a.errorbar(e["Gamma"], e["eta"],
+                      yerr=figlib.bars(e["eta_err"]) if "eta_err" in e else None, fmt="ks", ms=4,
+                      capsize=2)
         ax_a.set_xscale("log")
         ax_a.set_yscale("log")
         inputs.append(str(exp))
@@ -86,8 +85,9 @@ def main():
     pairs = fig3_pairs(eta, kk)
     for a, g in pairs.groupby(pairs["A_m"] * 1e6):
         a = min(amps, key=lambda v: abs(v - a))
-        ax_d.errorbar(g["K"], g["eta"], xerr=figlib.bars(g["K_err"]), yerr=figlib.bars(g["eta_err"]), fmt="o", ms=4,
-                      capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
+        ax_d.errorbar(g["K"], g["eta"], xerr=figlib.bars(g["K_err"]),
+                      yerr=figlib.bars(g["eta_err"]), fmt="o", ms=4, capsize=2, color=colors[a],
+                      label=rf"A = {a:g} $\mu$m")
         drawn[ax_d].append((g["K"], g["eta"], g["eta_err"], colors[a]))
     for a, g in kk.groupby("A_um"):
         g = g.sort_values("Gamma")
@@ -112,7 +112,10 @@ def main():
     if args.seed_window:
         inputs += args.seed_window
         marks = swm.load(args.seed_window)
-        color = lambda a: colors.get(a, "k")  # noqa: E731
+
+        def color(a):
+            return colors.get(a, "k")
+
         seen = {ax_b: set(), ax_c: set(), ax_d: set()}
         sw_eta, sw_K = swm.select(marks, "eta", "vane"), swm.select(marks, "K", "novane")
         for ax, m in ((ax_b, sw_eta), (ax_c, sw_K)):

@@ -4,16 +4,13 @@ Kbar = K / (p pi r^3), with the fitted eta ~ Kbar^alpha (--fit, eta_K_fit.csv). 
 Figure 4 table and its analysis (dem_eta_analysis.py). Colours are pressures and markers
 amplitudes, keyed in (c) and (d); lower error bars of (a) that run off the log axis end in a
 triangle on the bottom edge."""
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from errorbar_marks import draw_fit, mark_clipped  # noqa: E402
+from lib import figlib
+from lib.errorbar_marks import draw_fit, mark_clipped
 
 
 def main():
@@ -39,8 +36,8 @@ def main():
     drawn_a = []
     for a, pp in [(amps[0], ps[-1]), (amps[-1], ps[0])]:
         g = df[(df["A_um"] == a) & (df["p_Pa"] == pp)].sort_values("Gamma")
-        line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(g["eta_err"]), fmt="o-", ms=4, capsize=2,
-                             label=rf"A = {a:g} $\mu$m, p = {pp:g} Pa")
+        line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(g["eta_err"]), fmt="o-",
+                             ms=4, capsize=2, label=rf"A = {a:g} $\mu$m, p = {pp:g} Pa")
         drawn_a.append((g["Gamma"], g["eta"], g["eta_err"], line[0].get_color()))
         m = mins[(np.isclose(mins["A_m"], a * 1e-6)) & (mins["p_Pa"] == pp)]
         if not m.empty:
@@ -64,10 +61,11 @@ def main():
     branch = df[[row.Gamma >= gm.get((row.A_m, row.p_Pa), np.inf) for row in df.itertuples()]]
     for (a, pp), g in branch.groupby(["A_um", "p_Pa"]):
         x = g["A_m"] ** 2 / g["p_Pa"]
-        ax_c.errorbar(x, g["eta"], yerr=figlib.bars(g["eta_err"]), fmt=marks[a], color=pcol[pp], ms=4,
+        ax_c.errorbar(x, g["eta"], yerr=figlib.bars(g["eta_err"]), fmt=marks[a], color=pcol[pp],
+                      ms=4, capsize=1.5)
+        ax_d.errorbar(g["Kbar"], g["eta"], xerr=figlib.bars(g["Kbar_err"]),
+                      yerr=figlib.bars(g["eta_err"]), fmt=marks[a], color=pcol[pp], ms=4,
                       capsize=1.5)
-        ax_d.errorbar(g["Kbar"], g["eta"], xerr=figlib.bars(g["Kbar_err"]), yerr=figlib.bars(g["eta_err"]), fmt=marks[a],
-                      color=pcol[pp], ms=4, capsize=1.5)
     for a in amps:
         ax_c.plot([], [], marks[a], color="0.4", label=rf"A = {a:g} $\mu$m")
     for pp in ps:
@@ -90,7 +88,8 @@ def main():
     ax_c.legend(fontsize=7, ncol=2)
     ax_d.legend(fontsize=7, ncol=1)
     mark_clipped(ax_a, drawn_a)
-    fig.text(0.99, 0.005, f"scale {args.scale}; open circles: minimum on the grid's edge", fontsize=8, ha="right", va="bottom")
+    fig.text(0.99, 0.005, f"scale {args.scale}; open circles: minimum on the grid's edge",
+             fontsize=8, ha="right", va="bottom")
     figlib.finish(fig, args, inputs)
 
 

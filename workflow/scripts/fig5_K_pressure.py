@@ -1,14 +1,11 @@
 """Figure 5: granular temperature K against the lid pressure p, one curve per amplitude A, at
 the frequency of the study (f = 400 Hz in the seed), no vane; K_p = p pi r^3 drawn for scale."""
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
 
 
 def main():
@@ -23,8 +20,8 @@ def main():
     colors = plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("p_Pa")
-        ax.errorbar(g["p_Pa"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4, capsize=2,
-                    label=rf"A = {a:g} $\mu$m")
+        ax.errorbar(g["p_Pa"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4,
+                    capsize=2, label=rf"A = {a:g} $\mu$m")
     ps = np.array(sorted(df["p_Pa"].unique()))
     kp = df.drop_duplicates("p_Pa").sort_values("p_Pa")["Kp"]
     ax.plot(ps, kp, "k--", lw=0.8, label=r"$K_p = p \pi r^3$")

@@ -1,14 +1,11 @@
 """Figure 6: wall power per grain over K, w_d / K, against Gamma (no lid, no vane, walls
 without tangential force; seed Appendix B); inset: w_d against f."""
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
 
 
 def main():
@@ -20,8 +17,8 @@ def main():
     fig, ax = plt.subplots(figsize=(5.4, 4.1))
     fig.subplots_adjust(left=0.15, right=0.97, bottom=0.13, top=0.9)
     for a, g in df.groupby("A_um"):
-        ax.errorbar(g["Gamma"], g["w_d_over_K"], yerr=figlib.bars(g["w_d_over_K_err"]), fmt="o-", ms=4,
-                    capsize=2, label=rf"A = {a:g} $\mu$m")
+        ax.errorbar(g["Gamma"], g["w_d_over_K"], yerr=figlib.bars(g["w_d_over_K_err"]), fmt="o-",
+                    ms=4, capsize=2, label=rf"A = {a:g} $\mu$m")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"$\Gamma = (2\pi f)^2 A / g$")
@@ -32,7 +29,8 @@ def main():
     ax.legend(loc="upper left")
     ins = ax.inset_axes([0.60, 0.16, 0.36, 0.28])
     for a, g in df.groupby("A_um"):
-        ins.errorbar(g["f_Hz"], g["w_d"], yerr=figlib.bars(g["w_d_err"]), fmt="o-", ms=3, capsize=1.5)
+        ins.errorbar(g["f_Hz"], g["w_d"], yerr=figlib.bars(g["w_d_err"]), fmt="o-", ms=3,
+                     capsize=1.5)
     ins.set_xscale("log")
     ins.set_yscale("log")
     ins.set_xlabel("f [Hz]", fontsize=8)

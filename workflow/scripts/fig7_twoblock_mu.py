@@ -4,7 +4,6 @@ Reads the sweep-mode CSV of `vibro twoblock` (docs/twoblock.md). Periodic and co
 drawn as a line with small filled markers; irregular (chaotic) points as open markers with their
 batch-means error bar. A star marks each curve's minimum (twoblock_analysis.mu_min_from_sweep).
 """
-import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -12,9 +11,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from twoblock_analysis import mu_min_from_sweep  # noqa: E402
+from lib import figlib
+from lib.twoblock_analysis import mu_min_from_sweep
 
 
 def model_label(model):

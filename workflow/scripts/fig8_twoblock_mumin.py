@@ -6,23 +6,21 @@
 data appears in (b) and (c). The collapse spread (twoblock_collapse.py) is printed in each panel.
 Input: `vibro twoblock --mu-min` CSVs (docs/twoblock.md).
 """
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from twoblock_analysis import COLLAPSE_VARIABLES  # noqa: E402
+from lib import figlib
+from lib.twoblock_analysis import COLLAPSE_VARIABLES
 
 MARKERS = ["o", "s", "<", "^", "D", "v"]
 
 
 def fp_styles(fps):
     colors = plt.cm.plasma(np.linspace(0.05, 0.75, max(len(fps), 2)))
-    return {fp: (colors[i], MARKERS[i % len(MARKERS)]) for i, fp in enumerate(sorted(fps, reverse=True))}
+    return {fp: (colors[i], MARKERS[i % len(MARKERS)])
+            for i, fp in enumerate(sorted(fps, reverse=True))}
 
 
 def draw(ax, df, x_of, styles, filled, label_fmt, floor):
@@ -47,7 +45,8 @@ def spread_note(collapse, model, variable):
     if row.empty or not np.isfinite(row["spread"].iloc[0]):
         return "collapse spread: n/a (ranges do not overlap)"
     r = row.iloc[0]
-    return f"collapse spread {r['spread']:.3f}\n(mean max-min over {r['x_lo']:.3g}...{r['x_hi']:.3g})"
+    return (f"collapse spread {r['spread']:.3f}\n"
+            f"(mean max-min over {r['x_lo']:.3g}...{r['x_hi']:.3g})")
 
 
 def main():
@@ -71,7 +70,10 @@ def main():
     fig, axes = plt.subplots(1, 3, figsize=(11.5, 4.0), sharey=True)
     fig.subplots_adjust(left=0.065, right=0.99, bottom=0.15, top=0.88, wspace=0.07)
     a, b, c = axes
-    ident = lambda A, fp: A  # noqa: E731
+
+    def ident(A, fp):
+        return A
+
     for fp in extremes:
         draw(a, hertz[hertz["F_P"] == fp], ident, styles, True, "Hertz, $F_P = {fp:g}$", floor)
         draw(a, hooke[hooke["F_P"] == fp], ident, styles, False, "Hooke, $F_P = {fp:g}$", floor)

@@ -5,7 +5,6 @@ spring k1 and the damper gamma (acting on z' - z_p'), the one-sided spring k2 to
 (z_t), and the constant load F_P on the top plate. The values printed come from the model section
 of the Figure 7 config.
 """
-import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -13,8 +12,7 @@ import numpy as np
 import yaml
 from matplotlib.patches import FancyArrowPatch, Rectangle
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
+from lib import figlib
 
 
 def zigzag(ax, x, y0, y1, turns=6, width=0.35, lead=0.35, **kw):

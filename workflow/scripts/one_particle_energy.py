@@ -3,7 +3,6 @@ several gamma0, with gamma = gamma0 f^alpha. Markers: numerical integration (vib
 the closed form for Hooke springs (the CSV's energy_analytic column). A star marks each curve's
 peak (twoblock_analysis.curve_extremum).
 """
-import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -11,9 +10,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from twoblock_analysis import curve_extremum  # noqa: E402
+from lib import figlib
+from lib.twoblock_analysis import curve_extremum
 
 
 def main():

@@ -7,24 +7,22 @@
 
 One `vibro dem` pack job per (amplitude, duration) of the grid, per --cases entry (amplitude
 [m], frequency [Hz], duration and taper [s] of scene.prepare.pour_shake), and, with --loose,
-one without the shaken pour (today's protocol), each preparing a full-size packing exactly as the workflow's pack
-jobs do (the base config's scene.prepare with scene.prepare.pour_shake set), then reading the
-solid fraction, bed height and lid height from the packing's sidecar. Also records the CPU
-time of each job. The packings are left in DIR.
+one without the shaken pour (today's protocol), each preparing a full-size packing exactly as
+the workflow's pack jobs do (the base config's scene.prepare with scene.prepare.pour_shake set),
+then reading the solid fraction, bed height and lid height from the packing's sidecar. Also
+records the CPU time of each job. The packings are left in DIR.
 """
 import argparse
 import resource
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pandas as pd
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from dem_config import pack_config  # noqa: E402
-from wfio import write_csv_atomic, write_text_atomic  # noqa: E402
+from lib.jobconfig import pack_config
+from lib.wfio import write_csv_atomic, write_text_atomic
 
 
 def prepare(vibro, base, work, name, pour_shake, vane, seed, pressure):

@@ -9,13 +9,11 @@ clean commit. Each file is copied under a temporary name and renamed (wfio.atomi
 """
 import argparse
 import json
-import os
 import shutil
 import sys
 from pathlib import Path
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from wfio import atomic_output  # noqa: E402
+from lib.wfio import atomic_output
 
 PUBLISHED_SCALE = "quick"
 
@@ -38,7 +36,8 @@ def main(argv=None):
             if made.endswith("-dirty") or made == "unknown":
                 print(f"publish: {src} was made from checkout {made!r}, not a clean commit; "
                       "commit your changes, remove results/quick/figures and run `snakemake -s "
-                      "workflow/Snakefile -c2 publish` again (only the figures are redone)", file=sys.stderr)
+                      "workflow/Snakefile -c2 publish` again (only the figures are redone)",
+                      file=sys.stderr)
                 return 2
     for dest, src in pairs:
         target = Path(a.to) / dest

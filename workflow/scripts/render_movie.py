@@ -13,57 +13,44 @@ import os
 import sys
 from pathlib import Path
 
-import h5py
 import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.animation import PillowWriter
+from matplotlib.collections import EllipseCollection
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.animation import PillowWriter  # noqa: E402
-from matplotlib.collections import EllipseCollection  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-from wfio import sha256_of, write_text_atomic  # noqa: E402
+from lib import figlib  # figlib selects the Agg backend before any figure is made
+from lib.runfile import read_observable, read_parameters, read_trajectory
+from lib.wfio import sha256_of, write_text_atomic
 
 MM = 1e3  # drawn in millimetres
 
 
 def read_run(path):
     """Every frame of the trajectory as arrays over all particles (groups joined)."""
-    with h5py.File(path, "r") as f:
-        groups = [g for g in f["particles"] if g != "snapshots" and "position" in f["particles"][g]]
-        if not groups:
-            raise SystemExit(f"render_movie: {path} has no trajectory (/particles/<group>/position)")
-        x = np.concatenate([f[f"particles/{g}/position/value"][()] for g in groups], axis=1)
-        v = np.concatenate([f[f"particles/{g}/velocity/value"][()] for g in groups], axis=1)
-        radius = np.concatenate([f[f"particles/{g}/radius"][()] for g in groups])
-        species = np.concatenate(
-            [f[f"particles/{g}/species"][()] if "species" in f[f"particles/{g}"]
-             else np.ones(len(f[f"particles/{g}/radius"]), dtype=int) for g in groups])
-        steps = f[f"particles/{groups[0]}/position/step"][()]
-        times = f[f"particles/{groups[0]}/position/time"][()]
-        par = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["parameters"].attrs.items()}
-        lid_z = None
-        if "observables/lid_z" in f:
-            s = f["observables/lid_z/step"][()]
-            z = f["observables/lid_z/value"][()]
-            lid_z = np.interp(steps, s, z)
+    traj = read_trajectory(path)
+    if not traj["groups"]:
+        raise SystemExit(f"render_movie: {path} has no trajectory (/particles/<group>/position)")
+    par = read_parameters(path)
+    steps = traj["steps"]
+    lid = read_observable(path, "lid_z", fields=("step", "value"), required=False)
+    lid_z = np.interp(steps, *lid) if lid is not None else None
     if par.get("scene.kind") != "rheometer":
-        raise SystemExit(f"render_movie: {path} is a '{par.get('scene.kind')}' run, expected a rheometer")
+        raise SystemExit(f"render_movie: {path} is a '{par.get('scene.kind')}' run, "
+                         "expected a rheometer")
     if len(steps) < 2:
-        raise SystemExit(f"render_movie: {path} has {len(steps)} trajectory frame(s); a movie needs "
-                         "several (set output.every to a fraction of the run's steps)")
-    return dict(x=x, v=v, radius=radius, species=species, steps=steps, times=times, par=par,
-                lid_z=lid_z)
+        raise SystemExit(f"render_movie: {path} has {len(steps)} trajectory frame(s); a movie "
+                         "needs several (set output.every to a fraction of the run's steps)")
+    return dict(x=traj["x"], v=traj["v"], radius=traj["radius"], species=traj["species"],
+                steps=steps, times=traj["times"], par=par, lid_z=lid_z)
 
 
 def disks(ax, cx, cy, radius, colors, zorder=2):
     """Spheres as disks of their true size in data units."""
     d = 2 * radius * MM
-    col = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=np.column_stack([cx, cy]) * MM,
-                            offset_transform=ax.transData, facecolors=colors, edgecolors="none",
-                            zorder=zorder)
+    col = EllipseCollection(d, d, np.zeros_like(d), units="xy",
+                            offsets=np.column_stack([cx, cy]) * MM, offset_transform=ax.transData,
+                            facecolors=colors, edgecolors="none", zorder=zorder)
     ax.add_collection(col)
 
 
@@ -136,7 +123,8 @@ def main():
     args = p.parse_args()
     figlib.use_style()
     run = read_run(args.run)
-    frames = np.unique(np.linspace(0, len(run["steps"]) - 1, min(args.max_frames, len(run["steps"])))
+    n_frames = len(run["steps"])
+    frames = np.unique(np.linspace(0, n_frames - 1, min(args.max_frames, n_frames))
                        .round().astype(int))
     grains = run["species"] == 1
     speeds = np.linalg.norm(run["v"][frames][:, grains], axis=2)
@@ -170,7 +158,8 @@ def main():
                                        time_span_s=[float(run["times"][frames[0]]),
                                                     float(run["times"][frames[-1]])]))
     record["outputs_sha256"][stem.with_suffix(".gif").name] = sha256_of(stem.with_suffix(".gif"))
-    write_text_atomic(stem.with_suffix(".json"), json.dumps(record, indent=2, sort_keys=True) + "\n")
+    write_text_atomic(stem.with_suffix(".json"),
+                      json.dumps(record, indent=2, sort_keys=True) + "\n")
     print(f"render_movie: {len(frames)} frames, t = {run['times'][frames[0]]:.4g} .. "
           f"{run['times'][frames[-1]]:.4g} s -> {stem.with_suffix('.gif')}")
 

@@ -28,8 +28,10 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-import h5py
 import numpy as np
+
+from lib.runfile import read_observable, read_summary
+from lib.stats import truncated_block_stats
 
 DT = 1.0e-5
 OBSERVE_EVERY = 100
@@ -104,10 +106,7 @@ def run_lammps(d, steps):
 
 
 def block_stats(x):
-    x = np.asarray(x, float)
-    n = len(x) // BLOCKS
-    means = x[: n * BLOCKS].reshape(BLOCKS, n).mean(axis=1)
-    return float(x.mean()), float(means.std(ddof=1) / math.sqrt(BLOCKS))
+    return truncated_block_stats(x, BLOCKS)
 
 
 def window(t, t0, tm):
@@ -116,15 +115,14 @@ def window(t, t0, tm):
 
 
 def reduce_vibro(d, t0, tm):
-    with h5py.File(os.path.join(d, "run.h5"), "r") as h:
-        om = h["observables/vane_omega"]
-        t = om["time"][()]
-        w = window(t, t0, tm)
-        omega = om["value"][()][w]
-        kk = h["observables/granular_temperature"]
-        assert np.allclose(kk["time"][()], t)
-        k = kk["value"][()][w]
-        s = dict(h["summary"].attrs)
+    run = os.path.join(d, "run.h5")
+    t, omega = read_observable(run, "vane_omega")
+    w = window(t, t0, tm)
+    omega = omega[w]
+    tk, k = read_observable(run, "granular_temperature")
+    assert np.allclose(tk, t)
+    k = k[w]
+    s = read_summary(run)
     mo, so = block_stats(omega)
     mk, sk = block_stats(k)
     # Our reduction is vibro's own (/summary); check it.

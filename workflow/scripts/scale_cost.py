@@ -18,15 +18,13 @@ cost with the study runs in the fast mode: their CPU time times the measured rat
 costs do not depend on the window length, so a smoke or quick measurement scales to the paper.
 """
 import argparse
-import sys
 from pathlib import Path
 
 import pandas as pd
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from dem_points import all_packings, all_points  # noqa: E402
-from wfio import REPO, job_cpu_seconds as cpu_seconds, write_csv_atomic  # noqa: E402
+from lib.points import all_packings, all_points
+from lib.wfio import REPO, job_cpu_seconds as cpu_seconds, write_csv_atomic
 
 
 def main():

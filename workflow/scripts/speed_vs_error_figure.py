@@ -1,10 +1,9 @@
 """Speed against error (SPEC section 7): relative error of each quantity against the reference
 setting, over the cost of the run, one panel per shortcut (time step, Verlet skin, lid model
-with the fast mode beside it) and one for the contact-level impacts. Errors with their standard error (rheometer runs);
+with the fast mode beside it) and one for the contact-level impacts. Errors with their standard
+error (rheometer runs);
 points at exactly zero error (the reference itself, or a bit-identical result) cannot sit on a
 log axis: they are drawn as open triangles on the panel's bottom edge and the legend says so."""
-import sys
-from pathlib import Path
 
 import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
@@ -12,9 +11,7 @@ import matplotlib.transforms as mtransforms
 import numpy as np
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import figlib  # noqa: E402
-
+from lib import figlib
 
 
 def cost_axis(ax, xs):
@@ -56,7 +53,8 @@ def main():
             err = g["error"].to_numpy(float)
             sig = g["error_err"].fillna(0).to_numpy(float)
             nz = err > 0
-            label = (q if len(knob) == 1 else f"{kn}: {q}") if study == "rheometer" else f"{st[7:]}: {q}"
+            label = ((q if len(knob) == 1 else f"{kn}: {q}") if study == "rheometer"
+                     else f"{st[7:]}: {q}")
             # Lower bars clipped just above zero: a bar reaching zero has no log position.
             lower = np.minimum(sig[nz], err[nz] * 0.999)
             line = ax.errorbar(g[xcol].to_numpy()[nz], err[nz], yerr=[lower, sig[nz]], fmt="o-",
@@ -92,8 +90,8 @@ def main():
         ax.legend(fontsize=6.5, loc="upper right" if study == "impact" else "best")
     axes[0].set_ylabel("relative error against the reference")
     fig.text(0.99, 0.005, f"scale {args.scale}; labels: the knob's value; open triangles on "
-             "the bottom edge: exactly zero error (the reference itself or identical bits)", fontsize=8,
-             ha="right", va="bottom")
+             "the bottom edge: exactly zero error (the reference itself or identical bits)",
+             fontsize=8, ha="right", va="bottom")
     figlib.finish(fig, args, [args.table])
 
 

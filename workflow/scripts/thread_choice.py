@@ -20,67 +20,14 @@ import argparse
 import json
 import os
 import platform
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-import h5py
 import yaml
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wfio import write_text_atomic  # noqa: E402
-
-MUST_BE_FASTER = 0.95  # of one thread's time per step, as the engine's adaptive choice
-
-
-def choose_threads(ms_per_step, jobs, cores):
-    """The threads per job from the measured ms per step by thread count (dict int -> float)."""
-    if 1 not in ms_per_step:
-        raise ValueError("the one-thread time is needed as the reference")
-    limit = max(1, cores // max(1, jobs))
-    one = ms_per_step[1]
-    best = 1
-    for k in sorted(ms_per_step):
-        if 1 < k <= limit and ms_per_step[k] < MUST_BE_FASTER * one and \
-                ms_per_step[k] < ms_per_step[best]:
-            best = k
-    return best, limit
-
-
-def probe_config(run_config, steps):
-    """The run config cut to `steps` steps (half settling, half measuring), as it is otherwise
-    but for the snapshots (times of the full run)."""
-    cfg = yaml.safe_load(Path(run_config).read_text())
-    dt = float(cfg["time"]["dt"])
-    half = max(1, steps // 2)
-    cfg["time"]["transient"] = half * dt
-    cfg["time"]["measure"] = half * dt
-    cfg.get("output", {}).pop("snapshots", None)
-    return cfg
-
-
-def cpu_model():
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
-def time_run(vibro, config_path, out_path, threads):
-    """vibro's loop seconds per step for one run with a fixed thread count."""
-    cmd = [vibro, "dem", str(config_path), "--out", str(out_path), "--threads", str(threads),
-           "--fixed-threads"]
-    res = subprocess.run(cmd, capture_output=True, text=True)
-    if res.returncode != 0:
-        raise SystemExit(f"thread_choice: `{' '.join(cmd)}` failed (exit {res.returncode}):\n"
-                         f"{res.stderr.strip()}")
-    with h5py.File(out_path, "r") as f:
-        s = f["summary"].attrs
-        return float(s["loop_wall_time_s"]) / float(s["steps"])
+from lib.threads import MUST_BE_FASTER, choose_threads, cpu_model, probe_config, time_run
+from lib.wfio import write_text_atomic
 
 
 def main(argv=None):
@@ -102,7 +49,8 @@ def main(argv=None):
     # The probe config sits beside the run config: its paths (the packing) are relative to it.
     run_dir = Path(a.config).parent
     with tempfile.TemporaryDirectory(prefix=".thread_choice_", dir=Path(a.out).parent) as tmp, \
-            tempfile.NamedTemporaryFile("w", dir=run_dir, prefix=".thread_probe_", suffix=".yaml") as cfg:
+            tempfile.NamedTemporaryFile("w", dir=run_dir, prefix=".thread_probe_",
+                                        suffix=".yaml") as cfg:
         cfg.write(yaml.safe_dump(probe_config(a.config, a.steps)))
         cfg.flush()
         for _ in range(a.rounds):
@@ -116,7 +64,8 @@ def main(argv=None):
         "threads_alone": alone,
         "ms_per_step": {str(k): round(v, 5) for k, v in ms.items()},
         "speedup_vs_one_thread": {str(k): round(ms[1] / v, 3) for k, v in ms.items()},
-        "all_timings_ms_per_step": {str(k): [round(1e3 * t, 5) for t in v] for k, v in times.items()},
+        "all_timings_ms_per_step": {str(k): [round(1e3 * t, 5) for t in v]
+                                    for k, v in times.items()},
         "rule": (f"at most cores // jobs = {limit} threads per job; the fastest count that beats "
                  f"one thread by {round(100 * (1 - MUST_BE_FASTER))} %, else 1"),
         "jobs": a.jobs, "cores": a.cores, "steps_per_timing": a.steps, "rounds": a.rounds,

@@ -4,14 +4,11 @@ A/F_P, A^1.5/F_P and A^2/F_P, for Hertz and Hooke contacts (twoblock_analysis.co
 Usage: twoblock_collapse.py --hertz fig8_hertz.csv --hooke fig8_hooke.csv --out fig8_collapse.csv
 """
 import argparse
-import sys
-from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from twoblock_analysis import collapse_table  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
+from lib.twoblock_analysis import collapse_table
+from lib.wfio import write_csv_atomic
 
 
 def main():

@@ -4,8 +4,7 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from claims import evaluate  # noqa: E402
+from lib.claims import evaluate
 
 claims_file, results_dir, out = sys.argv[1:4]
 table = evaluate(yaml.safe_load(open(claims_file))["claims"], results_dir)

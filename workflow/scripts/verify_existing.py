@@ -12,9 +12,8 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from claims import INSUFFICIENT, evaluate  # noqa: E402
-from wfio import write_csv_atomic  # noqa: E402
+from lib.claims import INSUFFICIENT, evaluate
+from lib.wfio import write_csv_atomic
 
 
 def main(argv=None):

@@ -6,26 +6,23 @@ LAMMPS text dump), run.xdmf (ParaView's view of run.h5) and container.vtk / cont
 import argparse
 from pathlib import Path
 
-import h5py
-
-from wfio import write_text_atomic
+from lib.runfile import read_parameters, read_trajectory
+from lib.wfio import write_text_atomic
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--bundle", required=True, help="folder of run.h5, run.dump, run.xdmf, container.*")
+    p.add_argument("--bundle", required=True,
+                   help="folder of run.h5, run.dump, run.xdmf, container.*")
     p.add_argument("--scale", required=True)
     a = p.parse_args()
     d = Path(a.bundle)
-    with h5py.File(d / "run.h5", "r") as f:
-        groups = [g for g in f["particles"] if g != "snapshots" and "position" in f["particles"][g]]
-        counts = {g: len(f[f"particles/{g}/radius"]) for g in groups}
-        t = f[f"particles/{groups[0]}/position/time"][()]
-        par = f["parameters"].attrs
-        lid = par["scene.lid.model"].decode() if isinstance(par["scene.lid.model"], bytes) \
-            else str(par["scene.lid.model"])
-        point = (f"A = {par['scene.amplitude'] * 1e6:.3g} um, f = {par['scene.frequency']:g} Hz, "
-                 f"p = {par['scene.pressure']:g} Pa, lid model {lid}")
+    traj = read_trajectory(d / "run.h5", arrays=False)
+    counts, t = traj["counts"], traj["times"]
+    par = read_parameters(d / "run.h5")
+    lid = str(par["scene.lid.model"])
+    point = (f"A = {par['scene.amplitude'] * 1e6:.3g} um, f = {par['scene.frequency']:g} Hz, "
+             f"p = {par['scene.pressure']:g} Pa, lid model {lid}")
     for name in ("run.dump", "run.xdmf", "container.vtk", "container.stl"):
         if not (d / name).exists():
             raise SystemExit(f"viewing_bundle: {d / name} is missing")

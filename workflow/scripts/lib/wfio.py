@@ -11,7 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 
 def sha256_of(path):
@@ -71,14 +71,14 @@ def job_cpu_seconds(path, benchmark=None):
     30 s at the end of a job (the quick speed runs, 23-43 s of CPU, all read about 15 s); a
     result file written before vibro recorded its CPU time falls back to its benchmark file
     (`benchmark`, by default RUN.benchmark.tsv beside it), with a warning."""
-    import h5py
     import pandas as pd
+
+    from .runfile import read_summary
     path = Path(path)
     if path.suffix == ".h5":
-        with h5py.File(path, "r") as f:
-            a = f["summary"].attrs
-            if "loop_cpu_time_s" in a:
-                return float(a["loop_cpu_time_s"]) + float(a["prepare_cpu_time_s"])
+        a = read_summary(path)
+        if "loop_cpu_time_s" in a:
+            return float(a["loop_cpu_time_s"]) + float(a["prepare_cpu_time_s"])
         bench = Path(benchmark) if benchmark else path.with_suffix(".benchmark.tsv")
         print(f"{Path(sys.argv[0]).stem}: warning: {path} has no loop_cpu_time_s (written by an "
               f"older vibro); using its benchmark file {bench}, which misses up to 30 s of the "

@@ -251,15 +251,16 @@ def value_in_range(df, c):
     else:
         edge = lo if val < lo else hi
         dist = abs(val - edge) / err if err > 0 else math.inf
-        why = f"{val:.3g} lies {dist:.2g} s.e. {'below' if val < lo else 'above'} {edge:g} (allowed {ns:g})"
+        why = (f"{val:.3g} lies {dist:.2g} s.e. {'below' if val < lo else 'above'} {edge:g} "
+               f"(allowed {ns:g})")
     if "selection" in r and isinstance(r["selection"], str):
         why += f"; fit over {r['selection']}"
     return (HOLDS if lo - ns * err <= val <= hi + ns * err else FAILS), text, tol, why
 
 
-CHECKS = {f.__name__: f for f in (min_location_above, smallest_x_value_near, threshold_grows,
-                                   collapse_spread_below, collapse_better, interior_maximum,
-                                   monotonic, weaker_dependence, value_in_range)}
+CHECKS = {f.__name__: f for f in (
+    min_location_above, smallest_x_value_near, threshold_grows, collapse_spread_below,
+    collapse_better, interior_maximum, monotonic, weaker_dependence, value_in_range)}
 
 
 def evaluate(claims, results_dir):

@@ -7,51 +7,7 @@ import math
 
 import numpy as np
 
-from twoblock_analysis import curve_extremum, usable_curves
-
-
-def block_mean_stderr(values, blocks=16):
-    """Mean and standard error of a correlated series from `blocks` contiguous block means (the
-    same estimator vibro uses for its /summary). Fewer than 2 * blocks samples: nan error."""
-    v = np.asarray(values, dtype=float)
-    if v.size == 0:
-        return math.nan, math.nan
-    mean = float(v.mean())
-    if v.size < 2 * blocks:
-        return mean, math.nan
-    means = np.array([b.mean() for b in np.array_split(v, blocks)])
-    return mean, float(means.std(ddof=1) / math.sqrt(blocks))
-
-
-def mean_over_seeds(values, errors):
-    """Mean of one quantity over independent runs and its uncertainty: the standard error of
-    the runs' spread with two runs or more, the single run's own error otherwise."""
-    v = np.asarray(values, dtype=float)
-    e = np.asarray(errors, dtype=float)
-    if v.size == 0:
-        return math.nan, math.nan
-    if v.size == 1:
-        return float(v[0]), float(e[0])
-    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(v.size))
-
-
-def power_law_fit(x, y, y_err=None):
-    """Fit y = c x^alpha by least squares in log-log (weighted by the relative errors of y when
-    given). Returns (alpha, alpha_stderr, c, n). The stderr comes from the fit's covariance,
-    scaled by the residuals (it does not trust the given errors' absolute size)."""
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
-    w = None
-    if y_err is not None:
-        rel = np.asarray(y_err, dtype=float) / np.where(y > 0, y, np.nan)
-        ok &= np.isfinite(rel) & (rel > 0)
-        w = 1.0 / rel[ok]
-    n = int(ok.sum())
-    if n < 3:
-        return math.nan, math.nan, math.nan, n
-    coef, cov = np.polyfit(np.log(x[ok]), np.log(y[ok]), 1, w=w, cov=True)
-    return float(coef[0]), float(math.sqrt(cov[0, 0])), float(math.exp(coef[1])), n
+from .stats import curve_extremum, power_law_fit, usable_curves
 
 
 def eta_minimum(gamma, eta):
@@ -119,3 +75,30 @@ def eta_min_collapse(rows):
         out.append({"model": "dem", "variable": name, "spread": spread, "x_lo": lo, "x_hi": hi,
                     "n_curves": len(curves), "overlapping_pairs": pairs})
     return out
+
+
+def fluid_branch(df, minima):
+    """Rows of df with Gamma >= Gamma_m of their own (A, p) curve."""
+    gm = {(r["A_m"], r["p_Pa"]): r["Gamma_m"] for r in minima}
+    keep = [row.Gamma >= gm.get((row.A_m, row.p_Pa), np.inf) for row in df.itertuples()]
+    return df[np.array(keep, dtype=bool)]
+
+
+def fig3_pairs(eta_table, k_table):
+    """eta of the vane runs beside K of the no-vane runs at the same (A, f, p)."""
+    key = ["A_m", "f_Hz", "p_Pa"]
+    eta = eta_table[key + ["Gamma", "eta", "eta_err"]]
+    k = k_table[key + ["K", "K_err"]]
+    return eta.merge(k, on=key, how="inner").sort_values(key).reset_index(drop=True)
+
+
+def fit_row(variable, x, y, y_err, selection):
+    x = np.asarray(x, dtype=float)
+    if len(np.unique(x[np.isfinite(x) & (x > 0)])) < 2:
+        # One x value (or none): no slope to fit.
+        alpha, err, c, n = np.nan, np.nan, np.nan, int(np.sum(np.isfinite(x) & (x > 0)))
+    else:
+        alpha, err, c, n = power_law_fit(x, y, y_err)
+    return {"variable": variable, "alpha": alpha, "alpha_err": err, "prefactor": c,
+            "n_points": n, "x_min": float(np.nanmin(x)) if len(x) else np.nan,
+            "x_max": float(np.nanmax(x)) if len(x) else np.nan, "selection": selection}

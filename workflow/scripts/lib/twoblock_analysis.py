@@ -6,35 +6,7 @@ import math
 
 import numpy as np
 
-
-def curve_extremum(x, y, kind="min", log_x=True):
-    """Location and value of the extremum of a sampled curve y(x).
-
-    The grid extremum is refined with the parabola through it and its two neighbours (in log x
-    when `log_x`), so a curve that is a parabola in log x near its extremum is located exactly.
-    At the first or last grid point no refinement is done. Returns (x_ext, y_ext, at_edge).
-    """
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
-    if x.size == 0:
-        return math.nan, math.nan, True
-    order = np.argsort(x)
-    x, y = x[order], y[order]
-    sign = 1.0 if kind == "min" else -1.0
-    i = int(np.argmin(sign * y))
-    if i == 0 or i == x.size - 1:
-        return float(x[i]), float(y[i]), True
-    u = np.log(x[i - 1:i + 2]) if log_x else x[i - 1:i + 2]
-    v = y[i - 1:i + 2]
-    a, b, c = np.polyfit(u, v, 2)
-    if sign * a <= 0:  # flat or wrong curvature (e.g. a plateau at mu = 1): keep the grid point
-        return float(x[i]), float(y[i]), False
-    u0 = -b / (2 * a)
-    u0 = min(max(u0, u[0]), u[2])
-    y0 = float(np.polyval([a, b, c], u0))
-    return float(math.exp(u0) if log_x else u0), y0, False
+from .stats import curve_extremum, usable_curves
 
 
 def mu_min_from_sweep(df):
@@ -56,19 +28,6 @@ def mu_min_from_sweep(df):
         rows.append({"A": float(a), "F_P": float(fp), "Gamma_min": gm, "mu_min": mm,
                      "at_edge": bool(edge), "irregular": bool(irregular)})
     return rows
-
-
-def usable_curves(curves):
-    """The curves (x, y) with at least two finite points at x > 0, each sorted by x."""
-    usable = []
-    for x, y in curves:
-        x = np.asarray(x, dtype=float)
-        y = np.asarray(y, dtype=float)
-        ok = np.isfinite(x) & np.isfinite(y) & (x > 0)
-        if ok.sum() >= 2:
-            order = np.argsort(x[ok])
-            usable.append((x[ok][order], y[ok][order]))
-    return usable
 
 
 def collapse_spread(curves, n_grid=200):

@@ -12,11 +12,14 @@ from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from .wfio import atomic_output, git_describe, repo_relative, sha256_of, write_text_atomic
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wfio import atomic_output, git_describe, repo_relative, sha256_of, write_text_atomic  # noqa: E402,F401
+# The backend is chosen before pyplot is imported (no display on the machines that run this).
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after matplotlib.use, on purpose)
+
+# Every workflow/scripts module counts as a helper: the entry scripts' folder and this package.
+SCRIPTS = Path(__file__).resolve().parents[1]
 
 STYLE = {
     "figure.dpi": 100,
@@ -40,7 +43,6 @@ def use_style():
     plt.rcParams.update(STYLE)
 
 
-
 def bars(err):
     """Error bars for errorbar(): None when not one value is finite. matplotlib 3.6 stops with
     StopIteration on bars that are all NaN, which a run too short for block errors gives (e.g.
@@ -50,6 +52,7 @@ def bars(err):
         return None
     import numpy as np
     return err if np.isfinite(np.asarray(err, dtype=float)).any() else None
+
 
 def figure_parser(description):
     """Arguments every figure script takes; scripts add their own inputs."""
@@ -65,12 +68,12 @@ def figure_parser(description):
 
 
 def _helper_modules():
-    """The workflow/scripts modules the running script imported, with their sha256."""
-    here = Path(__file__).resolve().parent
+    """The workflow/scripts modules the running script imported (workflow/scripts/*.py and the
+    package workflow/scripts/lib, subpackages included), with their sha256."""
     found = {}
     for mod in list(sys.modules.values()):
         f = getattr(mod, "__file__", None)
-        if f and Path(f).resolve().parent == here and Path(f).suffix == ".py":
+        if f and Path(f).suffix == ".py" and SCRIPTS in Path(f).resolve().parents:
             found[repo_relative(f)] = sha256_of(f)
     return dict(sorted(found.items()))
 
@@ -113,4 +116,5 @@ def finish(fig, args, inputs, extra=None):
     section = json.loads(args.section) if isinstance(args.section, str) else args.section
     inputs = list(inputs) + list(args.provenance)
     record = sidecar(stem, inputs, args.scale, section, rule=args.rule, script=script, extra=extra)
-    write_text_atomic(stem.with_suffix(".json"), json.dumps(record, indent=2, sort_keys=True) + "\n")
+    write_text_atomic(stem.with_suffix(".json"),
+                      json.dumps(record, indent=2, sort_keys=True) + "\n")

@@ -45,7 +45,8 @@ def all_points(dem):
 def packings(dem):
     """(kind, p, seed) of every packing the runs start from."""
     lid = dem.get("lid", "spheres")
-    return sorted({(packing_kind(pt["variant"], lid), pt["p"], pt["seed"]) for pt in all_points(dem)})
+    return sorted({(packing_kind(pt["variant"], lid), pt["p"], pt["seed"])
+                   for pt in all_points(dem)})
 
 
 def speed_packings(cfg):

@@ -92,9 +92,11 @@ def parse_shaken_bed(stdout, results):
             t, wv, wl, dv_, dl = (float(g) for g in m.groups())
             ok = _passed(results, ".EnergyBalanceClosesAndMatchesLammps")
             rows.append(_row("energy_shaken_bed", "wall_work", abs(wv - wl) / abs(wl),
-                             ENERGY_REL_TOL, "relative", ok, f"vibro {wv} J, LAMMPS {wl} J over {t} s"))
+                             ENERGY_REL_TOL, "relative", ok,
+                             f"vibro {wv} J, LAMMPS {wl} J over {t} s"))
             rows.append(_row("energy_shaken_bed", "dissipated", abs(dv_ - dl) / abs(dl),
-                             ENERGY_REL_TOL, "relative", ok, f"vibro {dv_} J, LAMMPS {dl} J over {t} s"))
+                             ENERGY_REL_TOL, "relative", ok,
+                             f"vibro {dv_} J, LAMMPS {dl} J over {t} s"))
     return rows
 
 
