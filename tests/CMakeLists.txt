@@ -81,3 +81,9 @@ set_tests_properties(doc_commands PROPERTIES LABELS "docs;workflow" TIMEOUT 1200
 add_test(NAME slurm_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_smoke.sh
          $<TARGET_FILE:vibro> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_smoke PROPERTIES LABELS "slurm" TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# Python lint (tests/lint/python_lint.sh): flake8 (.flake8) on workflow/, tests/ and tools/, and
+# `snakemake --lint` with the accepted kinds of message in tests/lint/snakemake_lint_accepted.txt.
+add_test(NAME python_lint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/python_lint.sh
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_lint PROPERTIES LABELS lint TIMEOUT 300)

@@ -235,7 +235,7 @@ rheo_with pack.csv | sed 's/observe_every: 10/observe_every: 1000/' >rheo_few.ya
 run rheometer_few_samples_no_nan 0 "" -- "$vibro" dem rheo_few.yaml --out rheo2.h5
 grep -q "K = n/a" rheometer_few_samples_no_nan.stderr || fail "rheometer_few_samples_no_nan: K not n/a"
 
-# A packing job's run (workflow/scripts/dem_config.py: transient = measure = dt, 2 steps):
+# A packing job's run (workflow/scripts/make_dem_config.py: transient = measure = dt, 2 steps):
 # nothing is measured, every summary value is printed as n/a, and /summary holds no NaN.
 rheo_with pack.csv 'time: {dt: 1.0e-5, transient: 1.0e-5, measure: 1.0e-5}' >rheo_two_steps.yaml
 run packing_run_two_steps_no_nan 0 "" -- "$vibro" dem rheo_two_steps.yaml --out rheo3.h5

@@ -206,9 +206,9 @@ echo "slurm_smoke: smoke scale through SLURM in $((SECONDS - t0)) s"
 sacct -X -n -P -a --format=JobID,JobName,Account,Partition,AllocCPUS,ReqMem,Timelimit,State >sacct.txt
 /usr/bin/python3 - all.log <<'PY' || fail "sacct does not show the rules' resources"
 import re, sys
-sys.path.insert(0, "workflow/scripts")
+sys.path.insert(0, "workflow/scripts")  # the package workflow/scripts/lib
 import yaml
-from dem_points import all_points
+from lib.points import all_points
 
 def planned(log):
     """SLURM job id -> (rule, threads, resources) from Snakemake's log of the run (a job's block

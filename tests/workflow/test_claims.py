@@ -6,11 +6,12 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402  (after ROOT)
-
-CLAIMS = {c["id"]: c for c in yaml.safe_load(open(os.path.join(ROOT, "reference", "claims.yaml")))["claims"]}
+CLAIMS = {c["id"]: c for c in
+          yaml.safe_load(open(os.path.join(ROOT, "reference", "claims.yaml")))["claims"]}
 
 
 def write(tmp_path, table, df):
@@ -25,7 +26,8 @@ def verdict(tmp_path, claim_id):
 
 def mu_curve(gamma_min):
     gamma = np.logspace(-2, 2, 41)
-    return pd.DataFrame(dict(A=0.03, F_P=0.01, Gamma=gamma, mu=1 - 0.5 * np.exp(-np.log(gamma / gamma_min) ** 2)))
+    return pd.DataFrame(dict(A=0.03, F_P=0.01, Gamma=gamma,
+                             mu=1 - 0.5 * np.exp(-np.log(gamma / gamma_min) ** 2)))
 
 
 def test_minimum_beyond_gamma_one(tmp_path):
@@ -37,6 +39,7 @@ def test_minimum_beyond_gamma_one(tmp_path):
 
 def test_threshold_grows_with_pressure(tmp_path):
     A = np.logspace(-4, 0, 17)
+
     def table(shift):
         rows = [dict(A=a, F_P=fp, mu_min=float(min(1.0, (thr / a) ** 0.5)))
                 for fp, thr in ((0.001, 1e-3), (0.1, 1e-3 * shift)) for a in A]

@@ -11,12 +11,12 @@ import numpy as np
 import pandas as pd
 import yaml
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from conftest import REPO
+from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate
+from lib.errorbar_marks import clipped_lower, mark_clipped
 
-from conftest import REPO  # noqa: E402
-from lib.claims import FAILS, HOLDS, INSUFFICIENT, evaluate  # noqa: E402
-from lib.errorbar_marks import clipped_lower, mark_clipped  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend first: no display here)
 
 SCRIPTS = REPO / "workflow" / "scripts"
 CLAIMS = {c["id"]: c for c in yaml.safe_load(open(REPO / "reference" / "claims.yaml"))["claims"]}

@@ -10,7 +10,7 @@ import yaml
 
 from conftest import REPO
 from lib.convergence import (agreement_time, difference_in_se, running_means, sliding_means,
-                         window_for_precision, window_mean)
+                             window_for_precision, window_mean)
 
 SCRIPTS = REPO / "workflow" / "scripts"
 

@@ -1,4 +1,5 @@
-"""DEM analysis helpers (workflow/scripts/lib/dem_analysis.py, lib/stats.py) on synthetic data with known answers."""
+"""DEM analysis helpers (workflow/scripts/lib/dem_analysis.py, lib/stats.py) on synthetic data
+with known answers."""
 import math
 
 import numpy as np

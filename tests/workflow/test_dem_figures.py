@@ -44,7 +44,8 @@ def test_fig3_without_experiment_keeps_the_panel_with_a_note(tmp_path):
 
 def test_fig3_plots_user_data_and_records_it(tmp_path):
     exp = tmp_path / "exp.csv"
-    pd.DataFrame(dict(Gamma=[0.5, 1, 2, 4], eta=[4e-4, 2e-4, 1e-4, 1.2e-4])).to_csv(exp, index=False)
+    exp_table = pd.DataFrame(dict(Gamma=[0.5, 1, 2, 4], eta=[4e-4, 2e-4, 1e-4, 1.2e-4]))
+    exp_table.to_csv(exp, index=False)
     out = run_fig3(tmp_path, exp)
     assert out.returncode == 0, out.stderr
     assert "exp.csv" in (tmp_path / "fig3.json").read_text()

@@ -91,7 +91,8 @@ def test_fast_mode_cost_scales_the_study_runs_only(tmp_path):
     study_h = len(all_points(dem)) * steps * 2e-3 / 3600
     assert abs(row["fast_cost_ratio"] - 0.4) < 1e-3
     # Same total less 60 % of the study runs (4 significant digits in the CSV).
-    assert abs(row["core_hours"] - row["core_hours_fast"] - 0.6 * study_h) < 2e-3 * row["core_hours"]
+    assert (abs(row["core_hours"] - row["core_hours_fast"] - 0.6 * study_h)
+            < 2e-3 * row["core_hours"])
 
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")

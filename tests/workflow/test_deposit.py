@@ -27,7 +27,8 @@ def fake_results(tmp_path):
     res = tmp_path / "results" / "smoke"
     for rel, text in {"twoblock/fig7.csv": "A,mu\n1,0.5\n", "tables/fig1_K_map.csv": "K\n1e-7\n",
                       "tables/sub/nested.csv": "x\n1\n", "logs/twoblock/fig7.log": "vibro 0.1.0\n",
-                      "tables/.fig5.csv.partial.123": "half", "crosscheck/table.csv": "case\nx\n"}.items():
+                      "tables/.fig5.csv.partial.123": "half",
+                      "crosscheck/table.csv": "case\nx\n"}.items():
         (res / rel).parent.mkdir(parents=True, exist_ok=True)
         (res / rel).write_text(text)
     fig = tmp_path / "figures"
@@ -44,7 +45,8 @@ def build(tmp_path):
            "--file", f"data/twoblock/={res}/twoblock/fig7.csv",
            f"figures/={fig}/fig7.png", f"figures/={fig}/fig7.pdf", f"figures/={fig}/fig7.json",
            f"CITATION.cff={REPO}/CITATION.cff",
-           "--glob", "data/tables=results/smoke/tables/**/*.csv", "runs/logs=results/smoke/logs/**/*.log",
+           "--glob", "data/tables=results/smoke/tables/**/*.csv",
+           "runs/logs=results/smoke/logs/**/*.log",
            "runs/none=results/smoke/summaries/**/*",
            "--text", "README.txt=hello"]
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
@@ -119,7 +121,8 @@ def test_citation_schema_catches_mistakes():
 
 
 def test_metadata_agree_with_each_other_and_the_build():
-    version = re.search(r"project\(vibro VERSION ([0-9.]+)", (REPO / "CMakeLists.txt").read_text())[1]
+    version = re.search(r"project\(vibro VERSION ([0-9.]+)",
+                        (REPO / "CMakeLists.txt").read_text())[1]
     assert ZENODO["version"] == str(CFF["version"]) == version
     assert ZENODO["license"] == CFF["license"] == "MIT"
     assert (REPO / "LICENSE").read_text().startswith("MIT License")

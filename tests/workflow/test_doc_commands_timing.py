@@ -2,9 +2,6 @@
 share one shell, and that a failing command is the one reported (no time) while the ones before
 it carry their wall time."""
 import subprocess
-import sys
-
-from conftest import REPO
 
 import doc_commands as dc  # tests/workflow is on sys.path (pytest, rootdir-relative imports)
 

@@ -1,7 +1,6 @@
 """`snakemake -n` builds the whole DAG for every scale, and refuses a config the schema rejects."""
 import shutil
 import subprocess
-import sys
 
 import pytest
 import yaml

@@ -66,7 +66,8 @@ def test_fast_mode_run_configs(tmp_path):
         # variant has a lid (test_run_config_puts_the_plate_where_there_is_a_lid).
         assert "--lid plate" in line, line
         kind = re.search(r"/dem/packings/(\w+)_p", line).group(1)
-        assert kind == {"vane": "plate", "novane": "novaneplate", "wallpower": "novane"}[variant], line
+        want = {"vane": "plate", "novane": "novaneplate", "wallpower": "novane"}[variant]
+        assert kind == want, line
     pack_cmds = [line for line in text.splitlines() if "dem_config.py pack" in line]
     made = {re.search(r"/dem/packings/(\w+)_p[0-9.]+_s\d+\.csv", line).group(1): line
             for line in pack_cmds}

@@ -27,7 +27,7 @@ def test_merge_rules():
     base = {"model": {"beta": 1.5, "k1": 1}, "drive": {"A": [0.1], "F_P": 0.01},
             "sweep": {"Gamma": {"min": 0.1, "max": 1, "n": 3}}, "tolerance": 1e-9}
     out = twoblock_merge(base, {"model": {"k1": 2}, "drive": {"A": [0.3]},
-                                       "sweep": {"f": [0.2]}})
+                                "sweep": {"f": [0.2]}})
     assert out["model"] == {"beta": 1.5, "k1": 2}
     assert out["drive"] == {"A": [0.3], "F_P": 0.01}
     assert out["sweep"] == {"f": [0.2]}          # replaced whole, never both f and Gamma

@@ -69,17 +69,20 @@ def write_inputs(tmp_path, verdicts=("holds", "fails", "insufficient data"), sca
         tmp_path / "speed.csv", index=False)
     (tmp_path / "fig.pdf").write_bytes(b"%PDF-1.4\n")
     (tmp_path / "fig.json").write_text(json.dumps({"scale": scale, "rule": "fig_rule"}))
-    (tmp_path / "job.yaml").write_text("model: {kind: two_block}\ndrive: {A: [0.03, 0.3], F_P: 0.01}\n"
-                                       "sweep: {Gamma: {min: 0.003, max: 30.0, n: 24, log: true}}\n")
-    figures = [dict(name="fig_a", active=True, caption="Caption $x$.", pdf=str(tmp_path / "fig.pdf"),
+    (tmp_path / "job.yaml").write_text(
+        "model: {kind: two_block}\ndrive: {A: [0.03, 0.3], F_P: 0.01}\n"
+        "sweep: {Gamma: {min: 0.003, max: 30.0, n: 24, log: true}}\n")
+    figures = [dict(name="fig_a", active=True, caption="Caption $x$.",
+                    pdf=str(tmp_path / "fig.pdf"),
                     sidecar=str(tmp_path / "fig.json")),
-               dict(name="fig_dem", active=False, caption="unused", pdf="none.pdf", sidecar="none.json")]
+               dict(name="fig_dem", active=False, caption="unused", pdf="none.pdf",
+                    sidecar="none.json")]
     return figures
 
 
 def run(tmp_path, figures, speed=True, section=None):
-    section = section or {"scale": "smoke", "dem": {"enabled": False, "time": {"dt": 1e-5,
-                                                   "transient": 0.02, "measure": 0.05}}}
+    section = section or {"scale": "smoke", "dem": {
+        "enabled": False, "time": {"dt": 1e-5, "transient": 0.02, "measure": 0.05}}}
     argv = ["--outdir", str(tmp_path / "gen"), "--tex-dir", str(tmp_path),
             "--claims", str(tmp_path / "claims.csv"), "--crosscheck", str(tmp_path / "xc.csv"),
             "--parameters", str(REPO / "reference/parameters.yaml"),
@@ -141,8 +144,9 @@ def test_figure_of_another_scale_is_refused(tmp_path):
 def test_missing_column_is_named(tmp_path):
     figures = write_inputs(tmp_path)
     pd.DataFrame([dict(claim="c", text="t", verdict="holds")]).to_csv(tmp_path / "claims.csv",
-                                                                       index=False)
-    with pytest.raises(SystemExit, match=r"claims.csv \(claims\) lacks column\(s\) measured, tolerance"):
+                                                                      index=False)
+    with pytest.raises(SystemExit,
+                       match=r"claims.csv \(claims\) lacks column\(s\) measured, tolerance"):
         run(tmp_path, figures)
 
 
@@ -183,7 +187,8 @@ def write_runs(tmp_path):
                  packing_bed_height_m=0.0339, packing_lid_z_m=0.0355),
             dict(variant="vane", p_Pa=368.0, seed=1, A_um=26.0, packing_solid_fraction=0.562,
                  packing_bed_height_m=0.0330, packing_lid_z_m=0.0346),
-            dict(variant="novane", p_Pa=92.0, seed=1, A_um=26.0, packing_solid_fraction=float("nan"),
+            dict(variant="novane", p_Pa=92.0, seed=1, A_um=26.0,
+                 packing_solid_fraction=float("nan"),
                  packing_bed_height_m=float("nan"), packing_lid_z_m=float("nan"))]
     pd.DataFrame(rows).to_csv(tmp_path / "study_runs.csv", index=False)
     return [str(tmp_path / "study_runs.csv")]
@@ -193,7 +198,8 @@ def run_with(tmp_path, extra):
     figures = write_inputs(tmp_path)
     argv = ["--outdir", str(tmp_path / "gen"), "--tex-dir", str(tmp_path),
             "--claims", str(tmp_path / "claims.csv"), "--crosscheck", str(tmp_path / "xc.csv"),
-            "--parameters", str(REPO / "reference/parameters.yaml"), "--figures", json.dumps(figures),
+            "--parameters", str(REPO / "reference/parameters.yaml"),
+            "--figures", json.dumps(figures),
             "--section", json.dumps({"scale": "smoke", "dem": {"enabled": True}})] + extra
     assert ri.main(argv) == 0
     return {p.name: p.read_text() for p in (tmp_path / "gen").iterdir()}
@@ -204,7 +210,8 @@ def test_packings_table_one_row_per_kind_with_ranges(tmp_path):
     rows = [ln for ln in out["packings.tex"].splitlines() if ln.startswith(("vane", "novane"))]
     # three distinct packings (the two 92 Pa vane runs share one); old runs without the
     # packing record show "--", not nan
-    assert rows == ["novane & 1 & -- & -- & -- \\\\", "vane & 2 & 0.541--0.562 & 33--33.9 & 34.6--35.5 \\\\"]
+    assert rows == ["novane & 1 & -- & -- & -- \\\\",
+                    "vane & 2 & 0.541--0.562 & 33--33.9 & 34.6--35.5 \\\\"]
     m = out["macros.tex"]
     assert r"\vbpackingstrue" in m and r"\vbdef{packing:count}{3}" in m
     assert r"\vbdef{packing:phi:range}{0.541--0.562}" in m and r"\vbconvergencefalse" in m
@@ -258,7 +265,8 @@ def test_cost_table_gains_the_fast_mode_columns_only_when_measured():
                 wall_hours_2_cores=122.5, wall_hours_64_cores=3.83)
     plain = report.cost_tex(pd.DataFrame([base]))
     assert "fast" not in plain
-    fast = report.cost_tex(pd.DataFrame([dict(base, core_hours_fast=98.0, wall_hours_2_cores_fast=49.0)]))
+    fast = report.cost_tex(pd.DataFrame([dict(base, core_hours_fast=98.0,
+                                              wall_hours_2_cores_fast=49.0)]))
     header = next(line for line in fast.splitlines() if "core-hours, fast" in line)
     assert "hours on 2 cores, fast" in header
     # The fast columns follow the default mode's, in the same row.

@@ -82,7 +82,10 @@ def test_paper_grids_are_the_spec_grids():
                  "fig6_wall_power"):
         assert st[name]["frequencies_Hz"] == grid, name
         assert st[name]["seeds"] == 3, name
-    um = lambda xs: [round(x * 1e6, 6) for x in xs]  # noqa: E731
+
+    def um(xs):
+        return [round(x * 1e6, 6) for x in xs]
+
     assert um(st["fig1_K_map"]["amplitudes_m"]) == [6, 10, 14, 20, 26, 40, 58]
     assert um(st["fig3_eta_gamma"]["amplitudes_m"]) == [14, 26, 58]
     assert um(st["fig4_eta_pressure"]["amplitudes_m"]) == [6, 14, 26, 58]

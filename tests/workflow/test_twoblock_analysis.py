@@ -59,7 +59,10 @@ def test_collapse_spread_perfect_and_offset():
     # Linear in log x, so the interpolation between samples is exact: one master curve sampled
     # on two shifted grids must give spread 0.
     x = np.logspace(-2, 2, 9)
-    g = lambda u: 1 - 0.1 * np.log(u)  # noqa: E731
+
+    def g(u):
+        return 1 - 0.1 * np.log(u)
+
     spread, lo, hi = collapse_spread([(x, g(x)), (x * 3, g(x * 3))])
     assert spread == pytest.approx(0.0, abs=1e-12)
     assert lo == pytest.approx(3 * 1e-2) and hi == pytest.approx(1e2)

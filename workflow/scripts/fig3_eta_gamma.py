@@ -30,6 +30,10 @@ def spread_bars(g, col):
     return g[col + "_err"].to_numpy()
 
 
+# main is longer than 80 lines on purpose: the four panels share the amplitude colours, the
+# series drawn on each axis (mark_clipped needs them once the limits are final), the seed-window
+# marks and the sidecar's input list; as separate functions each panel would take most of these
+# as arguments and the figure would read worse.
 def main():
     p = figlib.figure_parser(__doc__)
     p.add_argument("--eta", required=True, help="fig3_eta_gamma.csv (vane runs)")

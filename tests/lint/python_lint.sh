@@ -1,0 +1,44 @@
+#!/bin/bash
+# Lint of the repository's Python: flake8 (configured in .flake8 at the root: 100 columns, as
+# the C++ style) on the Python files of workflow/, tests/ and tools/, and `snakemake --lint` on
+# the workflow. Exits 1 on any flake8 finding and on any `snakemake --lint` message not listed,
+# with its reason, in tests/lint/snakemake_lint_accepted.txt.
+#   tests/lint/python_lint.sh            (from anywhere; ctest -L lint runs it)
+set -u
+cd "$(dirname "$0")/../.." || exit 2
+status=0
+
+if [ -x /usr/bin/flake8 ]; then FLAKE8=(/usr/bin/flake8); else FLAKE8=(/usr/bin/python3 -m flake8); fi
+echo "python_lint: ${FLAKE8[*]} workflow tests tools"
+if ! "${FLAKE8[@]}" workflow tests tools; then
+    echo "python_lint: flake8 found the problems above" >&2
+    status=1
+fi
+
+SNAKEMAKE=${SNAKEMAKE:-/usr/bin/snakemake}
+echo "python_lint: $SNAKEMAKE -s workflow/Snakefile --lint"
+out=$("$SNAKEMAKE" -s workflow/Snakefile --lint 2>&1)
+rc=$?
+if ! grep -q "^Lints for" <<<"$out"; then
+    if [ $rc -ne 0 ]; then
+        echo "$out" >&2
+        echo "python_lint: snakemake --lint failed (exit $rc) without printing lints" >&2
+        status=1
+    fi
+else
+    accepted=$(grep -v '^#' tests/lint/snakemake_lint_accepted.txt | sed '/^$/d')
+    new=$(sed -n 's/^ *\* \(.*\):$/\1/p' <<<"$out" | sort -u | grep -vxF "$accepted")
+    n=$(sed -n 's/^ *\* \(.*\):$/\1/p' <<<"$out" | wc -l)
+    if [ -n "$new" ]; then
+        echo "$out" >&2
+        echo "python_lint: snakemake --lint messages not accepted in" \
+             "tests/lint/snakemake_lint_accepted.txt:" >&2
+        echo "$new" | sed 's/^/  /' >&2
+        status=1
+    else
+        echo "python_lint: snakemake --lint: $n messages, all of accepted kinds" \
+             "(tests/lint/snakemake_lint_accepted.txt)"
+    fi
+fi
+[ $status -eq 0 ] && echo "python_lint: clean"
+exit $status
