@@ -39,7 +39,11 @@ void register_dem_command(CLI::App& root) {
   sub->add_flag("--resume", options->resume,
                 "Continue from RUN.h5.ckpt if it exists (else start from scratch); refused if "
                 "it is corrupt or was written for another config");
-  sub->callback([config_path, options]() {
+  auto hooks = std::make_shared<TestHooks>();
+  add_test_hooks(sub, *hooks, true, false, true);
+  sub->callback([config_path, options, hooks]() {
+    hooks->apply();
+    options->stop_after_step = hooks->stop_after_step;
     // Before anything is read or built: no output may overwrite an input or another output.
     io::check_output_is_not_input(options->out_path, "--out", *config_path, "config file");
     io::check_output_is_not_input(options->final_state_csv, "--final-state", *config_path,
@@ -53,7 +57,7 @@ void register_dem_command(CLI::App& root) {
       io::check_output_is_not_input(options->out_path, "--out", input, "packing");
       io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
     }
-    check_work_budget(config);
+    check_work_budget(config, hooks->max_particle_steps);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
     const run::DemRunSummary s = run::run_dem(config, *options);
     const auto& v = s.values;
@@ -70,7 +74,7 @@ void register_dem_command(CLI::App& root) {
       }
       return text.str();
     };
-    std::cerr << std::setprecision(6) << "vibro dem: " << config.kind << ", "
+    std::cerr << std::setprecision(6) << "vibro dem: " << config::scene_kind_name(config.kind) << ", "
               << get("particles") << " grains, " << get("steps") << " steps to t = "
               << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
               << get("particle_steps_per_s") << " particle-steps/s)"
@@ -80,7 +84,7 @@ void register_dem_command(CLI::App& root) {
               << "; K = " << get("K")
               << " J; mean contacts " << get("contacts_mean") << "; wrote "
               << options->out_path << "\n";
-    if (config.kind == "rheometer") {
+    if (config.kind == config::SceneKind::kRheometer) {
       // Only what this run measured: a run without vane has no <Omega> and eta, one with the
       // plate lid or without a lid no lid height; a value without enough samples is "n/a".
       auto has = [&v](const char* k) { return v.count(k) > 0; };

@@ -21,11 +21,14 @@ void register_lammps_export_command(CLI::App& root) {
   sub->add_option("config", o->config, "DEM config (YAML)")->required();
   sub->add_option("--dir", o->dir, "Directory to create (data.lmp, in.lmp, README.txt)")
       ->required();
-  sub->callback([o]() {
+  auto hooks = std::make_shared<TestHooks>();
+  add_test_hooks(sub, *hooks, true, false, false);
+  sub->callback([o, hooks]() {
+    hooks->apply();
     const config::DemConfig c = config::load_dem_config(o->config);
     // Refuse unexportable walls and bodies before a (possibly long) scene preparation.
     convert::check_scene_exportable(c);
-    check_work_budget(c);
+    check_work_budget(c, hooks->max_particle_steps);
     auto sim = scenes::build_scene(c);
     const auto info = convert::write_lammps_export(c, *sim, o->dir);
     std::cerr << "vibro lammps-export: " << info.grains << " grains, " << info.vane_members

@@ -155,9 +155,12 @@ void register_twoblock_command(CLI::App& root) {
   sub->add_option("--out", out_path, "Output file, .csv or .h5 (default: CSV on stdout)");
   sub->add_flag("--mu-min", mu_min,
                 "For each (A, F_P): minimise <mu> over f (rows A, F_P, f_min, Gamma_min, mu_min)");
+  static TestHooks hooks;
+  add_test_hooks(sub, hooks, false, true, false);
   sub->callback([]() {
+    hooks.apply();
     const auto config = twoblock::load_twoblock_config(config_path);
-    check_work_budget(config);
+    check_work_budget(config, hooks.max_twoblock_periods);
     enum class Format { kStdout, kCsv, kH5 } format = Format::kStdout;
     if (!out_path.empty()) {
       const std::string ext = std::filesystem::path(out_path).extension().string();

@@ -7,17 +7,16 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
 namespace vibro::apps {
 
-void check_work_budget(const config::DemConfig& c) {
-  const char* env = std::getenv("VIBRO_MAX_PARTICLE_STEPS");
-  if (env == nullptr || *env == '\0') return;
-  const double budget = std::strtod(env, nullptr);
+void check_work_budget(const config::DemConfig& c, double budget) {
+  if (!(budget >= 0.0)) return;
   double grains = 0.0, steps = static_cast<double>(c.steps);
-  if (c.kind == "particles") {
+  if (c.kind == config::SceneKind::kParticles) {
     grains = static_cast<double>(c.particles.size());
-  } else if (c.kind == "shaken_box") {
+  } else if (c.kind == config::SceneKind::kShakenBox) {
     grains = static_cast<double>(c.box.count);
     steps += c.box.settle_time_s / c.dt_s;
   } else {
@@ -32,16 +31,14 @@ void check_work_budget(const config::DemConfig& c) {
   if (!(work <= budget)) {
     std::ostringstream s;
     s << "the run needs " << work << " particle-steps (" << grains << " particles, " << steps
-      << " steps), above VIBRO_MAX_PARTICLE_STEPS = " << budget
-      << " (a test budget; unset it for real runs)";
+      << " steps), above --test-max-particle-steps = " << budget
+      << " (a test budget; leave it out for real runs)";
     throw InputError(s.str());
   }
 }
 
-void check_work_budget(const twoblock::TwoBlockConfig& c) {
-  const char* env = std::getenv("VIBRO_MAX_TWOBLOCK_PERIODS");
-  if (env == nullptr || *env == '\0') return;
-  const double budget = std::strtod(env, nullptr);
+void check_work_budget(const twoblock::TwoBlockConfig& c, double budget) {
+  if (!(budget >= 0.0)) return;
   const bool one_particle = c.kind == twoblock::ModelKind::kOneParticle;
   const std::size_t per_point =
       one_particle ? c.gamma0_values.size() : std::max<std::size_t>(1, c.forces.size());
@@ -53,9 +50,35 @@ void check_work_budget(const twoblock::TwoBlockConfig& c) {
   if (!(work <= budget)) {
     std::ostringstream s;
     s << "the job needs " << work << " drive periods (" << cases << " cases x " << periods
-      << " periods), above VIBRO_MAX_TWOBLOCK_PERIODS = " << budget
-      << " (a test budget; unset it for real runs)";
+      << " periods), above --test-max-twoblock-periods = " << budget
+      << " (a test budget; leave it out for real runs)";
     throw InputError(s.str());
+  }
+}
+
+void TestHooks::apply() const { io::inject_rename_failure_for(fail_rename); }
+
+void add_test_hooks(CLI::App* sub, TestHooks& hooks, bool particle_steps, bool twoblock_periods,
+                    bool stop_after_step) {
+  // An empty group hides an option from --help: these are for the test suite only.
+  sub->add_option("--test-fail-rename", hooks.fail_rename,
+                  "Test hook: fail the final rename of outputs with this file name")
+      ->group("");
+  if (particle_steps) {
+    sub->add_option("--test-max-particle-steps", hooks.max_particle_steps,
+                    "Test hook: refuse a run of more particle-steps")
+        ->group("");
+  }
+  if (twoblock_periods) {
+    sub->add_option("--test-max-twoblock-periods", hooks.max_twoblock_periods,
+                    "Test hook: refuse a job of more drive periods")
+        ->group("");
+  }
+  if (stop_after_step) {
+    sub->add_option("--test-stop-after-step", hooks.stop_after_step,
+                    "Test hook: SIGKILL right after this step of the measuring run")
+        ->group("")
+        ->check(CLI::NonNegativeNumber);
   }
 }
 

@@ -9,6 +9,7 @@
 #include "core/vec3.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
+#include "config/scene_kinds.hpp"
 #include "state/particle_spec.hpp"
 
 namespace vibro::config {
@@ -40,7 +41,7 @@ struct RheometerSpec {
   bool vane = true;
   // spheres | plate (a flat frictional plate, bodies/plate_lid.hpp) | none (the run has no
   // lid; a packing is still prepared under the sphere lid, as the protocol says)
-  std::string lid_model = "spheres";
+  LidModel lid_model = LidModel::kSpheres;
   std::string packing_path;           // read a packing instead of pouring one
   std::string save_packing_path;      // write the prepared packing here (CSV + .yaml sidecar)
 
@@ -87,7 +88,7 @@ struct RheometerSpec {
 };
 
 struct DemConfig {
-  std::string kind;  // particles | shaken_box | rheometer
+  SceneKind kind = SceneKind::kParticles;
   std::vector<ParticleSpec> particles;
   std::vector<Wall> walls;
   ShakenBoxSpec box;

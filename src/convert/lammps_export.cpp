@@ -117,7 +117,7 @@ void check_walls_exportable(const std::vector<Wall>& walls) {
 }
 
 void check_scene_exportable(const config::DemConfig& c) {
-  if (c.kind == "rheometer" && c.rheo.lid_model == "plate") {
+  if (c.kind == config::SceneKind::kRheometer && c.rheo.lid_model == config::LidModel::kPlate) {
     throw InputError("config key 'scene.lid.model' is 'plate': the plate lid has no LAMMPS "
                      "equivalent (fix wall/gran walls have no mass and no equation of motion); "
                      "export the scene with model 'spheres' (a fix rigid clump) or 'none'");
@@ -126,7 +126,7 @@ void check_scene_exportable(const config::DemConfig& c) {
 }
 
 std::vector<Wall> config_walls(const config::DemConfig& c) {
-  if (c.kind == "rheometer") return scenes::rheometer_walls(c.rheo);
+  if (c.kind == config::SceneKind::kRheometer) return scenes::rheometer_walls(c.rheo);
   return c.walls;
 }
 

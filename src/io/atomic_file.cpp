@@ -76,19 +76,24 @@ void check_output_is_not_input(const std::string& output, const std::string& out
 std::string partial_path_for(const std::string& final_path) { return final_path + ".partial"; }
 
 namespace {
-// Test hook (tests/cli/hardening_cli.sh): VIBRO_FAIL_RENAME=NAME makes the final rename of every
-// output whose file name is NAME fail, as a rename onto a path another process made a directory
-// would. A file-size limit injects the write failures; no limit can make rename(2) fail.
+std::string& injected_rename_failure() {
+  static std::string name;
+  return name;
+}
 bool rename_failure_injected(const std::string& final_path) {
-  const char* name = std::getenv("VIBRO_FAIL_RENAME");
-  return name != nullptr && *name != '\0' && fs::path(final_path).filename() == name;
+  const std::string& name = injected_rename_failure();
+  return !name.empty() && fs::path(final_path).filename() == name;
 }
 }  // namespace
+
+void inject_rename_failure_for(const std::string& file_name) {
+  injected_rename_failure() = file_name;
+}
 
 void commit_partial(const std::string& partial_path, const std::string& final_path) {
   if (rename_failure_injected(final_path)) {
     throw RuntimeFailure("cannot rename '" + partial_path + "' to '" + final_path +
-                         "': failure injected by VIBRO_FAIL_RENAME");
+                         "': failure injected by --test-fail-rename");
   }
   // No fsync: the contract is about failed runs, not power loss, and syncing a multi-GB
   // trajectory would cost seconds per run. rename(2) also moves a directory onto an empty one.

@@ -22,6 +22,11 @@ std::string partial_path_for(const std::string& final_path);
 
 // Renames `partial_path` onto `final_path`, replacing any old file; RuntimeFailure on error.
 void commit_partial(const std::string& partial_path, const std::string& final_path);
+// Test hook (`--test-fail-rename NAME`, a hidden option of the commands): the final rename of
+// every output whose file name is NAME fails, as a rename onto a path another process made a
+// directory would. A file-size limit injects write failures; no limit can make rename(2) fail.
+// Empty (the default): nothing is injected.
+void inject_rename_failure_for(const std::string& file_name);
 
 // Removes a file when destroyed unless release() was called: the cleanup half of an atomic write,
 // so that an exception anywhere between creating the partial file and renaming it removes it.

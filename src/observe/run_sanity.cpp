@@ -18,7 +18,7 @@ SanityLimits sanity_limits(const config::DemConfig& c, const ParticleState& p,
   l.reference_speed_m_s = std::max({c.max_impact_velocity_m_s, fastest, wall_speed});
   l.gravity_m_s2 = c.gravity.norm();
   l.start_time_s = t_s;
-  if (c.kind == "rheometer") {
+  if (c.kind == config::SceneKind::kRheometer) {
     const config::RheometerSpec& r = c.rheo;
     // Grains fill the container up to its height; the lid is dropped a gap above the highest
     // grain; the walls move by A. A few radii beyond that is outside by any reading.

@@ -21,6 +21,10 @@ struct DemRunOptions {
   std::int64_t checkpoint_every = 0;
   // Continue from `<out>.ckpt` if it exists (InputError if it is corrupt or from another run).
   bool resume = false;
+  // Test hook (`vibro dem --test-stop-after-step N`, a hidden option): the process kills itself
+  // with SIGKILL right after step N of the measuring run (its outputs and checkpoint done), as
+  // an external `kill -9` would. -1: never.
+  std::int64_t stop_after_step = -1;
 };
 
 // Where a run writing `out_path` keeps its checkpoint and its spooled output.

@@ -110,7 +110,7 @@ std::shared_ptr<AxisRotor> add_vane(const config::RheometerSpec& r, ParticleStat
 
 std::shared_ptr<Lid> add_lid(const config::RheometerSpec& r, const Vec3& g, ParticleState& p,
                              double z_m, double vz_m_s) {
-  if (r.lid_model == "plate") {
+  if (r.lid_model == config::LidModel::kPlate) {
     // No member spheres: z is the plate's underside, a wall the engine carries with it.
     auto plate = std::make_shared<PlateLid>(z_m, rheometer_lid_mass(r, g), g.z());
     plate->set_state(z_m, vz_m_s);
@@ -273,7 +273,7 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
   if (r.vane) b2.vane = add_vane(r, p2, 0.0);
   // The lid's underside `gap` above the highest grain: for spheres their centres are a member
   // radius higher, for the plate z is the underside itself.
-  const double lid_z = top + r.lid_gap_m + (r.lid_model == "plate" ? 0.0 : r.lid_radius_m);
+  const double lid_z = top + r.lid_gap_m + (r.lid_model == config::LidModel::kPlate ? 0.0 : r.lid_radius_m);
   b2.lid = add_lid(r, c.gravity, p2, lid_z, 0.0);
   auto sim2 = make_sim(c, std::move(p2), b2, threads);
   run_for(*sim2, steps_for(r.lid_settle_time_s, c.dt_s), "lid settling", progress);
@@ -283,7 +283,7 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
   out.lid_z_m = b2.lid->z();
   out.lid_vz_m_s = b2.lid->vz();
   out.vane_angle_rad = b2.vane ? b2.vane->angle() : 0.0;
-  out.metrics = measure_packing(r, out.grains, out.lid_z_m, r.lid_model == "plate");
+  out.metrics = measure_packing(r, out.grains, out.lid_z_m, r.lid_model == config::LidModel::kPlate);
   out.metrics_recorded = true;
   // The grains leave in x order (the metrics above are those of the pour order, bit for bit):
   // the runs from this packing split it between threads by planes (sort_along_x).
@@ -331,7 +331,7 @@ std::unique_ptr<Simulation> build_rheometer(const config::DemConfig& c,
     b.vane->set_locked(false);
     b.vane->set_external_torque(r.torque_n_m);
   }
-  if (r.lid_model != "none") b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
+  if (r.lid_model != config::LidModel::kNone) b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
   auto sim = make_sim(c, std::move(p), b, threads);
   sim->set_drive(c.drive);
   sim->setup();
@@ -349,7 +349,7 @@ std::map<std::string, double> rheometer_packing_summary(const config::DemConfig&
     pk.grains = free_grains(sim, r.count);
     const auto lid = find_lid(sim);
     pk.metrics = measure_packing(r, pk.grains, lid ? lid->z() : PackingMetrics::kUnknown,
-                                 r.lid_model == "plate");
+                                 r.lid_model == config::LidModel::kPlate);
     pk.metrics_recorded = true;
     pk.preparation = preparation_of(r);
   }

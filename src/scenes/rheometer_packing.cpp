@@ -41,7 +41,7 @@ std::vector<std::pair<std::string, double>> geometry_of(const config::RheometerS
 // The lid a packing was settled under: the plate's z is its underside, the sphere lid's its
 // members' centres, so a packing does not carry over between them. `none` settles under spheres.
 std::string settled_under(const config::RheometerSpec& r) {
-  return r.lid_model == "plate" ? "plate" : "spheres";
+  return r.lid_model == config::LidModel::kPlate ? "plate" : "spheres";
 }
 
 }  // namespace
@@ -135,7 +135,7 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     }
   }
   if (have_lid != settled_under(spec)) {
-    throw InputError("config key 'scene.lid.model' is '" + spec.lid_model + "', but the packing '" +
+    throw InputError("config key 'scene.lid.model' is '" + config::lid_model_name(spec.lid_model) + "', but the packing '" +
                      csv_path + "' was settled under the " + have_lid +
                      " lid; prepare a packing with this lid model");
   }

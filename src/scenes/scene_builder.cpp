@@ -128,7 +128,7 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
       std::ostringstream s;
       const std::string& pack = c.rheo.packing_path;
       s << "grain " << grains.id[i]
-        << (c.kind == "rheometer" && !pack.empty() ? " of packing '" + pack + "'" : std::string())
+        << (c.kind == config::SceneKind::kRheometer && !pack.empty() ? " of packing '" + pack + "'" : std::string())
         << " starts at speed |v| + |omega| r = " << speed
         << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
         << " m/s (the speed dt is checked for)";
@@ -235,9 +235,9 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
 
 std::unique_ptr<Simulation> build_scene(const config::DemConfig& c, const PrepareProgress& progress,
                                         int threads) {
-  if (c.kind == "rheometer") return build_rheometer(c, progress, threads);
+  if (c.kind == config::SceneKind::kRheometer) return build_rheometer(c, progress, threads);
   SimulationSetup s = common_setup(c);
-  if (c.kind == "particles") {
+  if (c.kind == config::SceneKind::kParticles) {
     for (const auto& ps : c.particles) {
       s.particles.add(ps.id, ps.x, ps.v, ps.omega, ps.radius_m,
                       sphere_mass(ps.radius_m, ps.density_kg_m3));

@@ -69,7 +69,8 @@ def check(src):
         expected = "vibro" if RANKS[here] <= PHYSICS_RANK else f"vibro::{here}"
         for ns in NAMESPACE.findall(text):
             if not (ns == expected or ns.startswith(expected + "::")):
-                problems.append(f"{rel}: namespace '{ns}', expected '{expected}' for folder {here}/")
+                problems.append(f"{rel}: namespace '{ns}', expected '{expected}' "
+                                f"for folder {here}/")
     return problems
 
 

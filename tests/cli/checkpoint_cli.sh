@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `vibro dem --checkpoint-every N` / `--resume`: a run killed with SIGKILL (by the test hook
-# VIBRO_STOP_AFTER_STEPS, and by an external `kill -9`) leaves no RUN.h5, only its checkpoint
+# --test-stop-after-step, and by an external `kill -9`) leaves no RUN.h5, only its checkpoint
 # and spool; resumed, it writes a file equal bit for bit to an uninterrupted run's in every
 # dataset and attribute except the wall-clock/provenance ones (tests/cli/compare_h5.py). A
 # resume with another config or a corrupt checkpoint exits 2 naming what differs; one with
@@ -50,7 +50,7 @@ no_output() {
 
 # 1. Killed after step 3500 (checkpoints at 1000, 2000, 3000): the spool holds records past the
 #    checkpoint, which the resume must drop.
-VIBRO_STOP_AFTER_STEPS=3500 "$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" \
+"$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --test-stop-after-step 3500 \
   --checkpoint-every 1000 2>"$tmp/killed.err"
 rc=$?
 [ "$rc" -eq 137 ] || fail "hooked kill: exit code $rc, expected 137 (SIGKILL)"
@@ -131,7 +131,7 @@ for path, want in zip(sys.argv[1:], (1, 2)):
         assert f["provenance"].attrs["threads"] == want, (path, f["provenance"].attrs["threads"])
 PY
 rm -f "$tmp/run.h5"
-VIBRO_STOP_AFTER_STEPS=3500 "$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --threads 2 \
+"$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --test-stop-after-step 3500 --threads 2 \
   --fixed-threads --checkpoint-every 1000 2>/dev/null
 [ -s "$tmp/run.h5.ckpt" ] || fail "resume_other_threads: the 2-thread run left no checkpoint"
 "$vibro" dem "$tmp/box.yaml" --out "$tmp/run.h5" --resume --threads 1 2>"$tmp/threads1.err" ||
@@ -187,7 +187,7 @@ output: {every: 1000, observe_every: 100, snapshots: [0.01, 0.03]}
 YAML
 "$vibro" dem "$tmp/rheo.yaml" --out "$tmp/rheo_straight.h5" 2>"$tmp/rheo.err" ||
   fail "rheometer run: $(cat "$tmp/rheo.err")"
-VIBRO_STOP_AFTER_STEPS=1700 "$vibro" dem "$tmp/rheo.yaml" --out "$tmp/rheo.h5" \
+"$vibro" dem "$tmp/rheo.yaml" --out "$tmp/rheo.h5" --test-stop-after-step 1700 \
   --checkpoint-every 500 2>/dev/null
 rc=$?
 [ "$rc" -eq 137 ] || fail "rheometer kill: exit code $rc, expected 137"

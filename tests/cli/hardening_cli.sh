@@ -365,7 +365,7 @@ run twoblock_stiff_spring 2 "config key 'model.k1' is 1e+20" sk.csv -- "$vibro" 
 # limit (a false hang); the budget refuses it before any work, and is off unless set.
 printf 'model: {kind: one_particle, beta: 1.5, gamma0: 5}\ndrive: {A: 0.1}\nsweep: {f: {min: 0.5, max: 1.0, n: 2000}}\ntransient_periods: 5\nmeasure_periods: 5\n' >tb_long.yaml
 run twoblock_work_budget 2 "the job needs 20000 drive periods" wb.csv -- \
-  env VIBRO_MAX_TWOBLOCK_PERIODS=2000 "$vibro" twoblock tb_long.yaml --out wb.csv
+  "$vibro" twoblock tb_long.yaml --out wb.csv --test-max-twoblock-periods 2000
 
 # Found by the 20000-case fuzz run (case 635): gravity [1e300, 0, -9.81] overflowed |g|^2:
 # lammps-export wrote "gravity inf" with exit 0, dem a NaN runaway bound. Gravity may add at
@@ -414,17 +414,17 @@ sed 's/count: 20/count: 200/; s/radius: 0.012/radius: 0.03/; s/radius: 0.0125/ra
 limited efbig_lammps_export 4 "cannot write" lmp -- "$vibro" lammps-export box200.yaml --dir lmp
 [ ! -e lmp.partial ] || fail "efbig_lammps_export: lmp.partial left behind"
 
-# --- the final rename fails (test hook VIBRO_FAIL_RENAME=NAME; no file-size limit can) ----------
-run rename_fail_trajectory 1 "failure injected by VIBRO_FAIL_RENAME" rn.h5 -- \
-  env VIBRO_FAIL_RENAME=rn.h5 "$vibro" dem two.yaml --out rn.h5
-run rename_fail_final_state 1 "failure injected by VIBRO_FAIL_RENAME" rn.h5 rn.csv -- \
-  env VIBRO_FAIL_RENAME=rn.csv "$vibro" dem two.yaml --out rn.h5 --final-state rn.csv
-run rename_fail_checkpoint 1 "failure injected by VIBRO_FAIL_RENAME" rc.h5 rc.h5.ckpt rc.h5.spool -- \
-  env VIBRO_FAIL_RENAME=rc.h5.ckpt "$vibro" dem ckbox.yaml --out rc.h5 --checkpoint-every 20
+# --- the final rename fails (test hook --test-fail-rename NAME; no file-size limit can) ----------
+run rename_fail_trajectory 1 "failure injected by --test-fail-rename" rn.h5 -- \
+  "$vibro" dem two.yaml --out rn.h5 --test-fail-rename rn.h5
+run rename_fail_final_state 1 "failure injected by --test-fail-rename" rn.h5 rn.csv -- \
+  "$vibro" dem two.yaml --out rn.h5 --final-state rn.csv --test-fail-rename rn.csv
+run rename_fail_checkpoint 1 "failure injected by --test-fail-rename" rc.h5 rc.h5.ckpt rc.h5.spool -- \
+  "$vibro" dem ckbox.yaml --out rc.h5 --checkpoint-every 20 --test-fail-rename rc.h5.ckpt
 # A checkpointed run whose final rename fails keeps checkpoint and spool; --resume completes it,
 # equal bit for bit to an uninterrupted run.
-run rename_fail_spooled_run 1 "failure injected by VIBRO_FAIL_RENAME" rs.h5 -- \
-  env VIBRO_FAIL_RENAME=rs.h5 "$vibro" dem ckbox.yaml --out rs.h5 --checkpoint-every 20
+run rename_fail_spooled_run 1 "failure injected by --test-fail-rename" rs.h5 -- \
+  "$vibro" dem ckbox.yaml --out rs.h5 --checkpoint-every 20 --test-fail-rename rs.h5
 if [ -s rs.h5.ckpt ] && [ -s rs.h5.spool ]; then
   run rename_fail_spooled_run_resumes 0 "" -- "$vibro" dem ckbox.yaml --out rs.h5 --resume
   run rename_fail_reference_run 0 "" -- "$vibro" dem ckbox.yaml --out rs_ref.h5
@@ -433,12 +433,12 @@ if [ -s rs.h5.ckpt ] && [ -s rs.h5.spool ]; then
 else
   fail "rename_fail_spooled_run: checkpoint or spool was not kept for --resume"
 fi
-run rename_fail_twoblock_csv 1 "failure injected by VIBRO_FAIL_RENAME" rn_tb.csv -- \
-  env VIBRO_FAIL_RENAME=rn_tb.csv "$vibro" twoblock tb.yaml --out rn_tb.csv
-run rename_fail_twoblock_h5 1 "failure injected by VIBRO_FAIL_RENAME" rn_tb.h5 -- \
-  env VIBRO_FAIL_RENAME=rn_tb.h5 "$vibro" twoblock tb.yaml --out rn_tb.h5
-run rename_fail_lammps_export 1 "failure injected by VIBRO_FAIL_RENAME" rn_lmp -- \
-  env VIBRO_FAIL_RENAME=rn_lmp "$vibro" lammps-export box.yaml --dir rn_lmp
+run rename_fail_twoblock_csv 1 "failure injected by --test-fail-rename" rn_tb.csv -- \
+  "$vibro" twoblock tb.yaml --out rn_tb.csv --test-fail-rename rn_tb.csv
+run rename_fail_twoblock_h5 1 "failure injected by --test-fail-rename" rn_tb.h5 -- \
+  "$vibro" twoblock tb.yaml --out rn_tb.h5 --test-fail-rename rn_tb.h5
+run rename_fail_lammps_export 1 "failure injected by --test-fail-rename" rn_lmp -- \
+  "$vibro" lammps-export box.yaml --dir rn_lmp --test-fail-rename rn_lmp
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)" >&2

@@ -478,8 +478,11 @@ def run_case(index, opts, ctx):
     # The work budgets (src/apps/work_budget.hpp) refuse valid-but-long runs (a deleted time key
     # falls back to the seed's 46 s; a sweep of 2000 frequencies) with exit 2, so that a timeout
     # means a hang.
-    env = dict(os.environ, OMP_NUM_THREADS="1", VIBRO_MAX_PARTICLE_STEPS=str(opts.budget),
-               VIBRO_MAX_TWOBLOCK_PERIODS=str(opts.twoblock_budget))
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    if args and args[0] in ("dem", "lammps-export"):
+        args = args + ["--test-max-particle-steps", str(opts.budget)]
+    elif args and args[0] == "twoblock":
+        args = args + ["--test-max-twoblock-periods", str(opts.twoblock_budget)]
     start = time.monotonic()
     proc = subprocess.Popen([opts.vibro] + args, cwd=case_dir, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, preexec_fn=limits(opts.memory, opts.timeout),
@@ -533,9 +536,8 @@ def prepare_context(opts):
                    capture_output=True)
     ctx["run_h5"] = os.path.join(base, "run.h5")
     # Killed (test hook, SIGKILL) after step 60 with checkpoints every 25 steps.
-    env = dict(os.environ, VIBRO_STOP_AFTER_STEPS="60")
     subprocess.run([opts.vibro, "dem", "shaken_box.yaml", "--out", "out.h5", "--checkpoint-every",
-                    "25"], cwd=base, env=env, capture_output=True)
+                    "25", "--test-stop-after-step", "60"], cwd=base, capture_output=True)
     ctx["ckpt"] = os.path.join(base, "out.h5.ckpt")
     ctx["spool"] = os.path.join(base, "out.h5.spool")
     for k in ("ckpt", "spool"):
@@ -571,9 +573,9 @@ def main():
     ap.add_argument("--memory-mib", type=int, default=4096,
                     help="address-space limit per case (0: none, needed under ASan)")
     ap.add_argument("--budget", type=float, default=2e6,
-                    help="VIBRO_MAX_PARTICLE_STEPS of every case (a run larger than this is refused)")
+                    help="--test-max-particle-steps of every dem/lammps-export case (a run larger than this is refused)")
     ap.add_argument("--twoblock-budget", type=float, default=1000,
-                    help="VIBRO_MAX_TWOBLOCK_PERIODS of every case (25 times the seed's 40 periods;"
+                    help="--test-max-twoblock-periods of every twoblock case (25 times the seed's 40 periods;"
                          " at the largest gamma allowed, 16 ms of CPU a period)")
     ap.add_argument("--case", type=int, help="run only this case and keep its directory")
     ap.add_argument("--work", help="directory for the cases (default: a temporary one)")

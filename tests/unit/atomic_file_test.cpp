@@ -146,11 +146,11 @@ TEST_F(AtomicFileTest, WritabilityProbeLeavesNothingBehind) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
-// The test hook VIBRO_FAIL_RENAME=NAME fails the final rename of outputs named NAME, and only
+// The test hook inject_rename_failure_for(NAME) (--test-fail-rename NAME) fails the final rename of outputs named NAME, and only
 // those: a RuntimeFailure, and neither the file nor its partial stays.
 TEST_F(AtomicFileTest, InjectedRenameFailureLeavesNoFile) {
   const std::string file = path("table.csv");
-  ASSERT_EQ(::setenv("VIBRO_FAIL_RENAME", "table.csv", 1), 0);
+  inject_rename_failure_for("table.csv");
   {
     AtomicOutputFile out(file);
     out.stream() << "a,b\n";
@@ -161,7 +161,7 @@ TEST_F(AtomicFileTest, InjectedRenameFailureLeavesNoFile) {
     other.stream() << "a,b\n";
     other.commit();
   }
-  ::unsetenv("VIBRO_FAIL_RENAME");
+  inject_rename_failure_for("");
   EXPECT_FALSE(fs::exists(file));
   EXPECT_FALSE(fs::exists(file + ".partial"));
   EXPECT_EQ(contents(path("other.csv")), "a,b\n");

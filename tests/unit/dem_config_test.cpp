@@ -54,7 +54,7 @@ void expect_input_error(const std::string& yaml, std::initializer_list<std::stri
 
 TEST(DemConfig, BaseConfigParsesWithDefaults) {
   const config::DemConfig c = config::parse_dem_config(kBase, ".");
-  EXPECT_EQ(c.kind, "particles");
+  EXPECT_EQ(c.kind, config::SceneKind::kParticles);
   ASSERT_EQ(c.particles.size(), 2u);
   EXPECT_EQ(c.particles[1].v, Vec3(-0.1, 0, 0));
   EXPECT_EQ(c.particles[0].radius_m, 0.002);  // SPEC default grain

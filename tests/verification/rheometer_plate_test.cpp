@@ -220,7 +220,7 @@ TEST(RheometerPlateConfig, SphereOnlyKeysAndBadPressureNameTheirKey) {
   // The gap applies to both lids; a plate config with it is fine.
   const config::DemConfig c =
       config::parse_dem_config(base + "  lid: {model: plate, gap: 1.0e-4}\n" + time, ".");
-  EXPECT_EQ(c.rheo.lid_model, "plate");
+  EXPECT_EQ(c.rheo.lid_model, config::LidModel::kPlate);
   EXPECT_EQ(c.rheo.lid_gap_m, 1.0e-4);
   // LAMMPS has no wall with a mass: the export is refused up front, naming the key.
   try {

@@ -1,0 +1,195 @@
+#include "observe/run_observables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "scenes/rheometer.hpp"
+
+namespace vibro::observe {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// The averages' places in the fixed order of RunObservables::kAverages.
+enum Average : std::size_t {
+  kKLab,
+  kKContainer,
+  kWallPower,
+  kContacts,
+  kOmegaDeg,
+  kLidZ,
+  kLidForce,
+};
+
+}  // namespace
+
+RunObservables::RunObservables(const config::DemConfig& config, const Simulation& sim)
+    : config_(config), sim_(sim), vane_(scenes::find_vane(sim)), lid_(scenes::find_lid(sim)) {
+  const ParticleState& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (sim.body_of(i) < 0) grains_.push_back(i);
+  }
+  n_ = static_cast<double>(grains_.size());
+  t_measure_start_s_ =
+      config.kind == config::SceneKind::kRheometer ? config.rheo.transient_s : 0.0;
+  sanity_ = sanity_limits(config, p, grains_, sim.time());
+}
+
+void RunObservables::sample(ObservableSink& out) {
+  const Simulation& sim = sim_;
+  const ParticleState& p = sim.particles();
+  const std::int64_t s = sim.step_count();
+  const double t = sim.time();
+  check_sanity(sanity_, p, grains_, s, t, lid_ ? std::optional<double>(lid_->z()) : std::nullopt);
+  double ke_t = 0.0, ke_r = 0.0;
+  for (std::size_t i : grains_) {
+    ke_t += 0.5 * p.mass[i] * p.v[i].squaredNorm();
+    ke_r += 0.5 * kSphereInertiaFactor * p.mass[i] * p.radius[i] * p.radius[i] *
+            p.omega[i].squaredNorm();
+  }
+  // Container frame: subtract the moving walls' velocity (vertical) from each grain.
+  const double vw = sim.wall_velocity();
+  double ke_c = 0.0;
+  for (std::size_t i : grains_) {
+    Vec3 rel = p.v[i];
+    rel.z() -= vw;
+    ke_c += 0.5 * p.mass[i] * rel.squaredNorm();
+  }
+  const double k_inst = ke_t / n_;
+  // Half a step of slack so that the sample at t0 counts despite the clock's rounding.
+  if (t >= t_measure_start_s_ - 0.5 * sim.dt()) {
+    averages_[kKLab].add(k_inst);
+    averages_[kKContainer].add(ke_c / n_);
+    averages_[kWallPower].add(sim.wall_power());
+    averages_[kContacts].add(sim.contact_count());
+    if (vane_) averages_[kOmegaDeg].add(kDegPerRad * vane_->angular_velocity());
+    if (lid_) {
+      averages_[kLidZ].add(lid_->z());
+      averages_[kLidForce].add(lid_->contact_force_z());
+    }
+  }
+  out.observable("kinetic_energy", s, t, ke_t + ke_r);
+  out.observable("kinetic_energy_translational", s, t, ke_t);
+  out.observable("kinetic_energy_rotational", s, t, ke_r);
+  out.observable("granular_temperature", s, t, k_inst);
+  out.observable("granular_temperature_container", s, t, ke_c / n_);
+  out.observable("wall_power", s, t, sim.wall_power());
+  out.observable("wall_displacement", s, t, sim.wall_shift());
+  out.observable("contact_count", s, t, sim.contact_count());
+  out.observable("wall_contact_count", s, t, sim.wall_contact_count());
+  if (vane_) {
+    out.observable("vane_omega", s, t, kDegPerRad * vane_->angular_velocity());
+    out.observable("vane_angle", s, t, kDegPerRad * vane_->angle());
+    out.observable("vane_contact_torque", s, t, vane_->contact_torque());
+  }
+  if (lid_) {
+    out.observable("lid_z", s, t, lid_->z());
+    out.observable("lid_velocity", s, t, lid_->vz());
+    out.observable("lid_contact_force", s, t, lid_->contact_force_z());
+  }
+  if (config_.track_energy) sample_energy_terms(out, s, t);
+}
+
+void RunObservables::sample_energy_terms(ObservableSink& out, std::int64_t s, double t) {
+  const Simulation& sim = sim_;
+  const EnergyLedger& L = sim.ledger();
+  const double el = sim.elastic_energy();
+  out.observable("gravitational_energy", s, t, sim.gravitational_energy());
+  out.observable("elastic_energy", s, t, el);
+  out.observable("work_gravity", s, t, L.work_gravity);
+  out.observable("work_pair_contacts", s, t, L.work_pair);
+  out.observable("work_wall_contacts", s, t, L.work_wall_contact);
+  out.observable("work_walls_injected", s, t, L.work_walls_injected);
+  out.observable("dissipated_energy", s, t, L.dissipated(el));
+  out.observable("work_body_contacts", s, t, L.work_body_contacts);
+  out.observable("work_body_external", s, t, L.work_body_external);
+  // Exact discrete identity: change of kinetic energy (grains and bodies) = works of all
+  // forces and loads.
+  const double ke_all = sim.kinetic_energy_translational() + sim.kinetic_energy_rotational();
+  const double residual = (ke_all - L.kinetic_initial) - L.kinetic_change_from_works();
+  out.observable("ledger_residual", s, t, residual);
+  const double scale =
+      std::max(std::abs(L.work_gravity) + std::abs(L.work_pair) + std::abs(L.work_wall_contact) +
+                   std::abs(L.work_body_contacts) + std::abs(L.work_body_external),
+               1e-300);
+  max_ledger_residual_ = std::max(max_ledger_residual_, std::abs(residual) / scale);
+}
+
+std::vector<io::SnapshotScalar> RunObservables::snapshot_scalars() const {
+  std::vector<io::SnapshotScalar> scalars;
+  if (vane_) {
+    // In degrees, as the series /observables/vane_angle and vane_omega (the seed's unit).
+    scalars.push_back({"vane_angle", "deg", kDegPerRad * vane_->angle()});
+    scalars.push_back({"vane_omega", "deg s-1", kDegPerRad * vane_->angular_velocity()});
+  }
+  if (lid_) {
+    scalars.push_back({"lid_z", "m", lid_->z()});
+    scalars.push_back({"lid_velocity", "m s-1", lid_->vz()});
+  }
+  return scalars;
+}
+
+std::vector<std::vector<double>> RunObservables::accumulator_samples() const {
+  std::vector<std::vector<double>> out;
+  for (const auto& a : averages_) out.push_back(a.samples());
+  return out;
+}
+
+void RunObservables::restore(const std::vector<std::vector<double>>& samples,
+                             double max_ledger_residual, const std::string& ckpt_path) {
+  if (samples.size() != kAverages) {
+    throw InputError("checkpoint '" + ckpt_path + "' is corrupt: it has " +
+                     std::to_string(samples.size()) + " accumulators, expected " +
+                     std::to_string(kAverages));
+  }
+  for (std::size_t a = 0; a < kAverages; ++a) averages_[a] = TimeAverage(samples[a]);
+  max_ledger_residual_ = max_ledger_residual;
+}
+
+void RunObservables::add_summary(std::map<std::string, double>& v) const {
+  const TimeAverage& k_lab = averages_[kKLab];
+  v["K"] = k_lab.mean();
+  v["K_stderr"] = k_lab.standard_error();
+  v["K_container"] = averages_[kKContainer].mean();
+  v["K_container_stderr"] = averages_[kKContainer].standard_error();
+  v["wall_power_mean"] = averages_[kWallPower].mean();
+  v["contacts_mean"] = averages_[kContacts].mean();
+  if (config_.track_energy) {
+    v["work_walls_injected"] = sim_.ledger().work_walls_injected;
+    v["dissipated_energy"] = sim_.dissipated_energy();
+    v["ledger_max_relative_residual"] = max_ledger_residual_;
+  }
+  if (config_.kind != config::SceneKind::kRheometer) return;
+  const config::RheometerSpec& r = config_.rheo;
+  v["measure_samples"] = static_cast<double>(k_lab.count());
+  v["gamma"] = config_.drive.gamma(config_.gravity.norm());
+  v["pressure_pa"] = r.pressure_pa;
+  v["torque_n_m"] = r.torque_n_m;
+  // Kp = p pi r^3: the confinement's energy scale (seed, Sec. III).
+  const double kp = r.pressure_pa * std::numbers::pi * r.radius_m * r.radius_m * r.radius_m;
+  v["Kp"] = kp;
+  v["Kbar"] = v["K"] / kp;
+  v["Kbar_stderr"] = v["K_stderr"] / kp;
+  if (lid_) {
+    v["lid_z_mean"] = averages_[kLidZ].mean();
+    v["lid_z_stderr"] = averages_[kLidZ].standard_error();
+    v["lid_contact_force_mean"] = averages_[kLidForce].mean();
+    v["lid_weight"] = -lid_->weight_z();
+  }
+  if (vane_) {
+    const double mean = averages_[kOmegaDeg].mean();
+    const double se = averages_[kOmegaDeg].standard_error();
+    v["mean_omega_deg_s"] = mean;
+    v["mean_omega_stderr_deg_s"] = se;
+    // eta = T / |<Omega>| in N m s / deg (the seed's unit); first-order error propagation.
+    v["eta"] = r.torque_n_m / std::abs(mean);
+    v["eta_stderr"] = v["eta"] * se / std::abs(mean);
+    v["vane_moment_of_inertia"] = vane_->moment_of_inertia();
+    v["vane_final_angle_deg"] = kDegPerRad * vane_->angle();
+  }
+}
+
+}  // namespace vibro::observe

@@ -1,0 +1,75 @@
+#pragma once
+// What a DEM run measures: every scalar series of /observables at the observing cadence, the
+// time averages over the measuring window and the summary physics built on them (K, Kbar,
+// <Omega>, eta, the lid's height and load; docs/rheometer.md, "Observables"). It reads the
+// simulation and writes through an ObservableSink; files are the run loop's business.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bodies/axis_rotor.hpp"
+#include "bodies/lid.hpp"
+#include "config/dem_config.hpp"
+#include "engine/simulation.hpp"
+#include "io/h5md_writer.hpp"
+#include "observe/run_sanity.hpp"
+#include "observe/time_average.hpp"
+
+namespace vibro::observe {
+
+// Where the series go (the H5MD file, or the spool of a checkpointed run).
+class ObservableSink {
+ public:
+  virtual ~ObservableSink() = default;
+  virtual void observable(const std::string& name, std::int64_t step, double t_s,
+                          double value) = 0;
+};
+
+class RunObservables {
+ public:
+  // The averages, in the fixed order a checkpoint stores their samples in.
+  static constexpr std::size_t kAverages = 7;
+
+  RunObservables(const config::DemConfig& config, const Simulation& sim);
+
+  // One sample of every series at the simulation's current step (sanity checks first); inside
+  // the measuring window the averages take it too.
+  void sample(ObservableSink& out);
+  // The bodies' coordinates written beside a full snapshot (vane angle and rate in degrees).
+  std::vector<io::SnapshotScalar> snapshot_scalars() const;
+
+  // For checkpoints: the accumulators' samples and the largest ledger residual so far.
+  std::vector<std::vector<double>> accumulator_samples() const;
+  double max_ledger_residual() const { return max_ledger_residual_; }
+  // From a checkpoint; InputError naming `ckpt_path` if the count of accumulators differs.
+  void restore(const std::vector<std::vector<double>>& samples, double max_ledger_residual,
+               const std::string& ckpt_path);
+
+  // The summary physics over the window into `v` (a value without enough samples is NaN and is
+  // dropped by the caller).
+  void add_summary(std::map<std::string, double>& v) const;
+
+  double grain_count() const { return n_; }
+
+ private:
+  void sample_energy_terms(ObservableSink& out, std::int64_t s, double t);
+
+  const config::DemConfig& config_;
+  const Simulation& sim_;
+  std::shared_ptr<AxisRotor> vane_;
+  std::shared_ptr<Lid> lid_;
+  // Grains are the particles that belong to no body (vane and lid members are not grains).
+  std::vector<std::size_t> grains_;
+  double n_ = 0.0;
+  // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run.
+  double t_measure_start_s_ = 0.0;
+  SanityLimits sanity_;
+  std::array<TimeAverage, kAverages> averages_;
+  double max_ledger_residual_ = 0.0;
+};
+
+}  // namespace vibro::observe

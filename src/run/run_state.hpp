@@ -1,0 +1,31 @@
+#pragma once
+// What a DEM run adds to the engine's checkpoint (the attachment of io/checkpoint_file): how to
+// check that a resume continues the same run, where its output stands, and the accumulators of
+// /summary. Encoded as a versioned byte string; decoding refuses anything malformed.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vibro::run {
+
+constexpr std::uint32_t kRunStateVersion = 1;
+
+// What the DEM run adds to the engine's checkpoint: how to check that a resume continues the
+// same run, where its output stands, and the accumulators of /summary.
+struct RunState {
+  std::string yaml_text;
+  std::map<std::string, std::string> parameters;  // run/run_parameters.hpp: flat_parameters()
+  int threads = 1;  // of the process that wrote it (a resume may use another count)
+  std::int64_t checkpoint_every = 0;
+  std::uint64_t spool_length = 0, spool_hash = 0;
+  double max_ledger_residual = 0.0;
+  std::vector<std::vector<double>> averages;  // samples of each observe::TimeAverage, in a fixed order
+  std::string git_describe;
+};
+
+std::vector<unsigned char> encode_run_state(const RunState& r);
+// InputError naming `path` (the checkpoint) if `data` is not a run state of this version.
+RunState decode_run_state(const std::vector<unsigned char>& data, const std::string& path);
+
+}  // namespace vibro::run
