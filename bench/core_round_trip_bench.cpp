@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
   }
   const auto stop = std::chrono::steady_clock::now();
   partner.join();
-  std::printf("core_round_trip_ns %.1f\n",
-              std::chrono::duration<double, std::nano>(stop - start).count() /
-                  static_cast<double>(trips));
+  std::printf(
+      "core_round_trip_ns %.1f\n",
+      std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(trips));
   return 0;
 }

@@ -5,15 +5,14 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <limits>
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/work_budget.hpp"
+#include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "config/dem_config.hpp"
-#include "apps/work_budget.hpp"
 #include "run/dem_run.hpp"
 
 namespace vibro::apps {
@@ -26,12 +25,14 @@ void register_dem_command(CLI::App& root) {
   sub->add_option("--out", options->out_path, "Output HDF5 (H5MD) file")->required();
   sub->add_option("--final-state", options->final_state_csv,
                   "Also write the final state as a particles CSV (a packing for later runs)");
-  sub->add_option("--threads", options->threads,
-                  "Threads of the step loop (scene preparation included); any count gives the same bits")
+  sub->add_option(
+         "--threads", options->threads,
+         "Threads of the step loop (scene preparation included); any count gives the same bits")
       ->check(CLI::Range(1, 1024));
-  sub->add_flag("--fixed-threads", [options](std::int64_t) { options->adaptive_threads = false; },
-                "Step with --threads throughout (by default the engine times N against one "
-                "thread now and then and keeps N only when 5 % faster; results are the same bits)");
+  sub->add_flag(
+      "--fixed-threads", [options](std::int64_t) { options->adaptive_threads = false; },
+      "Step with --threads throughout (by default the engine times N against one "
+      "thread now and then and keeps N only when 5 % faster; results are the same bits)");
   sub->add_option("--checkpoint-every", options->checkpoint_every,
                   "Write a checkpoint (RUN.h5.ckpt, with the output so far in RUN.h5.spool) "
                   "every N steps of the measuring run")
@@ -74,15 +75,14 @@ void register_dem_command(CLI::App& root) {
       }
       return text.str();
     };
-    std::cerr << std::setprecision(6) << "vibro dem: " << config::scene_kind_name(config.kind) << ", "
-              << get("particles") << " grains, " << get("steps") << " steps to t = "
-              << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
+    std::cerr << std::setprecision(6) << "vibro dem: " << config::scene_kind_name(config.kind)
+              << ", " << get("particles") << " grains, " << get("steps")
+              << " steps to t = " << get("time_s") << " s in " << get("loop_wall_time_s") << " s ("
               << get("particle_steps_per_s") << " particle-steps/s)"
               << (options->threads > 1 ? "; " + get("multithreaded_steps") + " steps with " +
                                              std::to_string(options->threads) + " threads"
                                        : std::string())
-              << "; K = " << get("K")
-              << " J; mean contacts " << get("contacts_mean") << "; wrote "
+              << "; K = " << get("K") << " J; mean contacts " << get("contacts_mean") << "; wrote "
               << options->out_path << "\n";
     if (config.kind == config::SceneKind::kRheometer) {
       // Only what this run measured: a run without vane has no <Omega> and eta, one with the
@@ -98,12 +98,11 @@ void register_dem_command(CLI::App& root) {
       std::cerr << std::setprecision(4);
       std::ostringstream line;
       line << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
-           << config.rheo.transient_s << ", "
-           << config.rheo.transient_s + config.rheo.measure_s << "] s:";
+           << config.rheo.transient_s << ", " << config.rheo.transient_s + config.rheo.measure_s
+           << "] s:";
       if (has("mean_omega_deg_s")) {
-        line << " <Omega> = " << get("mean_omega_deg_s") << " +- "
-             << get("mean_omega_stderr_deg_s") << " deg/s, eta = " << get("eta") << " +- "
-             << get("eta_stderr") << " N m s/deg,";
+        line << " <Omega> = " << get("mean_omega_deg_s") << " +- " << get("mean_omega_stderr_deg_s")
+             << " deg/s, eta = " << get("eta") << " +- " << get("eta_stderr") << " N m s/deg,";
       }
       line << " K = " << get("K") << " +- " << get("K_stderr") << " J (container frame "
            << get("K_container") << " J), Kbar = " << get("Kbar");

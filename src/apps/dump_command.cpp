@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
-#include "convert/dump_checks.hpp"
 #include "convert/container_surface.hpp"
+#include "convert/dump_checks.hpp"
 #include "convert/lammps_dump.hpp"
 
 namespace vibro::apps {
@@ -41,7 +41,7 @@ void register_dump_command(CLI::App& root) {
                                  "FILE.vtk|FILE.stl");
     }
     convert::check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
-                       o->snapshots ? "snapshots" : "grains");
+                                o->snapshots ? "snapshots" : "grains");
     if (!o->dump.empty()) {
       const auto n = convert::write_lammps_dump(
           o->h5, o->dump, o->t_min, o->t_max,
@@ -60,7 +60,8 @@ void register_dump_command(CLI::App& root) {
       std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
     }
     if (!o->container.empty()) {
-      const convert::SurfaceMesh mesh = convert::container_mesh(convert::container_of_run(o->h5), o->segments);
+      const convert::SurfaceMesh mesh =
+          convert::container_mesh(convert::container_of_run(o->h5), o->segments);
       convert::write_surface(mesh, o->container);
       std::cerr << "vibro dump: container surface (" << mesh.triangles.size() << " triangles) "
                 << o->container << "\n";

@@ -1,6 +1,6 @@
 // `vibro lammps-export CONFIG.yaml --dir DIR`: builds the scene exactly as `vibro dem` does
-// (scenes::build_scene: for a rheometer, the config's packing or a fresh pour) and writes a LAMMPS data
-// file + input reproducing it (convert/lammps_export.hpp).
+// (scenes::build_scene: for a rheometer, the config's packing or a fresh pour) and writes a LAMMPS
+// data file + input reproducing it (convert/lammps_export.hpp).
 #include <iostream>
 
 #include "apps/commands.hpp"

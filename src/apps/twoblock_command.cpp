@@ -44,10 +44,10 @@ void write_table_h5(const ResultTable& table, const std::string& path, const std
                 H5Fclose);
     {
       const Handle gcpl = io::h5::untimed_plist(H5P_GROUP_CREATE, path);
-      const Handle group(check(H5Gcreate2(file.get(), "/twoblock", H5P_DEFAULT, gcpl.get(),
-                                          H5P_DEFAULT),
-                               path, "create group /twoblock"),
-                         H5Gclose);
+      const Handle group(
+          check(H5Gcreate2(file.get(), "/twoblock", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), path,
+                "create group /twoblock"),
+          H5Gclose);
       const Handle dcpl = io::h5::untimed_plist(H5P_DATASET_CREATE, path);
       const hsize_t rows = table.rows();
       const Handle space(check(H5Screate_simple(1, &rows, nullptr), path, "create dataspace"),
@@ -58,7 +58,8 @@ void write_table_h5(const ResultTable& table, const std::string& path, const std
           std::size_t width = 1;
           for (const auto& t : col.texts) width = std::max(width, t.size());
           std::string packed(width * rows, '\0');
-          for (std::size_t i = 0; i < rows; ++i) packed.replace(i * width, col.texts[i].size(), col.texts[i]);
+          for (std::size_t i = 0; i < rows; ++i)
+            packed.replace(i * width, col.texts[i].size(), col.texts[i]);
           const Handle type(check(H5Tcopy(H5T_C_S1), path, "create string type"), H5Tclose);
           check(H5Tset_size(type.get(), width), path, "size string type");
           const Handle ds(check(H5Dcreate2(group.get(), col.name.c_str(), type.get(), space.get(),
@@ -97,8 +98,8 @@ void write_table_h5(const ResultTable& table, const std::string& path, const std
 // diagnostic columns may be NaN by design (energy_analytic: no closed form for Hertz springs).
 void require_finite(const ResultTable& table) {
   static const std::set<std::string> kMustBeFinite = {
-      "A", "F_P", "f", "Gamma", "mu", "f_min", "Gamma_min", "mu_min", "gamma0", "alpha", "gamma",
-      "energy", "drel_duration", "drel_tolerance"};
+      "A",      "F_P",    "f",     "Gamma", "mu",     "f_min",         "Gamma_min",
+      "mu_min", "gamma0", "alpha", "gamma", "energy", "drel_duration", "drel_tolerance"};
   for (const auto& col : table.columns()) {
     if (col.is_text || !kMustBeFinite.count(col.name)) continue;
     for (std::size_t i = 0; i < col.numbers.size(); ++i) {

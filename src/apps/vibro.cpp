@@ -1,7 +1,6 @@
 // vibro: one command line with subcommands (dem, twoblock, ...).
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "apps/commands.hpp"
 #include "core/errors.hpp"

@@ -23,8 +23,9 @@ void check_work_budget(const config::DemConfig& c, double budget) {
     const config::RheometerSpec& r = c.rheo;
     grains = static_cast<double>(r.count + r.lid_count + r.vane_long * r.vane_high);
     if (r.packing_path.empty()) {
-      steps += (r.settle_time_s + r.compact_time_s + 1.0 / r.compact_frequency_hz +
-                r.rest_time_s + r.lid_settle_time_s) / c.dt_s;
+      steps += (r.settle_time_s + r.compact_time_s + 1.0 / r.compact_frequency_hz + r.rest_time_s +
+                r.lid_settle_time_s) /
+               c.dt_s;
     }
   }
   const double work = std::max(1.0, grains) * steps;

@@ -7,10 +7,9 @@
 // for `twoblock`: a job of more than N drive periods (cases x (transient_periods +
 // measure_periods)) is refused, e.g. a sweep mutated to 2000 frequencies. Without them (normal
 // use; a negative budget) nothing is limited.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "config/dem_config.hpp"
 #include "twoblock/twoblock_config.hpp"

@@ -20,8 +20,8 @@ AxisRotor::AxisRotor(std::vector<int> members, std::vector<Vec3> offsets_m, cons
   for (const Vec3& d : offsets_) {
     mass_ += member_mass_kg;
     const double d_perp_sq = d.x() * d.x() + d.y() * d.y();
-    inertia_ += member_mass_kg *
-                (d_perp_sq + kSphereInertiaFactor * member_radius_m * member_radius_m);
+    inertia_ +=
+        member_mass_kg * (d_perp_sq + kSphereInertiaFactor * member_radius_m * member_radius_m);
   }
 }
 

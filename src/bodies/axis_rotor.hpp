@@ -40,10 +40,10 @@ class AxisRotor : public RigidBody {
   }
   void load_state(const std::vector<double>& s) override;
 
-  double moment_of_inertia() const { return inertia_; }  // [kg m^2]
-  double angle() const { return theta_; }                // [rad]
-  double angular_velocity() const { return omega_; }     // Omega [rad/s]
-  double external_torque() const { return torque_ext_; } // [N m]
+  double moment_of_inertia() const { return inertia_; }   // [kg m^2]
+  double angle() const { return theta_; }                 // [rad]
+  double angular_velocity() const { return omega_; }      // Omega [rad/s]
+  double external_torque() const { return torque_ext_; }  // [N m]
   // z torque of the grains (and walls) on the members at the last force evaluation [N m].
   double contact_torque() const { return torque_contacts_; }
   const std::vector<Vec3>& offsets() const { return offsets_; }

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "state/particle_state.hpp"
 #include "geometry/wall.hpp"
+#include "state/particle_state.hpp"
 
 namespace vibro {
 

@@ -21,8 +21,8 @@ struct LidLattice {
 
 class VerticalSlider : public Lid {
  public:
-  VerticalSlider(std::vector<int> members, std::vector<Vec3> offsets_m, double z_m,
-                 double mass_kg, double gravity_z_m_s2);
+  VerticalSlider(std::vector<int> members, std::vector<Vec3> offsets_m, double z_m, double mass_kg,
+                 double gravity_z_m_s2);
 
   // Square lattice of all nodes within `max_radius_m` of the axis, centred on it or shifted by
   // half a spacing, with the spacing and centring chosen so that the count is as close as

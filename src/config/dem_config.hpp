@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "config/scene_kinds.hpp"
 #include "contact/material.hpp"
 #include "core/vec3.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
-#include "config/scene_kinds.hpp"
 #include "state/particle_spec.hpp"
 
 namespace vibro::config {
@@ -42,8 +42,8 @@ struct RheometerSpec {
   // spheres | plate (a flat frictional plate, bodies/plate_lid.hpp) | none (the run has no
   // lid; a packing is still prepared under the sphere lid, as the protocol says)
   LidModel lid_model = LidModel::kSpheres;
-  std::string packing_path;           // read a packing instead of pouring one
-  std::string save_packing_path;      // write the prepared packing here (CSV + .yaml sidecar)
+  std::string packing_path;       // read a packing instead of pouring one
+  std::string save_packing_path;  // write the prepared packing here (CSV + .yaml sidecar)
 
   // Grains.
   std::int64_t count = 2600;
@@ -51,7 +51,7 @@ struct RheometerSpec {
   double density_kg_m3 = 8057.0;
   // Container: flat disk at z = 0, cone from the disk's rim to the cylinder, cylinder above.
   double disk_radius_m = 0.010;
-  double cone_height_m = 0.015;      // z of the cone-cylinder junction
+  double cone_height_m = 0.015;  // z of the cone-cylinder junction
   double container_radius_m = 0.045;
   double container_height_m = 0.100;
   bool wall_friction = true;  // false: the container walls push only along their normal
@@ -108,8 +108,8 @@ struct DemConfig {
   double prune_margin_m = 0.0;  // neighbor.prune_margin; 0: automatic (prune_margin_for(dt))
   double max_overlap_ratio = 0.5;
 
-  std::int64_t output_every = 1000;     // trajectory frames
-  std::int64_t observe_every = 100;     // scalar series
+  std::int64_t output_every = 1000;  // trajectory frames
+  std::int64_t observe_every = 100;  // scalar series
   bool track_energy = true;
   bool write_trajectory = true;
   // output.snapshots: times [s] of the measuring run (increasing, in (0, steps dt]) and the

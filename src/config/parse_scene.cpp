@@ -85,7 +85,8 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
   r.vane = scene.boolean("vane", true);
   r.torque_n_m = scene.number("torque", r.torque_n_m);
   if (scene.has("packing")) r.packing_path = resolve(scene.text("packing"), base_dir);
-  if (scene.has("save_packing")) r.save_packing_path = resolve(scene.text("save_packing"), base_dir);
+  if (scene.has("save_packing"))
+    r.save_packing_path = resolve(scene.text("save_packing"), base_dir);
   r.count = bounded_count(scene, "count", scene.integer("count", r.count));
   r.radius_m = scene.positive("radius", r.radius_m);
   r.density_kg_m3 = scene.positive("density", r.density_kg_m3);
@@ -119,8 +120,9 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
     // The plate is one analytic surface: a member count or radius would be silently ignored.
     for (const char* key : {"count", "radius"}) {
       if (lid.has(key)) {
-        lid.fail(key, "applies to the glued-sphere lid only; scene.lid.model is 'plate' (a "
-                      "flat disk of the container's radius), remove the key");
+        lid.fail(key,
+                 "applies to the glued-sphere lid only; scene.lid.model is 'plate' (a "
+                 "flat disk of the container's radius), remove the key");
       }
     }
   }
@@ -165,8 +167,8 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
     const YAML::Node walls = scene.raw("walls");
     if (!walls.IsSequence()) scene.fail("walls", "is " + describe(walls) + ", expected a list");
     for (std::size_t i = 0; i < walls.size(); ++i) {
-      c.walls.push_back(parse_wall(YamlMap(walls[i], scene.key_path("walls") + "[" +
-                                                          std::to_string(i) + "]")));
+      c.walls.push_back(
+          parse_wall(YamlMap(walls[i], scene.key_path("walls") + "[" + std::to_string(i) + "]")));
     }
   }
   if (c.kind == SceneKind::kParticles) {
@@ -207,8 +209,8 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
                          ", expected a positive number");
       }
       if (!(p.density_kg_m3 > 0.0)) {
-        throw InputError("config key '" + name + ".density' is " +
-                         std::to_string(p.density_kg_m3) + ", expected a positive number");
+        throw InputError("config key '" + name + ".density' is " + std::to_string(p.density_kg_m3) +
+                         ", expected a positive number");
       }
       // A particles file is read by io/particles_csv (finite values); inline lists by YamlMap.
       if (!(p.x.cwiseAbs().maxCoeff() <= kMaxCoordinate_m)) {

@@ -102,8 +102,8 @@ void parse_time(YamlMap& top, DemConfig& c) {
     c.rheo.measure_s = time.positive("measure", c.rheo.measure_s);
     bounded_steps("time.transient", c.rheo.transient_s, c.dt_s);
     bounded_steps("time.measure", c.rheo.measure_s, c.dt_s);
-    c.steps = bounded_steps("time.transient + time.measure",
-                            c.rheo.transient_s + c.rheo.measure_s, c.dt_s);
+    c.steps = bounded_steps("time.transient + time.measure", c.rheo.transient_s + c.rheo.measure_s,
+                            c.dt_s);
     // The preparation phases run at the same dt (scenes/rheometer.cpp); the compaction lasts a
     // whole number of drive periods, at most one period more than its time.
     const RheometerSpec& r = c.rheo;
@@ -113,7 +113,8 @@ void parse_time(YamlMap& top, DemConfig& c) {
     bounded_steps("scene.prepare.rest_time", r.rest_time_s, c.dt_s);
     bounded_steps("scene.prepare.lid_settle_time", r.lid_settle_time_s, c.dt_s);
   }
-  if (c.kind == SceneKind::kShakenBox) bounded_steps("scene.settle_time", c.box.settle_time_s, c.dt_s);
+  if (c.kind == SceneKind::kShakenBox)
+    bounded_steps("scene.settle_time", c.box.settle_time_s, c.dt_s);
   if (c.kind != SceneKind::kRheometer) {
     const bool has_steps = time.has("steps"), has_duration = time.has("duration");
     if (has_steps == has_duration) {
@@ -121,10 +122,9 @@ void parse_time(YamlMap& top, DemConfig& c) {
     } else if (has_steps) {
       c.steps = time.integer("steps");
       if (c.steps < 0 || c.steps > kMaxRunSteps) {
-        time.fail("steps", "is " + std::to_string(c.steps) +
-                               (c.steps < 0 ? " (negative)" : " (too many)") +
-                               ", expected an integer in [0, " + std::to_string(kMaxRunSteps) +
-                               "]");
+        time.fail("steps",
+                  "is " + std::to_string(c.steps) + (c.steps < 0 ? " (negative)" : " (too many)") +
+                      ", expected an integer in [0, " + std::to_string(kMaxRunSteps) + "]");
       }
     } else {
       c.steps = bounded_steps("time.duration", time.positive("duration"), c.dt_s);
@@ -142,9 +142,10 @@ void check_grain_speeds(const DemConfig& c) {
     const double speed = p.v.norm() + p.omega.norm() * p.radius_m;
     if (!(speed <= c.max_impact_velocity_m_s)) {
       std::ostringstream s;
-      s << "config key 'scene.particles[" << i << "].v' (grain id " << p.id << "): speed |v| + |omega| r = "
-        << speed << " m/s, expected at most time.max_impact_velocity = "
-        << c.max_impact_velocity_m_s << " m/s (raise it to allow faster grains; dt is checked "
+      s << "config key 'scene.particles[" << i << "].v' (grain id " << p.id
+        << "): speed |v| + |omega| r = " << speed
+        << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
+        << " m/s (raise it to allow faster grains; dt is checked "
         << "against it)";
       throw InputError(s.str());
     }
@@ -158,8 +159,7 @@ void parse_gravity(YamlMap& top, DemConfig& c) {
   // one step and a grain resting on a wall strikes it faster than dt was checked for. (Found by
   // the fuzzer: |g| = 1e300 overflowed |g|^2, giving a NaN runaway bound in `dem` and "inf" in
   // the LAMMPS export with exit 0; |g| = 1e10 m/s^2 pushed grains through the walls.)
-  const double gravity_step_m_s =
-      std::hypot(c.gravity.x(), c.gravity.y(), c.gravity.z()) * c.dt_s;
+  const double gravity_step_m_s = std::hypot(c.gravity.x(), c.gravity.y(), c.gravity.z()) * c.dt_s;
   if (!(gravity_step_m_s <= c.max_impact_velocity_m_s)) {
     std::ostringstream s;
     s << "config key 'gravity': |g| dt = " << gravity_step_m_s
@@ -188,8 +188,9 @@ void parse_drive(YamlMap& top, DemConfig& c) {
   if (c.kind == SceneKind::kRheometer) {
     // The measuring run's drive comes from scene.amplitude / scene.frequency.
     if (c.drive.amplitude_m != 0.0 || c.drive.frequency_hz != 0.0) {
-      throw InputError("config key 'drive' is given for a rheometer scene, expected the drive in "
-                       "scene.amplitude and scene.frequency");
+      throw InputError(
+          "config key 'drive' is given for a rheometer scene, expected the drive in "
+          "scene.amplitude and scene.frequency");
     }
     c.drive.amplitude_m = c.rheo.amplitude_m;
     c.drive.frequency_hz = c.rheo.frequency_hz;
@@ -209,13 +210,11 @@ void parse_drive(YamlMap& top, DemConfig& c) {
     }
   };
   if (c.kind == SceneKind::kRheometer) {
-    check_wall_speed("scene.amplitude, scene.frequency", c.drive.amplitude_m,
-                     c.drive.frequency_hz);
+    check_wall_speed("scene.amplitude, scene.frequency", c.drive.amplitude_m, c.drive.frequency_hz);
     check_wall_speed("scene.prepare.compact.amplitude, scene.prepare.compact.frequency",
                      c.rheo.compact_amplitude_m, c.rheo.compact_frequency_hz);
   } else {
-    check_wall_speed("drive.amplitude, drive.frequency", c.drive.amplitude_m,
-                     c.drive.frequency_hz);
+    check_wall_speed("drive.amplitude, drive.frequency", c.drive.amplitude_m, c.drive.frequency_hz);
   }
 }
 

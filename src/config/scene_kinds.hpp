@@ -17,18 +17,24 @@ enum class LidModel { kSpheres, kPlate, kNone };
 
 inline std::string scene_kind_name(SceneKind k) {
   switch (k) {
-    case SceneKind::kParticles: return "particles";
-    case SceneKind::kShakenBox: return "shaken_box";
-    case SceneKind::kRheometer: return "rheometer";
+    case SceneKind::kParticles:
+      return "particles";
+    case SceneKind::kShakenBox:
+      return "shaken_box";
+    case SceneKind::kRheometer:
+      return "rheometer";
   }
   throw std::logic_error("unknown SceneKind");
 }
 
 inline std::string lid_model_name(LidModel m) {
   switch (m) {
-    case LidModel::kSpheres: return "spheres";
-    case LidModel::kPlate: return "plate";
-    case LidModel::kNone: return "none";
+    case LidModel::kSpheres:
+      return "spheres";
+    case LidModel::kPlate:
+      return "plate";
+    case LidModel::kNone:
+      return "none";
   }
   throw std::logic_error("unknown LidModel");
 }

@@ -14,8 +14,8 @@ std::string describe(const YAML::Node& n) {
 
 YamlMap::YamlMap(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-    throw InputError("'" + (path_.empty() ? std::string("<top level>") : path_) +
-                     "' is " + describe(node_) + ", expected a map of keys");
+    throw InputError("'" + (path_.empty() ? std::string("<top level>") : path_) + "' is " +
+                     describe(node_) + ", expected a map of keys");
   }
 }
 
@@ -164,8 +164,8 @@ std::vector<double> YamlMap::numbers(const std::string& key, std::size_t expecte
       fail(key, "element " + std::to_string(i) + " is " + describe(n[i]) + ", expected a number");
     }
     if (!std::isfinite(v)) {
-      fail(key, "element " + std::to_string(i) + " is " + describe(n[i]) +
-                    ", expected a finite number");
+      fail(key,
+           "element " + std::to_string(i) + " is " + describe(n[i]) + ", expected a finite number");
     }
     out.push_back(v);
   }

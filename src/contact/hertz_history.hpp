@@ -25,8 +25,8 @@
 namespace vibro {
 
 struct ContactKinematics {
-  Vec3 delta;            // x_i - x_j, or x_i - (closest wall point) [m]
-  double rsq;            // |delta|^2 [m^2]
+  Vec3 delta;               // x_i - x_j, or x_i - (closest wall point) [m]
+  double rsq;               // |delta|^2 [m^2]
   double contact_distance;  // r_i + r_j for pairs, r_i for walls [m]
   double reduced_radius;    // R* [m]
   double reduced_mass;      // m* [kg]
@@ -35,8 +35,8 @@ struct ContactKinematics {
 };
 
 struct ContactForce {
-  Vec3 force;             // force on i [N]; j receives -force
-  Vec3 n_cross_ft;        // n x F_t [N]; torque on i is -r_i * this, on j -r_j * this
+  Vec3 force;       // force on i [N]; j receives -force
+  Vec3 n_cross_ft;  // n x F_t [N]; torque on i is -r_i * this, on j -r_j * this
   // Pieces the energy ledger needs (all evaluated at this step).
   double overlap;         // d [m]
   double contact_radius;  // a = sqrt(d R*) [m]
@@ -45,8 +45,9 @@ struct ContactForce {
 // Evaluates one touching contact (caller guarantees rsq < contact_distance^2) and updates the
 // tangential history `shear` in place when `update_history` is true (LAMMPS skips the update
 // during run setup).
-[[gnu::always_inline]] inline ContactForce hertz_history(const Material& mat, const ContactKinematics& c, double dt,
-                                  bool update_history, Vec3& shear) {
+[[gnu::always_inline]] inline ContactForce hertz_history(const Material& mat,
+                                                         const ContactKinematics& c, double dt,
+                                                         bool update_history, Vec3& shear) {
   const double r = std::sqrt(c.rsq);
   const double rinv = 1.0 / r;
   const double rsqinv = 1.0 / c.rsq;

@@ -9,8 +9,10 @@ namespace {
   hertz_history_block_body<true>(mat, dt, n, b);
 }
 
-[[gnu::target_clones("avx512f", "avx2", "sse4.1", "default")]] void block_setup(
-    const Material& mat, double dt, std::size_t n, ContactBlock& b) {
+[[gnu::target_clones("avx512f", "avx2", "sse4.1", "default")]] void block_setup(const Material& mat,
+                                                                                double dt,
+                                                                                std::size_t n,
+                                                                                ContactBlock& b) {
   hertz_history_block_body<false>(mat, dt, n, b);
 }
 

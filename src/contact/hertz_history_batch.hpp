@@ -12,10 +12,10 @@ namespace vibro {
 struct ContactBlock {
   static constexpr std::size_t kSize = 128;
   // Inputs.
-  double dx[kSize], dy[kSize], dz[kSize];     // delta = x_i - x_j [m]
-  double rsq[kSize];                          // |delta|^2 as the caller computed it [m^2]
-  double vx[kSize], vy[kSize], vz[kSize];     // v_i - v_j [m/s]
-  double wx[kSize], wy[kSize], wz[kSize];     // r_i w_i + r_j w_j [m/s]
+  double dx[kSize], dy[kSize], dz[kSize];  // delta = x_i - x_j [m]
+  double rsq[kSize];                       // |delta|^2 as the caller computed it [m^2]
+  double vx[kSize], vy[kSize], vz[kSize];  // v_i - v_j [m/s]
+  double wx[kSize], wy[kSize], wz[kSize];  // r_i w_i + r_j w_j [m/s]
   double radsum[kSize], reff[kSize], meff[kSize];
   // History, updated in place.
   double sx[kSize], sy[kSize], sz[kSize];

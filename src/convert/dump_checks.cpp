@@ -34,9 +34,9 @@ void check_dump_request(const std::string& h5, const std::string& dump, const st
   // A missing group is left to the dump writer, which names what the run lacks; the trajectory
   // has one group per kind of particle (grains, vane, lid).
   if (!dump.empty()) {
-    const std::vector<std::string> groups =
-        group == "snapshots" ? std::vector<std::string>{"snapshots"}
-                             : std::vector<std::string>{"grains", "vane", "lid"};
+    const std::vector<std::string> groups = group == "snapshots"
+                                                ? std::vector<std::string>{"snapshots"}
+                                                : std::vector<std::string>{"grains", "vane", "lid"};
     for (const std::string& g : groups) {
       if (!io::has_object(h5, "/particles/" + g + "/position/value")) continue;
       io::check_trajectory_shapes(h5, g);

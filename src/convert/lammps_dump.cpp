@@ -72,7 +72,8 @@ std::vector<std::string> trajectory_groups(const std::string& h5_path) {
   if (!io::has_object(h5_path, "/particles")) return names;
   io::h5::silence_error_printing();
   const io::h5::Handle file(
-      io::h5::check<InputError>(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), h5_path, "open"),
+      io::h5::check<InputError>(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), h5_path,
+                                "open"),
       H5Fclose);
   auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
     static_cast<std::vector<std::string>*>(out)->emplace_back(name);
@@ -80,10 +81,11 @@ std::vector<std::string> trajectory_groups(const std::string& h5_path) {
   };
   std::vector<std::string> children;
   io::h5::check<InputError>(H5Literate_by_name(file.get(), "/particles", H5_INDEX_NAME, H5_ITER_INC,
-                                           nullptr, collect, &children, H5P_DEFAULT),
-                        h5_path, "list /particles");
+                                               nullptr, collect, &children, H5P_DEFAULT),
+                            h5_path, "list /particles");
   for (const auto& child : children) {
-    if (child != "snapshots" && io::has_object(h5_path, "/particles/" + child + "/position/value")) {
+    if (child != "snapshots" &&
+        io::has_object(h5_path, "/particles/" + child + "/position/value")) {
       names.push_back(child);
     }
   }

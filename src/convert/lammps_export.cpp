@@ -45,7 +45,8 @@ bool disk_rim_closed(const Disk& d, const std::vector<Wall>& walls) {
   for (const Wall& w : walls) {
     if (const auto* c = std::get_if<Cone>(&w.shape)) {
       if (std::fabs(c->cx - d.center.x()) < tol && std::fabs(c->cy - d.center.y()) < tol &&
-          ((std::fabs(c->z_bottom - d.center.z()) < tol && std::fabs(c->r_bottom - d.radius) < tol) ||
+          ((std::fabs(c->z_bottom - d.center.z()) < tol &&
+            std::fabs(c->r_bottom - d.radius) < tol) ||
            (std::fabs(c->z_top - d.center.z()) < tol && std::fabs(c->r_top - d.radius) < tol))) {
         return true;
       }
@@ -72,15 +73,15 @@ Written region_for(const Wall& w, const std::string& id, bool moving) {
       << " side in open 1 open 2 units box" << move;
     why << "vibro cylinder: region cylinder, end faces open (rw = -2R)";
   } else if (const auto* k = std::get_if<Cone>(&w.shape)) {
-    r << "region " << id << " cone z " << num(k->cx) << " " << num(k->cy) << " "
-      << num(k->r_bottom) << " " << num(k->r_top) << " " << num(k->z_bottom) << " "
-      << num(k->z_top) << " side in open 1 open 2 units box" << move;
+    r << "region " << id << " cone z " << num(k->cx) << " " << num(k->cy) << " " << num(k->r_bottom)
+      << " " << num(k->r_top) << " " << num(k->z_bottom) << " " << num(k->z_top)
+      << " side in open 1 open 2 units box" << move;
     why << "vibro cone: region cone, end faces open (rw = -2 r_local)";
   } else {
     const auto& d = std::get<Disk>(w.shape);
     r << "region " << id << " plane " << num(d.center.x()) << " " << num(d.center.y()) << " "
-      << num(d.center.z()) << " 0 0 " << (d.normal.z() > 0.0 ? "1" : "-1")
-      << " side in units box" << move;
+      << num(d.center.z()) << " 0 0 " << (d.normal.z() > 0.0 ? "1" : "-1") << " side in units box"
+      << move;
     why << "vibro disk (radius " << num(d.radius)
         << " m): region plane through its centre; its rim is closed by a cone";
   }
@@ -109,7 +110,8 @@ void check_walls_exportable(const std::vector<Wall>& walls) {
     }
     if (const auto* p = std::get_if<Plane>(&w.shape)) {
       if (!(std::fabs(p->normal.norm() - 1.0) < 1e-9)) {
-        throw InputError("wall '" + name + "' (plane) cannot be exported: its normal is not a "
+        throw InputError("wall '" + name +
+                         "' (plane) cannot be exported: its normal is not a "
                          "unit vector");
       }
     }
@@ -118,9 +120,10 @@ void check_walls_exportable(const std::vector<Wall>& walls) {
 
 void check_scene_exportable(const config::DemConfig& c) {
   if (c.kind == config::SceneKind::kRheometer && c.rheo.lid_model == config::LidModel::kPlate) {
-    throw InputError("config key 'scene.lid.model' is 'plate': the plate lid has no LAMMPS "
-                     "equivalent (fix wall/gran walls have no mass and no equation of motion); "
-                     "export the scene with model 'spheres' (a fix rigid clump) or 'none'");
+    throw InputError(
+        "config key 'scene.lid.model' is 'plate': the plate lid has no LAMMPS "
+        "equivalent (fix wall/gran walls have no mass and no equation of motion); "
+        "export the scene with model 'spheres' (a fix rigid clump) or 'none'");
   }
   check_walls_exportable(config_walls(c));
 }
@@ -153,7 +156,8 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
   std::error_code ec;
   if (fs::exists(final_dir, ec)) {
     if (!fs::is_directory(final_dir, ec) || !fs::is_empty(final_dir, ec)) {
-      throw InputError("--dir '" + dir + "' exists and is not an empty directory; give a new "
+      throw InputError("--dir '" + dir +
+                       "' exists and is not an empty directory; give a new "
                        "directory (nothing was written)");
     }
   }
@@ -204,7 +208,8 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
 
   // Lid members: vibro's lid mass M is its own; LAMMPS' fix rigid body mass is the members' sum,
   // so each member carries M / n (the member masses vibro stores are already M / n).
-  const double lid_member_mass = lid ? lid->body_mass() / static_cast<double>(info.lid_members) : 0.0;
+  const double lid_member_mass =
+      lid ? lid->body_mass() / static_cast<double>(info.lid_members) : 0.0;
   {
     std::ofstream d(partial / "data.lmp");
     d << "vibro lammps-export: " << info.grains << " grains, " << info.vane_members
@@ -224,8 +229,8 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
     d << "\nVelocities\n\n";
     for (std::size_t i = 0; i < p.size(); ++i) {
       d << i + 1 << " " << num(p.v[i].x()) << " " << num(p.v[i].y()) << " " << num(p.v[i].z())
-        << " " << num(p.omega[i].x()) << " " << num(p.omega[i].y()) << " "
-        << num(p.omega[i].z()) << "\n";
+        << " " << num(p.omega[i].x()) << " " << num(p.omega[i].y()) << " " << num(p.omega[i].z())
+        << "\n";
     }
     finish_text_file(d, partial / "data.lmp");
   }
@@ -254,8 +259,7 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
        << "neigh_modify    delay 0 every 1 check yes";
     if (vane) in << " exclude group vane vane";
     if (lid) in << " exclude group lid lid";
-    in << "\ntimestep        " << num(sim.dt()) << "\n"
-       ;
+    in << "\ntimestep        " << num(sim.dt()) << "\n";
     in << "# drive: dz(t) = offset + A sin(2 pi f t + phase); moving regions get the backward\n"
        << "# difference (dz(t_n) - dz(t_n-1))/dt as wall velocity (0 at step 0)\n"
        << "variable        dz equal " << num(drv.offset_m) << "+" << num(drv.amplitude_m)
@@ -264,12 +268,12 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
       std::ostringstream ids;
       ids << "w" << k + 1;
       const std::string id = ids.str();
-      const Written wr = region_for(walls[k], id, walls[k].moving && (drv.amplitude_m != 0.0 ||
-                                                                      drv.offset_m != 0.0));
+      const Written wr = region_for(
+          walls[k], id, walls[k].moving && (drv.amplitude_m != 0.0 || drv.offset_m != 0.0));
       in << "# " << (walls[k].name.empty() ? id : walls[k].name) << ": " << wr.comment << "\n"
          << wr.region << "\n"
-         << "fix             " << id << " all wall/gran/region hertz/history " << gran
-         << " region " << id << "\n";
+         << "fix             " << id << " all wall/gran/region hertz/history " << gran << " region "
+         << id << "\n";
     }
     const double g = c.gravity.norm();
     if (g > 0.0) {
@@ -318,7 +322,8 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
        << "fix             obs all ave/time ${obs_every} 1 ${obs_every} " << obs
        << " file observables.txt format \" %.17g\"\n"
        << "if \"${dump_every} > 0\" then &\n"
-       << "  \"dump traj all custom ${dump_every} traj.dump id x y z vx vy vz omegax omegay omegaz\" &\n"
+       << "  \"dump traj all custom ${dump_every} traj.dump id x y z vx vy vz omegax omegay "
+          "omegaz\" &\n"
        << "  \"dump_modify traj format float %.17g sort id\"\n"
        << "thermo_style    custom step time " << obs << "\n"
        << "thermo_modify   lost error\n"
@@ -332,24 +337,34 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
          "GRANULAR and RIGID packages. Run: OMPI_MCA_btl=self lmp -in in.lmp -log log.lammps\n"
          "(-var steps N to change the length; -var dump_every N for traj.dump).\n\n"
          "Mapping\n"
-         "- atom id k = vibro particle index k-1 (vibro's order: free grains, vane members, lid members)\n"
-         "- type 1: grains (" << info.grains << "), nve/sphere; type 2: vane members ("
-      << info.vane_members << "); type 3: lid members (" << info.lid_members << ")\n"
+         "- atom id k = vibro particle index k-1 (vibro's order: free grains, vane members, lid "
+         "members)\n"
+         "- type 1: grains ("
+      << info.grains << "), nve/sphere; type 2: vane members (" << info.vane_members
+      << "); type 3: lid members (" << info.lid_members
+      << ")\n"
          "- masses: density = vibro mass / (4/3 pi r^3) (LAMMPS recomputes m from r and density,\n"
          "  equal to vibro's up to round-off); lid member density so that the members' masses sum\n"
          "  to vibro's lid mass M\n"
-         "- contact: pair gran/hertz/history " << gran << " (kn kt gamma_n gamma_t mu dampflag),\n"
+         "- contact: pair gran/hertz/history "
+      << gran
+      << " (kn kt gamma_n gamma_t mu dampflag),\n"
          "  the same law for every wall (fix wall/gran/region hertz/history, one per vibro wall)\n"
          "- walls: plane -> region plane; cylinder -> region cylinder z ... open 1 open 2;\n"
          "  cone -> region cone z ... open 1 open 2; disk -> region plane through its centre\n"
          "  (accepted only where a cone closes its rim). Never a union region (spurious kicks at\n"
          "  the junctions).\n"
-         "- drive: moving walls are regions with move NULL NULL v_dz, dz = offset + A sin(2 pi f t\n"
-         "  + phase), A = " << num(drv.amplitude_m) << " m, f = " << num(drv.frequency_hz) << " Hz;\n"
+         "- drive: moving walls are regions with move NULL NULL v_dz, dz = offset + A sin(2 pi f "
+         "t\n"
+         "  + phase), A = "
+      << num(drv.amplitude_m) << " m, f = " << num(drv.frequency_hz)
+      << " Hz;\n"
          "  LAMMPS uses the backward difference (dz(t_n) - dz(t_n-1))/dt as wall velocity (0 at\n"
          "  step 0): vibro reproduces it only with drive.velocity: backward_difference\n"
-         "- vane: fix rigid body with force off off off, torque off off on (rotation about z only);\n"
-         "  torque T as member forces (T/S)(-(y-py), x-px, 0), S = sum of squared distances to the\n"
+         "- vane: fix rigid body with force off off off, torque off off on (rotation about z "
+         "only);\n"
+         "  torque T as member forces (T/S)(-(y-py), x-px, 0), S = sum of squared distances to "
+         "the\n"
          "  axis (fix addforce; no EXTRA-FIX/addtorque in this LAMMPS); omega from the members'\n"
          "  velocities: sum (dx vy - dy vx) / sum (dx^2 + dy^2)\n"
          "- lid: fix rigid body with force off off on, torque off off off (z translation only)\n"
@@ -357,9 +372,13 @@ LammpsExportInfo write_lammps_export(const config::DemConfig& c, const Simulatio
          "  use the body mass in m* (LAMMPS' fix rigid mass), as vibro does\n"
          "- gravity: fix gravity on all atoms (vibro applies M g to the lid itself; on the vane\n"
          "  it has no z torque)\n"
-         "- dt = " << num(sim.dt()) << " s, skin = " << num(c.skin_m)
-      << " m (delay 0 every 1 check yes), steps = " << c.steps << "\n"
-         "- observables.txt every " << every << " steps: vane omega [rad/s], lid z [m], grain\n"
+         "- dt = "
+      << num(sim.dt()) << " s, skin = " << num(c.skin_m)
+      << " m (delay 0 every 1 check yes), steps = " << c.steps
+      << "\n"
+         "- observables.txt every "
+      << every
+      << " steps: vane omega [rad/s], lid z [m], grain\n"
          "  translational KE per grain [J] (as present)\n\n"
          "Known differences\n"
          "- wall velocity: backward difference in LAMMPS (see above)\n"

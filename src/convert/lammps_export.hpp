@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "config/dem_config.hpp"
 #include "engine/simulation.hpp"
 #include "geometry/wall.hpp"
-#include "config/dem_config.hpp"
 
 namespace vibro::convert {
 

@@ -32,8 +32,8 @@ Simulation::Simulation(SimulationSetup s)
       gravity_(s.gravity),
       dt_(s.dt_s),
       skin_(s.skin_m),
-      prune_margin_(std::min(s.prune_margin_m > 0.0 ? s.prune_margin_m : prune_margin_for(s.dt_s),
-                             s.skin_m)),
+      prune_margin_(
+          std::min(s.prune_margin_m > 0.0 ? s.prune_margin_m : prune_margin_for(s.dt_s), s.skin_m)),
       track_energy_(s.track_energy),
       max_overlap_ratio_(s.max_overlap_ratio),
       block_(std::make_unique<ContactBlock>()) {
@@ -186,9 +186,12 @@ void Simulation::check_finite() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const char* bad = nullptr;
     // Velocities first: a non-finite velocity makes the position non-finite one drift later.
-    if (!p_.v[i].allFinite()) bad = "velocity";
-    else if (!p_.omega[i].allFinite()) bad = "angular velocity";
-    else if (!p_.x[i].allFinite()) bad = "position";
+    if (!p_.v[i].allFinite())
+      bad = "velocity";
+    else if (!p_.omega[i].allFinite())
+      bad = "angular velocity";
+    else if (!p_.x[i].allFinite())
+      bad = "position";
     if (bad) {
       std::ostringstream s;
       s << "grain " << p_.id[i] << ": " << bad << " is not finite " << where(step_, time());

@@ -16,17 +16,17 @@
 #include "bodies/rigid_body.hpp"
 #include "contact/hertz_history_batch.hpp"
 #include "contact/material.hpp"
-#include "state/checkpoint_state.hpp"
-#include "state/energy_ledger.hpp"
 #include "engine/detail/force_part_kernels.hpp"
 #include "engine/detail/kick_kernels.hpp"
-#include "state/particle_state.hpp"
 #include "engine/detail/thread_team.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
 #include "neighbor/pruned_pair_list.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "neighbor/wall_list.hpp"
+#include "state/checkpoint_state.hpp"
+#include "state/energy_ledger.hpp"
+#include "state/particle_state.hpp"
 
 namespace vibro {
 
@@ -83,8 +83,8 @@ class Simulation {
   };
   explicit Simulation(SimulationSetup setup);
 
-  void setup();             // forces at the current state, no history update
-  void step();              // one time step
+  void setup();  // forces at the current state, no history update
+  void step();   // one time step
   void run(std::int64_t n);
 
   const ParticleState& particles() const { return p_; }
@@ -211,16 +211,16 @@ class Simulation {
   ParticleState p_;
   std::vector<Wall> walls_;
   std::vector<std::shared_ptr<RigidBody>> bodies_;
-  std::vector<int> body_of_;            // -1: free grain
-  std::vector<int> members_;            // every body member, increasing
-  std::vector<int> member_slot_;        // per particle: its index in its body's members(), or -1
+  std::vector<int> body_of_;      // -1: free grain
+  std::vector<int> members_;      // every body member, increasing
+  std::vector<int> member_slot_;  // per particle: its index in its body's members(), or -1
   std::vector<char> body_gives_member_state_;  // per body: RigidBody::member_state() works
-  std::size_t kick_count_ = 0;          // the kicks visit [0, kick_count_) (all free grains)
-  std::vector<double> contact_mass_;    // m used in m*: the grain's, or its body's
-  std::vector<double> gravity_mass_;    // m for free grains, 0 for members (bodies apply theirs)
-  std::vector<int> wall_body_;          // body carrying wall w, or -1 (container walls)
+  std::size_t kick_count_ = 0;                 // the kicks visit [0, kick_count_) (all free grains)
+  std::vector<double> contact_mass_;           // m used in m*: the grain's, or its body's
+  std::vector<double> gravity_mass_;  // m for free grains, 0 for members (bodies apply theirs)
+  std::vector<int> wall_body_;        // body carrying wall w, or -1 (container walls)
   std::vector<double> wall_shift_now_, wall_vz_now_;  // per wall, for the current force pass
-  std::vector<double> wall_reaction_;   // per thread x wall: z force of the grains on the wall
+  std::vector<double> wall_reaction_;  // per thread x wall: z force of the grains on the wall
   Material mat_;
   Material mat_normal_only_;  // for walls with tangential = false
   Drive drive_;
@@ -246,8 +246,8 @@ class Simulation {
   int wall_zero_pending_ = 2;  // force passes that must clear the whole wall-force arrays
 
   std::unique_ptr<ContactBlock> block_;  // scratch for the vectorised contact law
-  int threads_ = 1;            // stepping now
-  int requested_threads_ = 1;  // set_threads()
+  int threads_ = 1;                      // stepping now
+  int requested_threads_ = 1;            // set_threads()
   bool adaptive_threads_ = true;
   // Timing of the thread counts (choose_threads): steps left in the current probe window, its
   // start, and the seconds per step measured with the requested count in the first timed
@@ -267,7 +267,7 @@ class Simulation {
     CrossContacts cross;
     double max_speed_sq = 0.0;
     double max_disp_sq = -1.0;  // of the range's kicked particles since the build; -1: not formed
-    double busy_s = 0.0;  // force pass and kick since the cuts were last set, waits excluded
+    double busy_s = 0.0;        // force pass and kick since the cuts were last set, waits excluded
     std::int64_t busy_steps = 0;
     bool finite = true;
   };

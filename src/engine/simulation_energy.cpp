@@ -1,6 +1,4 @@
 // Energies of the current state: kinetic (grains and bodies), gravitational and elastic.
-#include "engine/simulation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +7,7 @@
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 #include "engine/detail/kick_kernels.hpp"
+#include "engine/simulation.hpp"
 
 namespace vibro {
 

@@ -93,9 +93,9 @@ void Simulation::pair_range(std::size_t i_begin, std::size_t i_end, bool update_
 namespace {
 
 // One pruned entry's contact-law inputs into lane q of the block (owner i, partner j).
-inline void pack_pair(ContactBlock& b, int q, int e, const Vec3& xi, const Vec3& vi,
-                      const Vec3& wi, double ri, const Vec3& xj, const Vec3& vj, const Vec3& wj,
-                      double rj, const Vec3* shear, const double* radsum, const double* reff,
+inline void pack_pair(ContactBlock& b, int q, int e, const Vec3& xi, const Vec3& vi, const Vec3& wi,
+                      double ri, const Vec3& xj, const Vec3& vj, const Vec3& wj, double rj,
+                      const Vec3* shear, const double* radsum, const double* reff,
                       const double* meff) {
   const Vec3 del = xi - xj;
   const Vec3 vr = vi - vj;

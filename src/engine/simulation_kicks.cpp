@@ -1,6 +1,4 @@
 // The velocity-Verlet kicks and drift of the free grains and the energy ledger's works per step.
-#include "engine/simulation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +7,7 @@
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 #include "engine/detail/kick_kernels.hpp"
+#include "engine/simulation.hpp"
 
 namespace vibro {
 
@@ -94,8 +93,8 @@ void Simulation::add_ledger_works(const double works[3]) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& body = *bodies_[b];
     const BodyLedgerState& prev = body_prev_[b];
-    ledger_.work_body_contacts += q * (prev.load + body.contact_load()) *
-                                  (prev.velocity + body.generalized_velocity());
+    ledger_.work_body_contacts +=
+        q * (prev.load + body.contact_load()) * (prev.velocity + body.generalized_velocity());
     ledger_.work_body_external += 0.5 * dt_ * (prev.external_power + body.external_power());
   }
 }

@@ -1,7 +1,5 @@
 // Neighbour-list upkeep: when to rebuild, the rebuild, the pruned pair list and the walls'
 // offsets.
-#include "engine/simulation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +8,7 @@
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 #include "engine/detail/kick_kernels.hpp"
+#include "engine/simulation.hpp"
 
 namespace vibro {
 
@@ -67,10 +66,9 @@ void Simulation::update_lists(double max_speed_sq, double kicked_disp_sq) {
   bool rebuild = false;
   if (moved_since_build_ + wall_displacement() > 0.5 * skin_) {
     // A maximum: the same value whichever threads formed its parts.
-    const double max_sq =
-        kicked_disp_sq >= 0.0
-            ? max_displacement_sq(kick_count_, p_.size(), kicked_disp_sq)
-            : max_displacement_sq(0, p_.size(), 0.0);
+    const double max_sq = kicked_disp_sq >= 0.0
+                              ? max_displacement_sq(kick_count_, p_.size(), kicked_disp_sq)
+                              : max_displacement_sq(0, p_.size(), 0.0);
     rebuild = needs_rebuild(max_sq);
     exact_test_due_ = !rebuild;
   }

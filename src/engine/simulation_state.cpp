@@ -1,6 +1,4 @@
 // The engine's state saved into and restored from a CheckpointState (bit for bit).
-#include "engine/simulation.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +7,7 @@
 #include "contact/hertz_history_batch.hpp"
 #include "core/errors.hpp"
 #include "engine/detail/kick_kernels.hpp"
+#include "engine/simulation.hpp"
 
 namespace vibro {
 
@@ -57,9 +56,9 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   check(c.wall_offsets.size(), n + 1, "wall list offsets");
   for (std::size_t i = 0; i < n; ++i) {
     if (c.id[i] != p_.id[i]) {
-      throw InputError("checkpoint does not match this configuration: grain " +
-                       std::to_string(i) + " has id " + std::to_string(c.id[i]) +
-                       ", expected " + std::to_string(p_.id[i]));
+      throw InputError("checkpoint does not match this configuration: grain " + std::to_string(i) +
+                       " has id " + std::to_string(c.id[i]) + ", expected " +
+                       std::to_string(p_.id[i]));
     }
   }
   if (!setup_done_) precompute_kicks();

@@ -19,7 +19,7 @@ struct Wall {
   // false: the wall exerts normal forces only (no friction, no tangential damping, no torque),
   // the variant the seed uses to measure the walls' power input (its Appendix B).
   bool tangential = true;
-  std::string name;     // for messages ("walls[2] (cone)")
+  std::string name;  // for messages ("walls[2] (cone)")
 
   // Fills `c` for a grain at x with the wall shifted by z_shift; false if the wall is not seen.
   bool contact(const Vec3& x, double z_shift, WallContact& c) const {

@@ -9,8 +9,8 @@
 namespace vibro {
 
 struct WallContact {
-  Vec3 delta = Vec3::Zero();  // grain centre minus closest wall point [m]
-  double rsq = 0.0;          // |delta|^2 [m^2]
+  Vec3 delta = Vec3::Zero();      // grain centre minus closest wall point [m]
+  double rsq = 0.0;               // |delta|^2 [m^2]
   double curvature_radius = 0.0;  // rwall [m], 0 = flat
 };
 

@@ -17,7 +17,8 @@ namespace {
 // Version 3: with the caller's attachment.
 constexpr char kMagic[8] = {'V', 'I', 'B', 'R', 'O', 'C', 'K', '3'};
 
-std::uint64_t fnv1a(const unsigned char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+std::uint64_t fnv1a(const unsigned char* data, std::size_t n,
+                    std::uint64_t h = 1469598103934665603ULL) {
   for (std::size_t i = 0; i < n; ++i) {
     h ^= data[i];
     h *= 1099511628211ULL;

@@ -1,11 +1,10 @@
 #include "io/h5_reader.hpp"
 
-#include <cmath>
-
 #include <hdf5.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 
 #include "core/errors.hpp"

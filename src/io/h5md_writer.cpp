@@ -54,7 +54,7 @@ ElementDatasets create_element(hid_t group, hid_t value_type, const std::vector<
 struct TrajectoryGroup {
   std::string name;
   std::vector<std::size_t> members;
-  bool all = false;  // every particle in frame order (no gathering needed)
+  bool all = false;              // every particle in frame order (no gathering needed)
   std::array<Handle, 3> values;  // position, velocity, angular_velocity
 };
 
@@ -168,8 +168,8 @@ struct H5mdWriter::Impl {
   // /particles/<name> with the box H5MD requires in every particles subgroup.
   Handle particles_group(const char* name) {
     const Handle particles = open_or_create_group(file.get(), "particles", final_path);
-    const bool existed =
-        check(H5Lexists(particles.get(), name, H5P_DEFAULT), final_path, "look up " + std::string(name)) > 0;
+    const bool existed = check(H5Lexists(particles.get(), name, H5P_DEFAULT), final_path,
+                               "look up " + std::string(name)) > 0;
     Handle grains = open_or_create_group(particles.get(), name, final_path);
     if (!existed) {
       const Handle box = open_or_create_group(grains.get(), "box", final_path);
@@ -209,9 +209,8 @@ struct H5mdWriter::Impl {
   // The position/velocity/angular_velocity elements of /particles/<group>. Their step and time
   // are those of `owner` (a position element's path) through hard links, or new datasets
   // returned in step_out/time_out when `owner` is empty.
-  void create_trajectory_in(const char* group_name, std::size_t n,
-                            std::array<Handle, 3>& values, Handle* step_out, Handle* time_out,
-                            const std::string& owner = "") {
+  void create_trajectory_in(const char* group_name, std::size_t n, std::array<Handle, 3>& values,
+                            Handle* step_out, Handle* time_out, const std::string& owner = "") {
     const Handle grains = particles_group(group_name);
     const hsize_t row_bytes = std::max<hsize_t>(1, n * sizeof(Vec3));
     const hsize_t chunk_rows =
@@ -392,8 +391,8 @@ void H5mdWriter::write_static_particle_data(const std::vector<double>& radius_m,
   }
   const std::size_t n = radius_m.size();
   if (mass_kg.size() != n || (!body.empty() && body.size() != n)) {
-    throw RuntimeFailure("HDF5 file '" + m.final_path + "': " + std::to_string(n) +
-                         " radii but " + std::to_string(mass_kg.size()) + " masses and " +
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': " + std::to_string(n) + " radii but " +
+                         std::to_string(mass_kg.size()) + " masses and " +
                          std::to_string(body.size()) + " body indices");
   }
   m.fix_particle_count(n, "radius/mass");
@@ -511,9 +510,8 @@ void H5mdWriter::append_snapshot(std::int64_t step, double time_s,
                          " does not match the particles of write_snapshot_static");
   }
   if (m.snapshots > 0 && step <= m.last_snapshot_step) {
-    throw RuntimeFailure("HDF5 file '" + m.final_path + "': snapshot step " +
-                         std::to_string(step) + " does not follow step " +
-                         std::to_string(m.last_snapshot_step));
+    throw RuntimeFailure("HDF5 file '" + m.final_path + "': snapshot step " + std::to_string(step) +
+                         " does not follow step " + std::to_string(m.last_snapshot_step));
   }
   if (!m.snapshot_step.valid()) {
     m.create_trajectory_in("snapshots", n, m.snapshot_values, &m.snapshot_step, &m.snapshot_time);
@@ -535,15 +533,16 @@ void H5mdWriter::append_snapshot(std::int64_t step, double time_s,
       const Handle all = open_or_create_group(m.file.get(), "observables", m.final_path);
       const Handle snaps = open_or_create_group(all.get(), "snapshots", m.final_path);
       const Handle group = open_or_create_group(snaps.get(), s.name, m.final_path);
-      Handle value = h5::create_extendible(group.get(), "value", H5T_IEEE_F64LE, {},
-                                           kStepTimeChunk, m.final_path);
+      Handle value = h5::create_extendible(group.get(), "value", H5T_IEEE_F64LE, {}, kStepTimeChunk,
+                                           m.final_path);
       set_string_attribute(value.get(), "unit", s.unit, m.final_path);
       // Sampled with the particles: step and time are hard links to theirs (H5MD allows it).
-      const Handle position_group = h5::open_or_create_group(
-          m.particles_group("snapshots").get(), "position", m.final_path);
+      const Handle position_group =
+          h5::open_or_create_group(m.particles_group("snapshots").get(), "position", m.final_path);
       for (const char* axis : {"step", "time"}) {
-        check(H5Lcreate_hard(position_group.get(), axis, group.get(), axis, H5P_DEFAULT, H5P_DEFAULT),
-              m.final_path, "link snapshot scalar " + s.name + "/" + axis);
+        check(
+            H5Lcreate_hard(position_group.get(), axis, group.get(), axis, H5P_DEFAULT, H5P_DEFAULT),
+            m.final_path, "link snapshot scalar " + s.name + "/" + axis);
       }
       found = m.snapshot_scalars.emplace(s.name, std::move(value)).first;
     }

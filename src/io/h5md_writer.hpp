@@ -103,8 +103,7 @@ class H5mdWriter {
                              const std::vector<std::int64_t>& body,
                              const std::vector<std::string>& body_names);
   void append_snapshot(std::int64_t step, double time_s, const std::vector<Vec3>& position,
-                       const std::vector<Vec3>& velocity,
-                       const std::vector<Vec3>& angular_velocity,
+                       const std::vector<Vec3>& velocity, const std::vector<Vec3>& angular_velocity,
                        const std::vector<SnapshotScalar>& scalars);
 
   // The `unit` attribute of each named series' value (UDUNITS-style text, "1" for a count).

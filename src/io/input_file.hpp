@@ -36,7 +36,8 @@ inline std::string read_input_text(const std::string& path, const std::string& w
     throw InputError(what + " '" + path + "' cannot be examined: " + std::strerror(errno));
   }
   if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
-    throw InputError(what + " '" + path + "' is not a regular file (a directory or device), "
+    throw InputError(what + " '" + path +
+                     "' is not a regular file (a directory or device), "
                      "expected a text file");
   }
   if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > kMaxInputBytes) {
@@ -56,8 +57,8 @@ inline std::string read_input_text(const std::string& path, const std::string& w
     }
     text.append(buf, static_cast<std::size_t>(n));
     if (text.size() > kMaxInputBytes) {
-      throw InputError(what + " '" + path + "' holds more than " +
-                       std::to_string(kMaxInputBytes) + " bytes, expected a text file");
+      throw InputError(what + " '" + path + "' holds more than " + std::to_string(kMaxInputBytes) +
+                       " bytes, expected a text file");
     }
   }
   return text;

@@ -31,7 +31,8 @@ enum Tag : unsigned char { kObservable = 'O', kFrame = 'F', kSnapshot = 'S' };
 // Sequential reads of a spool; every shortfall is a malformed file.
 class SpoolReader {
  public:
-  explicit SpoolReader(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "rb")) {
+  explicit SpoolReader(const std::string& path)
+      : path_(path), file_(std::fopen(path.c_str(), "rb")) {
     if (!file_) throw InputError("output spool '" + path + "' cannot be opened");
   }
   ~SpoolReader() { std::fclose(file_); }
@@ -95,12 +96,12 @@ OutputSpool::~OutputSpool() {
 
 OutputSpool OutputSpool::create(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw RuntimeFailure("cannot create output spool '" + path + "': " + std::strerror(errno));
+  if (!f)
+    throw RuntimeFailure("cannot create output spool '" + path + "': " + std::strerror(errno));
   return OutputSpool(path, f, 0, kFnvOffset);
 }
 
-OutputSpool OutputSpool::resume(const std::string& path, std::uint64_t length,
-                                std::uint64_t hash) {
+OutputSpool OutputSpool::resume(const std::string& path, std::uint64_t length, std::uint64_t hash) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) {
@@ -132,7 +133,8 @@ OutputSpool OutputSpool::resume(const std::string& path, std::uint64_t length,
     throw RuntimeFailure("cannot truncate output spool '" + path + "': " + std::strerror(errno));
   }
   std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (!f) throw RuntimeFailure("cannot reopen output spool '" + path + "': " + std::strerror(errno));
+  if (!f)
+    throw RuntimeFailure("cannot reopen output spool '" + path + "': " + std::strerror(errno));
   return OutputSpool(path, f, length, hash);
 }
 

@@ -22,7 +22,7 @@ std::vector<ParticleSpec> read_particles_csv(const std::string& path) {
   }
   std::vector<ParticleSpec> out;
   std::int64_t row = 1;
-  static const char* const kColumns[12] = {"id", "x",  "y",  "z",      "vx",     "vy",
+  static const char* const kColumns[12] = {"id", "x",  "y",  "z",  "vx",     "vy",
                                            "vz", "wx", "wy", "wz", "radius", "density"};
   while (std::getline(in, line)) {
     ++row;
@@ -34,20 +34,20 @@ std::vector<ParticleSpec> read_particles_csv(const std::string& path) {
     std::size_t begin = 0;
     while (true) {
       const std::size_t comma = line.find(',', begin);
-      cells.push_back(line.substr(begin, comma == std::string::npos ? std::string::npos
-                                                                     : comma - begin));
+      cells.push_back(
+          line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
       if (comma == std::string::npos) break;
       begin = comma + 1;
     }
     if (cells.size() != 12) {
-      throw InputError(where + ": " + std::to_string(cells.size()) +
-                       " fields, expected 12 (" + expected + ")");
+      throw InputError(where + ": " + std::to_string(cells.size()) + " fields, expected 12 (" +
+                       expected + ")");
     }
     double v[12];
     for (int k = 0; k < 12; ++k) {
       const std::string& cell = cells[static_cast<std::size_t>(k)];
-      const std::string column = where + " column " + std::to_string(k + 1) + " (" +
-                                 kColumns[k] + ")";
+      const std::string column =
+          where + " column " + std::to_string(k + 1) + " (" + kColumns[k] + ")";
       std::size_t used = 0;
       try {
         v[k] = std::stod(cell, &used);
@@ -74,9 +74,8 @@ std::vector<ParticleSpec> read_particles_csv(const std::string& path) {
     }
     for (int k : {10, 11}) {
       if (!(v[k] > 0.0)) {
-        throw InputError(where + " column " + std::to_string(k + 1) + " (" + kColumns[k] +
-                         "): '" + cells[static_cast<std::size_t>(k)] +
-                         "', expected a positive number");
+        throw InputError(where + " column " + std::to_string(k + 1) + " (" + kColumns[k] + "): '" +
+                         cells[static_cast<std::size_t>(k)] + "', expected a positive number");
       }
     }
     ParticleSpec p;
@@ -107,9 +106,9 @@ AtomicOutputFile stage_particles_csv(const std::string& path, const ParticleStat
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.radius[i];
     const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
-    s << p.id[i] << ',' << p.x[i].x() << ',' << p.x[i].y() << ',' << p.x[i].z() << ','
-      << p.v[i].x() << ',' << p.v[i].y() << ',' << p.v[i].z() << ',' << p.omega[i].x() << ','
-      << p.omega[i].y() << ',' << p.omega[i].z() << ',' << r << ',' << density << '\n';
+    s << p.id[i] << ',' << p.x[i].x() << ',' << p.x[i].y() << ',' << p.x[i].z() << ',' << p.v[i].x()
+      << ',' << p.v[i].y() << ',' << p.v[i].z() << ',' << p.omega[i].x() << ',' << p.omega[i].y()
+      << ',' << p.omega[i].z() << ',' << r << ',' << density << '\n';
   }
   out.finish_writing();
   return out;

@@ -30,14 +30,14 @@ TouchingSplit split_touching(int e_begin, int e_end, const int* __restrict owner
 
 TouchingSplit split_touching_listed(const int* __restrict entries, int count,
                                     const int* __restrict owner, const double* __restrict radsum,
-                                    const double* __restrict x,
-                                    const double* __restrict partner_x, int partner_stride,
-                                    int* __restrict touching, int* __restrict open) {
+                                    const double* __restrict x, const double* __restrict partner_x,
+                                    int partner_stride, int* __restrict touching,
+                                    int* __restrict open) {
   int nt = 0, no = 0;
   for (int q = 0; q < count; ++q) {
     const int e = entries[q];
-    const int touch = touches(x + 3 * owner[e], partner_x + static_cast<long>(partner_stride) * q,
-                              radsum[e]);
+    const int touch =
+        touches(x + 3 * owner[e], partner_x + static_cast<long>(partner_stride) * q, radsum[e]);
     touching[nt] = q;
     open[no] = q;
     nt += touch;

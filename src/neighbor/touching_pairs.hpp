@@ -20,8 +20,7 @@ TouchingSplit split_touching(int e_begin, int e_end, const int* owner, const int
 // at partner_x + partner_stride * q (a copy of its position); `touching` and `open` receive the
 // positions q, in increasing order.
 TouchingSplit split_touching_listed(const int* entries, int count, const int* owner,
-                                    const double* radsum, const double* x,
-                                    const double* partner_x, int partner_stride, int* touching,
-                                    int* open);
+                                    const double* radsum, const double* x, const double* partner_x,
+                                    int partner_stride, int* touching, int* open);
 
 }  // namespace vibro

@@ -6,8 +6,8 @@
 
 namespace vibro {
 
-void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                       double skin, const std::vector<int>* group) {
+void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+                       const std::vector<int>* group) {
   const std::size_t n = x.size();
   ++builds_;
   new_offsets_.assign(n + 1, 0);

@@ -43,8 +43,7 @@ void WallList::find_grains() {
   }
 }
 
-void WallList::restore(std::vector<int> offsets, std::vector<int> walls,
-                       std::vector<Vec3> shears) {
+void WallList::restore(std::vector<int> offsets, std::vector<int> walls, std::vector<Vec3> shears) {
   offsets_ = std::move(offsets);
   wall_ = std::move(walls);
   shear_ = std::move(shears);

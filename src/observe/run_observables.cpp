@@ -33,8 +33,7 @@ RunObservables::RunObservables(const config::DemConfig& config, const Simulation
     if (sim.body_of(i) < 0) grains_.push_back(i);
   }
   n_ = static_cast<double>(grains_.size());
-  t_measure_start_s_ =
-      config.kind == config::SceneKind::kRheometer ? config.rheo.transient_s : 0.0;
+  t_measure_start_s_ = config.kind == config::SceneKind::kRheometer ? config.rheo.transient_s : 0.0;
   sanity_ = sanity_limits(config, p, grains_, sim.time());
 }
 

@@ -25,8 +25,7 @@ namespace vibro::observe {
 class ObservableSink {
  public:
   virtual ~ObservableSink() = default;
-  virtual void observable(const std::string& name, std::int64_t step, double t_s,
-                          double value) = 0;
+  virtual void observable(const std::string& name, std::int64_t step, double t_s, double value) = 0;
 };
 
 class RunObservables {

@@ -34,7 +34,8 @@ SanityLimits sanity_limits(const config::DemConfig& c, const ParticleState& p,
 void check_sanity(const SanityLimits& l, const ParticleState& p,
                   const std::vector<std::size_t>& grains, std::int64_t step, double t_s,
                   std::optional<double> lid_z_m) {
-  const double cap = 10.0 * l.reference_speed_m_s + l.gravity_m_s2 * std::max(0.0, t_s - l.start_time_s);
+  const double cap =
+      10.0 * l.reference_speed_m_s + l.gravity_m_s2 * std::max(0.0, t_s - l.start_time_s);
   const double cap_sq = cap * cap;
   auto where = [&](std::ostringstream& s) {
     s << " at step " << step << " (t = " << t_s << " s): the run is unstable (a drive, damping "
@@ -46,8 +47,8 @@ void check_sanity(const SanityLimits& l, const ParticleState& p,
     if (!(v_sq <= cap_sq)) {
       std::ostringstream s;
       s << "grain " << p.id[i] << " moves at " << std::sqrt(v_sq)
-        << " m/s, above the runaway bound 10 v_ref + |g| t = " << cap << " m/s (v_ref = "
-        << l.reference_speed_m_s << " m/s)";
+        << " m/s, above the runaway bound 10 v_ref + |g| t = " << cap
+        << " m/s (v_ref = " << l.reference_speed_m_s << " m/s)";
       where(s);
       throw RuntimeFailure(s.str());
     }
@@ -57,8 +58,8 @@ void check_sanity(const SanityLimits& l, const ParticleState& p,
       if (!(rho <= l.box_radius_m && x.z() >= l.box_zmin_m && x.z() <= l.box_zmax_m)) {
         std::ostringstream s;
         s << "grain " << p.id[i] << " at (" << x.x() << ", " << x.y() << ", " << x.z()
-          << ") m has left the container (r <= " << l.box_radius_m << " m, z in ["
-          << l.box_zmin_m << ", " << l.box_zmax_m << "] m)";
+          << ") m has left the container (r <= " << l.box_radius_m << " m, z in [" << l.box_zmin_m
+          << ", " << l.box_zmax_m << "] m)";
         where(s);
         throw RuntimeFailure(s.str());
       }

@@ -16,8 +16,8 @@
 #include <optional>
 #include <vector>
 
-#include "state/particle_state.hpp"
 #include "config/dem_config.hpp"
+#include "state/particle_state.hpp"
 
 namespace vibro::observe {
 

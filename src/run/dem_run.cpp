@@ -271,7 +271,7 @@ DemRunSummary DemRun::summarize() const {
   // Wall-clock values of this process (a resumed run: of its part only).
   v["loop_wall_time_s"] = loop_s_;
   v["prepare_wall_time_s"] = prepare_s_;  // scene building: pouring and settling included
-  v["loop_cpu_time_s"] = loop_cpu_s_;      // process CPU time, all threads
+  v["loop_cpu_time_s"] = loop_cpu_s_;     // process CPU time, all threads
   v["prepare_cpu_time_s"] = prepare_cpu_s_;
   v["particle_steps_per_s"] = loop_s_ > 0 ? n * steps_here / loop_s_ : 0.0;
   // With several threads requested, how many steps they stepped (the rest one thread, which

@@ -47,8 +47,8 @@ void require_same_run(const RunState& saved, const config::DemConfig& config,
       if (!gb) lb = "<end of file>";
       if (la != lb || !ga || !gb) break;
     }
-    throw InputError(prefix + "the config text differs at line " + std::to_string(line) +
-                     ": '" + la + "' in the checkpoint, '" + lb +
+    throw InputError(prefix + "the config text differs at line " + std::to_string(line) + ": '" +
+                     la + "' in the checkpoint, '" + lb +
                      "' in the config (the resolved values agree, but the output records the "
                      "text; restore the text or start afresh without --resume)");
   }

@@ -9,12 +9,11 @@
 namespace vibro::run {
 
 ResolvedParameters resolved_parameters(const config::DemConfig& c) {
-  std::map<std::string, std::string> s{{"scene.kind", config::scene_kind_name(c.kind)},
-                                       {"drive.velocity", c.drive.velocity ==
-                                                                  WallVelocity::kAnalytic
-                                                              ? "analytic"
-                                                              : "backward_difference"},
-                                       {"units", "SI"}};
+  std::map<std::string, std::string> s{
+      {"scene.kind", config::scene_kind_name(c.kind)},
+      {"drive.velocity",
+       c.drive.velocity == WallVelocity::kAnalytic ? "analytic" : "backward_difference"},
+      {"units", "SI"}};
   std::map<std::string, double> d{{"material.kn", c.material.kn},
                                   {"material.kt", c.material.kt},
                                   {"material.gamma_n", c.material.gamma_n},
@@ -30,13 +29,13 @@ ResolvedParameters resolved_parameters(const config::DemConfig& c) {
                                   {"gravity.z", c.gravity.z()},
                                   {"neighbor.skin", c.skin_m},
                                   {"stability.max_overlap_ratio", c.max_overlap_ratio}};
-  std::map<std::string, std::int64_t> i{{"time.steps", c.steps},
-                                        {"output.every", c.output_every},
-                                        {"output.observe_every", c.observe_every},
-                                        {"seed", static_cast<std::int64_t>(c.seed)},
-                                        {"material.tangential_damping",
-                                         c.material.tangential_damping ? 1 : 0},
-                                        {"walls", static_cast<std::int64_t>(c.walls.size())}};
+  std::map<std::string, std::int64_t> i{
+      {"time.steps", c.steps},
+      {"output.every", c.output_every},
+      {"output.observe_every", c.observe_every},
+      {"seed", static_cast<std::int64_t>(c.seed)},
+      {"material.tangential_damping", c.material.tangential_damping ? 1 : 0},
+      {"walls", static_cast<std::int64_t>(c.walls.size())}};
   if (c.kind == config::SceneKind::kShakenBox) {
     d["scene.radius"] = c.box.radius_m;
     d["scene.density"] = c.box.density_kg_m3;

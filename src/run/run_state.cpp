@@ -9,7 +9,6 @@ namespace vibro::run {
 
 namespace {
 
-
 // Bytes of the run's own state, carried in the checkpoint file's attachment.
 class Bytes {
  public:
@@ -32,7 +31,8 @@ class Bytes {
 
 class BytesReader {
  public:
-  BytesReader(const std::vector<unsigned char>& d, std::string path) : d_(d), path_(std::move(path)) {}
+  BytesReader(const std::vector<unsigned char>& d, std::string path)
+      : d_(d), path_(std::move(path)) {}
   template <class T>
   T pod() {
     if (pos_ + sizeof(T) > d_.size()) fail();

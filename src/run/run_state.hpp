@@ -20,7 +20,8 @@ struct RunState {
   std::int64_t checkpoint_every = 0;
   std::uint64_t spool_length = 0, spool_hash = 0;
   double max_ledger_residual = 0.0;
-  std::vector<std::vector<double>> averages;  // samples of each observe::TimeAverage, in a fixed order
+  std::vector<std::vector<double>>
+      averages;  // samples of each observe::TimeAverage, in a fixed order
   std::string git_describe;
 };
 

@@ -33,8 +33,9 @@ ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
   const double rho_max = r.container_radius_m - a;
   const double z_lo = r.cone_height_m + a, z_hi = r.container_height_m - a;
   if (!(z_hi > z_lo)) {
-    throw InputError("config key 'scene.container.height' leaves no room to pour the grains "
-                     "above the funnel");
+    throw InputError(
+        "config key 'scene.container.height' leaves no room to pour the grains "
+        "above the funnel");
   }
   const double cell = 2.0 * a;
   const int nxy = static_cast<int>(2.0 * r.container_radius_m / cell) + 3;
@@ -100,8 +101,8 @@ std::shared_ptr<AxisRotor> add_vane(const config::RheometerSpec& r, ParticleStat
     p.add(static_cast<std::int64_t>(p.size()) + 1, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
           r.vane_radius_m, m);
   }
-  auto vane = std::make_shared<AxisRotor>(members, offsets, Vec3(0.0, 0.0, r.vane_center_z_m),
-                                          m, r.vane_radius_m, r.torque_n_m);
+  auto vane = std::make_shared<AxisRotor>(members, offsets, Vec3(0.0, 0.0, r.vane_center_z_m), m,
+                                          r.vane_radius_m, r.torque_n_m);
   vane->set_state(angle_rad, 0.0);
   vane->set_locked(true);
   vane->place_members(p, 0.0);
@@ -133,8 +134,8 @@ std::shared_ptr<Lid> add_lid(const config::RheometerSpec& r, const Vec3& g, Part
   return lid;
 }
 
-std::unique_ptr<Simulation> make_sim(const config::DemConfig& c, ParticleState p,
-                                     const Bodies& b, int threads) {
+std::unique_ptr<Simulation> make_sim(const config::DemConfig& c, ParticleState p, const Bodies& b,
+                                     int threads) {
   SimulationSetup s = common_setup(c);
   s.walls = rheometer_walls(c.rheo);
   s.particles = std::move(p);
@@ -153,8 +154,7 @@ void run_for(Simulation& sim, std::int64_t steps, const std::string& phase,
   for (std::int64_t k = 0; k < steps; k += chunk) {
     sim.run(std::min(chunk, steps - k));
     if (progress) {
-      progress(phase, static_cast<double>(std::min(k + chunk, steps)) /
-                          static_cast<double>(steps));
+      progress(phase, static_cast<double>(std::min(k + chunk, steps)) / static_cast<double>(steps));
     }
   }
 }
@@ -189,8 +189,8 @@ void check_immersion(const config::RheometerSpec& r, const AxisRotor& vane, doub
     std::ostringstream s;
     s << "config key 'scene.blade.center_z' is " << r.vane_center_z_m << " m: the vane's top at "
       << vane_top << " m is not at least a grain diameter (" << 2.0 * r.radius_m
-      << " m) below the bed top at " << top_m
-      << " m; lower the vane or raise scene.count (now " << r.count << ")";
+      << " m) below the bed top at " << top_m << " m; lower the vane or raise scene.count (now "
+      << r.count << ")";
     throw InputError(s.str());
   }
 }
@@ -255,13 +255,13 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
   auto sim = make_sim(c, std::move(p1), b1, threads);
   // The seed shakes "during the pouring": the container shakes from the moment the grains are
   // released, so they land on, and settle into, an agitated bed.
-  shake_for(*sim, c, r.pour_shake_amplitude_m, r.pour_shake_frequency_hz,
-            r.pour_shake_duration_s, "pouring (shaken)", progress);
+  shake_for(*sim, c, r.pour_shake_amplitude_m, r.pour_shake_frequency_hz, r.pour_shake_duration_s,
+            "pouring (shaken)", progress);
   taper_for(*sim, c, r.pour_shake_amplitude_m, r.pour_shake_frequency_hz, r.pour_shake_taper_s,
             "pouring (shaking tapered off)", progress);
   run_for(*sim, steps_for(r.settle_time_s, c.dt_s), "pouring", progress);
-  shake_for(*sim, c, r.compact_amplitude_m, r.compact_frequency_hz, r.compact_time_s,
-            "compacting", progress);
+  shake_for(*sim, c, r.compact_amplitude_m, r.compact_frequency_hz, r.compact_time_s, "compacting",
+            progress);
   run_for(*sim, steps_for(r.rest_time_s, c.dt_s), "resting", progress);
   ParticleState settled = free_grains(*sim, r.count);
   const double top = bed_top(settled);
@@ -273,7 +273,8 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
   if (r.vane) b2.vane = add_vane(r, p2, 0.0);
   // The lid's underside `gap` above the highest grain: for spheres their centres are a member
   // radius higher, for the plate z is the underside itself.
-  const double lid_z = top + r.lid_gap_m + (r.lid_model == config::LidModel::kPlate ? 0.0 : r.lid_radius_m);
+  const double lid_z =
+      top + r.lid_gap_m + (r.lid_model == config::LidModel::kPlate ? 0.0 : r.lid_radius_m);
   b2.lid = add_lid(r, c.gravity, p2, lid_z, 0.0);
   auto sim2 = make_sim(c, std::move(p2), b2, threads);
   run_for(*sim2, steps_for(r.lid_settle_time_s, c.dt_s), "lid settling", progress);
@@ -283,7 +284,8 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
   out.lid_z_m = b2.lid->z();
   out.lid_vz_m_s = b2.lid->vz();
   out.vane_angle_rad = b2.vane ? b2.vane->angle() : 0.0;
-  out.metrics = measure_packing(r, out.grains, out.lid_z_m, r.lid_model == config::LidModel::kPlate);
+  out.metrics =
+      measure_packing(r, out.grains, out.lid_z_m, r.lid_model == config::LidModel::kPlate);
   out.metrics_recorded = true;
   // The grains leave in x order (the metrics above are those of the pour order, bit for bit):
   // the runs from this packing split it between threads by planes (sort_along_x).
@@ -295,21 +297,23 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
 }  // namespace
 
 std::vector<Wall> rheometer_walls(const config::RheometerSpec& r) {
-  std::vector<Wall> walls{make_wall(Disk{Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 1.0), r.disk_radius_m},
-                    "container floor (disk)"),
-          make_wall(Cone{r.disk_radius_m, r.container_radius_m, 0.0, r.cone_height_m},
-                    "container funnel (cone)"),
-          make_wall(Cylinder{r.container_radius_m, 0.0, 0.0, r.cone_height_m,
-                             r.container_height_m},
-                    "container side (cylinder)")};
+  std::vector<Wall> walls{
+      make_wall(Disk{Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 1.0), r.disk_radius_m},
+                "container floor (disk)"),
+      make_wall(Cone{r.disk_radius_m, r.container_radius_m, 0.0, r.cone_height_m},
+                "container funnel (cone)"),
+      make_wall(Cylinder{r.container_radius_m, 0.0, 0.0, r.cone_height_m, r.container_height_m},
+                "container side (cylinder)")};
   for (Wall& w : walls) w.tangential = r.wall_friction;
   return walls;
 }
 
 double rheometer_lid_mass(const config::RheometerSpec& r, const Vec3& gravity) {
   const double g = gravity.norm();
-  if (!(g > 0.0)) throw InputError("config key 'gravity' is zero: the lid's mass M = p pi R^2 / g "
-                                   "needs gravity");
+  if (!(g > 0.0))
+    throw InputError(
+        "config key 'gravity' is zero: the lid's mass M = p pi R^2 / g "
+        "needs gravity");
   return r.pressure_pa * std::numbers::pi * r.container_radius_m * r.container_radius_m / g;
 }
 
@@ -331,7 +335,8 @@ std::unique_ptr<Simulation> build_rheometer(const config::DemConfig& c,
     b.vane->set_locked(false);
     b.vane->set_external_torque(r.torque_n_m);
   }
-  if (r.lid_model != config::LidModel::kNone) b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
+  if (r.lid_model != config::LidModel::kNone)
+    b.lid = add_lid(r, c.gravity, p, packing.lid_z_m, packing.lid_vz_m_s);
   auto sim = make_sim(c, std::move(p), b, threads);
   sim->set_drive(c.drive);
   sim->setup();

@@ -12,7 +12,8 @@
 // vane), poured while the container shakes (scene.prepare.pour_shake; the seed's "high-amplitude
 // shaking during the pouring"), settled with the walls at rest, compacted by strong shaking
 // (scene.prepare.compact), rested, the lid placed just above the highest grain and settled.
-// Each shaking lasts a whole number of periods, so the walls end where they started. The packing can be saved (scene.save_packing) and reused (scene.packing).
+// Each shaking lasts a whole number of periods, so the walls end where they started. The packing
+// can be saved (scene.save_packing) and reused (scene.packing).
 #include <map>
 #include <memory>
 #include <string>
@@ -20,8 +21,8 @@
 #include "bodies/axis_rotor.hpp"
 #include "bodies/lid.hpp"
 #include "bodies/vertical_slider.hpp"  // LidLattice, for the parameters record
-#include "engine/simulation.hpp"
 #include "config/dem_config.hpp"
+#include "engine/simulation.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro::scenes {
@@ -33,8 +34,7 @@ double rheometer_lid_mass(const config::RheometerSpec& r, const Vec3& gravity);
 
 // A ready measuring run: drive (A, f) set, the clock at 0, the vane free under its torque.
 std::unique_ptr<Simulation> build_rheometer(const config::DemConfig& c,
-                                            const PrepareProgress& progress = {},
-                                            int threads = 1);
+                                            const PrepareProgress& progress = {}, int threads = 1);
 
 // The packing a run starts from, as /summary attributes: solid fraction, bed height (the lid's
 // underside), lid z, top of the highest grain (packing_*; scenes/rheometer_packing_metrics.hpp),

@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "config/yaml_document.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "config/yaml_document.hpp"
 #include "io/particles_csv.hpp"
 
 namespace vibro::scenes {
@@ -65,19 +65,20 @@ void write_rheometer_packing(const std::string& csv_path, const config::Rheomete
   const PreparationRecord& pr = packing.preparation;
   s << "prepared_with:\n  pressure: " << spec.pressure_pa << "\n";
   if (pr.known) {
-    s << "  settle_time: " << pr.settle_time_s << "\n  pour_shake: {amplitude: "
-      << pr.pour_shake_amplitude_m << ", frequency: " << pr.pour_shake_frequency_hz
-      << ", duration: " << pr.pour_shake_duration_s << ", taper: " << pr.pour_shake_taper_s
-      << "}\n  compact: {amplitude: "
-      << pr.compact_amplitude_m << ", frequency: " << pr.compact_frequency_hz
-      << ", time: " << pr.compact_time_s << "}\n  rest_time: " << pr.rest_time_s
-      << "\n  lid_settle_time: " << pr.lid_settle_time_s << "\n";
+    s << "  settle_time: " << pr.settle_time_s
+      << "\n  pour_shake: {amplitude: " << pr.pour_shake_amplitude_m
+      << ", frequency: " << pr.pour_shake_frequency_hz << ", duration: " << pr.pour_shake_duration_s
+      << ", taper: " << pr.pour_shake_taper_s
+      << "}\n  compact: {amplitude: " << pr.compact_amplitude_m
+      << ", frequency: " << pr.compact_frequency_hz << ", time: " << pr.compact_time_s
+      << "}\n  rest_time: " << pr.rest_time_s << "\n  lid_settle_time: " << pr.lid_settle_time_s
+      << "\n";
   }
   const PackingMetrics& m = packing.metrics;
   s << "# solid_fraction = grain volume / container volume (funnel included) below bed_height,\n"
     << "# the lid's underside; bed_top = top of the highest grain (docs/packing.md)\n"
-    << "packing:\n  solid_fraction: " << m.solid_fraction << "\n  bed_height: "
-    << m.bed_height_m << "\n  lid_z: " << m.lid_z_m << "\n  bed_top: " << m.bed_top_m
+    << "packing:\n  solid_fraction: " << m.solid_fraction << "\n  bed_height: " << m.bed_height_m
+    << "\n  lid_z: " << m.lid_z_m << "\n  bed_top: " << m.bed_top_m
     << "\n  grain_volume: " << m.grain_volume_m3 << "\n";
   s << "state:\n  lid_z: " << packing.lid_z_m << "\n  lid_vz: " << packing.lid_vz_m_s
     << "\n  vane_angle: " << packing.vane_angle_rad << "\n";
@@ -91,9 +92,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
                      side + "' is missing, expected a packing written by the rheometer scene");
   }
-  const YAML::Node root =
-      config::load_one_yaml_document(io::read_input_text(side, "packing sidecar"),
-                                 "packing sidecar '" + side + "'");
+  const YAML::Node root = config::load_one_yaml_document(
+      io::read_input_text(side, "packing sidecar"), "packing sidecar '" + side + "'");
   auto number = [&](const YAML::Node& n, const std::string& key) {
     double v = 0.0;
     try {
@@ -104,8 +104,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
                        "' is missing or not a number");
     }
     if (!std::isfinite(v)) {
-      throw InputError("packing sidecar '" + side + "': key '" + key + "' is '" +
-                       n[key].Scalar() + "', expected a finite number");
+      throw InputError("packing sidecar '" + side + "': key '" + key + "' is '" + n[key].Scalar() +
+                       "', expected a finite number");
     }
     return v;
   };
@@ -119,8 +119,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     // tolerance only forgives decimal spellings of the same number in the config.
     if (std::fabs(have - want) > 1e-12 * std::max(std::fabs(want), 1e-300)) {
       std::ostringstream s;
-      s << "config key 'scene.packing' is '" << csv_path << "': it was prepared with " << k
-        << " = " << have << ", but this config has scene." << k << " = " << want
+      s << "config key 'scene.packing' is '" << csv_path << "': it was prepared with " << k << " = "
+        << have << ", but this config has scene." << k << " = " << want
         << "; a packing is only valid in the geometry it was prepared in";
       throw InputError(s.str());
     }
@@ -135,8 +135,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     }
   }
   if (have_lid != settled_under(spec)) {
-    throw InputError("config key 'scene.lid.model' is '" + config::lid_model_name(spec.lid_model) + "', but the packing '" +
-                     csv_path + "' was settled under the " + have_lid +
+    throw InputError("config key 'scene.lid.model' is '" + config::lid_model_name(spec.lid_model) +
+                     "', but the packing '" + csv_path + "' was settled under the " + have_lid +
                      " lid; prepare a packing with this lid model");
   }
   RheometerPacking out;
@@ -173,13 +173,13 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     if (!(rho <= spec.container_radius_m && p.x.z() >= -p.radius_m &&
           p.x.z() <= spec.container_height_m)) {
       std::ostringstream s;
-      s << "packing '" << csv_path << "': grain " << p.id << " at (" << p.x.x() << ", "
-        << p.x.y() << ", " << p.x.z() << ") m lies outside the container (radius "
-        << spec.container_radius_m << " m, height " << spec.container_height_m << " m)";
+      s << "packing '" << csv_path << "': grain " << p.id << " at (" << p.x.x() << ", " << p.x.y()
+        << ", " << p.x.z() << ") m lies outside the container (radius " << spec.container_radius_m
+        << " m, height " << spec.container_height_m << " m)";
       throw InputError(s.str());
     }
-    const double m = p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m *
-                     p.radius_m;
+    const double m =
+        p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m * p.radius_m;
     out.grains.add(p.id, p.x, p.v, p.omega, p.radius_m, m);
   }
   const bool plate = have_lid == "plate";

@@ -9,9 +9,9 @@
 // and its preparation is unknown.
 #include <string>
 
-#include "state/particle_state.hpp"
 #include "config/dem_config.hpp"
 #include "scenes/rheometer_packing_metrics.hpp"
+#include "state/particle_state.hpp"
 
 namespace vibro::scenes {
 

@@ -10,17 +10,17 @@
 #include <cmath>
 #include <limits>
 
-#include "state/particle_state.hpp"
 #include "config/dem_config.hpp"
+#include "state/particle_state.hpp"
 
 namespace vibro::scenes {
 
 struct PackingMetrics {
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   double solid_fraction = kUnknown;
-  double bed_height_m = kUnknown;   // lid underside
-  double lid_z_m = kUnknown;        // the lid's coordinate as the packing stores it
-  double bed_top_m = kUnknown;      // top of the highest grain
+  double bed_height_m = kUnknown;  // lid underside
+  double lid_z_m = kUnknown;       // the lid's coordinate as the packing stores it
+  double bed_top_m = kUnknown;     // top of the highest grain
   double grain_volume_m3 = kUnknown;
 };
 

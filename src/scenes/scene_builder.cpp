@@ -33,8 +33,8 @@ bool outside(const Wall& w, const Vec3& x, double z_shift) {
     }
     case 2: {
       const Cone& c = std::get<Cone>(w.shape);
-      return z >= c.z_bottom && z <= c.z_top && std::hypot(x.x() - c.cx, x.y() - c.cy) >
-                                                     c.radius_at(z);
+      return z >= c.z_bottom && z <= c.z_top &&
+             std::hypot(x.x() - c.cx, x.y() - c.cy) > c.radius_at(z);
     }
     default: {
       const Disk& d = std::get<Disk>(w.shape);
@@ -58,8 +58,8 @@ void insert_random(const config::DemConfig& c, ParticleState& p) {
   const int nz = static_cast<int>((b.insert_zmax_m - b.insert_zmin_m) / cell) + 3;
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * nx * nz);
   auto cell_of = [&](const Vec3& q, int d) {
-    const double lo = d == 2 ? b.insert_zmin_m : (d == 0 ? b.insert_cx : b.insert_cy) -
-                                                     b.insert_radius_m;
+    const double lo =
+        d == 2 ? b.insert_zmin_m : (d == 0 ? b.insert_cx : b.insert_cy) - b.insert_radius_m;
     return static_cast<int>((q[d] - lo) / cell) + 1;
   };
   const std::int64_t max_attempts = 2000 * b.count + 100000;
@@ -82,7 +82,8 @@ void insert_random(const config::DemConfig& c, ParticleState& p) {
     for (int dz = -1; dz <= 1 && free; ++dz)
       for (int dy = -1; dy <= 1 && free; ++dy)
         for (int dx = -1; dx <= 1 && free; ++dx) {
-          const auto& bucket = grid[(static_cast<std::size_t>(iz + dz) * nx + iy + dy) * nx + ix + dx];
+          const auto& bucket =
+              grid[(static_cast<std::size_t>(iz + dz) * nx + iy + dy) * nx + ix + dx];
           for (int j : bucket) {
             if ((p.x[j] - q).squaredNorm() < 4.0 * r * r) {
               free = false;
@@ -128,7 +129,8 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
       std::ostringstream s;
       const std::string& pack = c.rheo.packing_path;
       s << "grain " << grains.id[i]
-        << (c.kind == config::SceneKind::kRheometer && !pack.empty() ? " of packing '" + pack + "'" : std::string())
+        << (c.kind == config::SceneKind::kRheometer && !pack.empty() ? " of packing '" + pack + "'"
+                                                                     : std::string())
         << " starts at speed |v| + |omega| r = " << speed
         << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
         << " m/s (the speed dt is checked for)";
@@ -225,8 +227,8 @@ void check_initial_state(const ParticleState& p, const std::vector<Wall>& walls,
       }
       if (outside(w, p.x[i], 0.0)) {
         std::ostringstream s;
-        s << "grain " << p.id[i] << " at (" << p.x[i].transpose() << ") m lies outside "
-          << w.name << ": every grain must start inside the container";
+        s << "grain " << p.id[i] << " at (" << p.x[i].transpose() << ") m lies outside " << w.name
+          << ": every grain must start inside the container";
         throw InputError(s.str());
       }
     }
@@ -263,7 +265,8 @@ std::unique_ptr<Simulation> build_scene(const config::DemConfig& c, const Prepar
   const std::int64_t chunk = std::max<std::int64_t>(1, settle_steps / 100);
   for (std::int64_t k = 0; k < settle_steps; k += chunk) {
     sim->run(std::min(chunk, settle_steps - k));
-    if (progress) progress("settling", static_cast<double>(k + chunk) / static_cast<double>(settle_steps));
+    if (progress)
+      progress("settling", static_cast<double>(k + chunk) / static_cast<double>(settle_steps));
   }
   for (auto& w : sim->mutable_particles().omega) w.setZero();
   for (auto& v : sim->mutable_particles().v) v.setZero();

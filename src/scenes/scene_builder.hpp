@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "engine/simulation.hpp"
 #include "config/dem_config.hpp"
+#include "engine/simulation.hpp"
 
 namespace vibro::scenes {
 

@@ -12,19 +12,18 @@
 namespace vibro {
 
 struct EnergyLedger {
-  double work_gravity = 0.0;       // work of gravity on the grains
-  double work_pair = 0.0;          // work of grain-grain contact forces and torques
-  double work_wall_contact = 0.0;  // work of wall contact forces and torques on the grains
+  double work_gravity = 0.0;         // work of gravity on the grains
+  double work_pair = 0.0;            // work of grain-grain contact forces and torques
+  double work_wall_contact = 0.0;    // work of wall contact forces and torques on the grains
   double work_walls_injected = 0.0;  // work done by the moving walls (F . v_wall)
   double work_body_contacts = 0.0;   // work of the contact loads on rigid bodies (lid, vane)
   double work_body_external = 0.0;   // work of the bodies' own loads (lid weight, vane torque)
-  double kinetic_initial = 0.0;    // kinetic energy at setup (translational + rotational)
-  double elastic_initial = 0.0;    // elastic energy at setup
+  double kinetic_initial = 0.0;      // kinetic energy at setup (translational + rotational)
+  double elastic_initial = 0.0;      // elastic energy at setup
 
   // Change of kinetic energy the works account for (equal to the actual change to round-off).
   double kinetic_change_from_works() const {
-    return work_gravity + work_pair + work_wall_contact + work_body_contacts +
-           work_body_external;
+    return work_gravity + work_pair + work_wall_contact + work_body_contacts + work_body_external;
   }
 
   // Energy lost in the contacts: the contact forces' total work is what the walls injected

@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "core/errors.hpp"
 #include "config/yaml_document.hpp"
+#include "core/errors.hpp"
 
 namespace vibro::twoblock {
 namespace {
@@ -266,9 +266,8 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 }
 
 TwoBlockConfig load_twoblock_config(const std::string& path) {
-  const YAML::Node root =
-      config::load_one_yaml_document(io::read_input_text(path, "config file"),
-                                 "config file '" + path + "'");
+  const YAML::Node root = config::load_one_yaml_document(io::read_input_text(path, "config file"),
+                                                         "config file '" + path + "'");
   return parse_twoblock_config(root);
 }
 

@@ -5,6 +5,8 @@
 //   Rheometer: a small container poured by vibro, vane under torque and lid on the bed, driven:
 //   vane omega and lid z over the first 100 steps agree to what fix rigid's different body
 //   integration allows (measured, see below).
+#include "convert/lammps_export.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,9 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
 #include "config/dem_config.hpp"
-#include "convert/lammps_export.hpp"
+#include "core/errors.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
 
@@ -110,9 +111,8 @@ std::string particles_yaml() {
   s.precision(17);
   auto add = [&](double x, double y, double z, double vx, double vy, double vz, double wx,
                  double wy, double wz) {
-    s << "    - {x: [" << x << ", " << y << ", " << z << "], v: [" << vx << ", " << vy << ", "
-      << vz << "], omega: [" << wx << ", " << wy << ", " << wz
-      << "], radius: 0.002, density: 8057.0}\n";
+    s << "    - {x: [" << x << ", " << y << ", " << z << "], v: [" << vx << ", " << vy << ", " << vz
+      << "], omega: [" << wx << ", " << wy << ", " << wz << "], radius: 0.002, density: 8057.0}\n";
   };
   add(0, 0, d, 0.01, 0, 0, 0, 0, 5);
   add(2 * r - 3e-6, 0, d, -0.01, 0.005, 0, 1, 0, 0);
@@ -125,8 +125,8 @@ std::string particles_yaml() {
   }
   for (auto [phi, z] : {std::pair{1.0, 0.03}, {4.0, 0.05}}) {
     const double rc = 0.045 - d;
-    add(rc * std::cos(phi), rc * std::sin(phi), z, 0.03 * std::cos(phi), 0.03 * std::sin(phi), 0,
-        0, 0, 10);
+    add(rc * std::cos(phi), rc * std::sin(phi), z, 0.03 * std::cos(phi), 0.03 * std::sin(phi), 0, 0,
+        0, 10);
   }
   add(0, 0, 0.04, 0, 0, -0.1, 0, 0, 0);
   add(0.0005, 0, 0.04 - 2 * r + 1e-6, 0, 0, 0.1, 0, 2, 0);
@@ -169,7 +169,6 @@ TEST(LammpsExport, ParticlesSceneMatchesLammpsToRoundOff) {
   EXPECT_LT(worst_w, 1e-7);
   fs::remove_all(dir);
 }
-
 
 // A small rheometer (R = 15 mm, 300 grains, 4 x 4 vane, 40-sphere lid) poured by vibro in
 // ~0.3 s of simulated time; then 100 driven steps with the torque on.
@@ -217,8 +216,8 @@ TEST(LammpsExport, RheometerVaneAndLidAgreeOverFirstSteps) {
     dz_scale = std::max(dz_scale, std::fabs(lid->z() - z0));
   }
   std::cout << "rheometer, 100 steps: |d omega| " << worst_omega << " rad/s (max |omega| "
-            << omega_scale << "), |d lid z| " << worst_z << " m (max lid displacement "
-            << dz_scale << " m)\n";
+            << omega_scale << "), |d lid z| " << worst_z << " m (max lid displacement " << dz_scale
+            << " m)\n";
   // Measured: |d omega| 1.3e-11 of |omega| ~ 1 rad/s, |d lid z| 3.5e-17 m. fix rigid updates
   // its bodies with its own (quaternion) formulas, which for a pure rotation about z or a pure
   // z translation agree with vibro's 1-DOF Verlet up to round-off, amplified by the stiff

@@ -23,15 +23,20 @@ TEST_P(LammpsLive, FreshLammpsRunMatchesReferenceAndVibro) {
   fs::remove_all(scratch);
   fs::create_directories(scratch / "workflow");
   fs::create_directories(scratch / "reference" / "lammps" / "vibro_configs");
-  fs::copy(root / "workflow" / "lammps", scratch / "workflow" / "lammps", fs::copy_options::recursive);
-  fs::copy(root / "workflow" / "scripts", scratch / "workflow" / "scripts", fs::copy_options::recursive);
-  const std::string cmd = "cd '" + scratch.string() +
-                          "' && OMPI_MCA_btl=self /usr/bin/python3 workflow/scripts/lammps_run.py " +
-                          name + " > lammps_run.log 2>&1";
+  fs::copy(root / "workflow" / "lammps", scratch / "workflow" / "lammps",
+           fs::copy_options::recursive);
+  fs::copy(root / "workflow" / "scripts", scratch / "workflow" / "scripts",
+           fs::copy_options::recursive);
+  const std::string cmd =
+      "cd '" + scratch.string() +
+      "' && OMPI_MCA_btl=self /usr/bin/python3 workflow/scripts/lammps_run.py " + name +
+      " > lammps_run.log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "LAMMPS run failed; see " << scratch / "lammps_run.log";
 
-  const auto fresh = read_reference_trajectory((scratch / "reference/lammps" / name / "trajectory.csv").string());
-  const auto committed = read_reference_trajectory((root / "reference/lammps" / name / "trajectory.csv").string());
+  const auto fresh =
+      read_reference_trajectory((scratch / "reference/lammps" / name / "trajectory.csv").string());
+  const auto committed =
+      read_reference_trajectory((root / "reference/lammps" / name / "trajectory.csv").string());
   ASSERT_EQ(fresh.size(), committed.size());
   double worst = 0.0;
   for (std::size_t k = 0; k < fresh.size(); ++k) {

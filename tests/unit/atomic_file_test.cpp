@@ -1,6 +1,5 @@
 // AtomicOutputFile and check_output_path_writable: an output appears whole or not at all, and a
 // path that cannot be written is refused as bad input before anything is created.
-#include "scratch_dir_fixture.hpp"
 #include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +12,7 @@
 #include <iterator>
 
 #include "core/errors.hpp"
+#include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {
@@ -146,8 +146,8 @@ TEST_F(AtomicFileTest, WritabilityProbeLeavesNothingBehind) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
-// The test hook inject_rename_failure_for(NAME) (--test-fail-rename NAME) fails the final rename of outputs named NAME, and only
-// those: a RuntimeFailure, and neither the file nor its partial stays.
+// The test hook inject_rename_failure_for(NAME) (--test-fail-rename NAME) fails the final rename of
+// outputs named NAME, and only those: a RuntimeFailure, and neither the file nor its partial stays.
 TEST_F(AtomicFileTest, InjectedRenameFailureLeavesNoFile) {
   const std::string file = path("table.csv");
   inject_rename_failure_for("table.csv");

@@ -31,8 +31,8 @@ VaneRig make_rig(double torque, const Vec3& gravity) {
                     test::kRadius, m);
   }
   VaneRig rig;
-  rig.vane = std::make_shared<AxisRotor>(members, offsets, Vec3(0.0, 0.0, 0.02), m,
-                                         test::kRadius, torque);
+  rig.vane =
+      std::make_shared<AxisRotor>(members, offsets, Vec3(0.0, 0.0, 0.02), m, test::kRadius, torque);
   s.bodies.push_back(rig.vane);
   s.gravity = gravity;
   s.dt_s = 1e-5;
@@ -91,8 +91,8 @@ TEST(AxisRotor, MembersStayRigidlyPlacedAndMoveWithTheBlade) {
   const double c = std::cos(theta), s = std::sin(theta);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 d0 = before.x[i] - Vec3(0.0, 0.0, 0.02);
-    const Vec3 want = Vec3(0.0, 0.0, 0.02) + Vec3(c * d0.x() - s * d0.y(),
-                                                  s * d0.x() + c * d0.y(), d0.z());
+    const Vec3 want =
+        Vec3(0.0, 0.0, 0.02) + Vec3(c * d0.x() - s * d0.y(), s * d0.x() + c * d0.y(), d0.z());
     EXPECT_LT((p.x[i] - want).norm(), 1e-15) << "member " << i;
     const Vec3 d = p.x[i] - Vec3(0.0, 0.0, 0.02);
     const Vec3 v_rigid(-omega * d.y(), omega * d.x(), 0.0);
@@ -113,8 +113,8 @@ TEST(AxisRotor, ContactTorqueIsLeverTimesForcePlusMemberTorque) {
   AxisRotor vane({0, 1}, {Vec3(0.01, 0.0, 0.0), Vec3(-0.01, 0.0, 0.0)}, Vec3(0.0, 0.0, 0.05), m,
                  test::kRadius, 0.0);
   vane.place_members(p, 0.0);
-  p.f[0] = Vec3(5.0, 2.0, 7.0);      // (d x F)_z = 0.01 * 2
-  p.f[1] = Vec3(0.0, 3.0, -1.0);     // (d x F)_z = -0.01 * 3
+  p.f[0] = Vec3(5.0, 2.0, 7.0);   // (d x F)_z = 0.01 * 2
+  p.f[1] = Vec3(0.0, 3.0, -1.0);  // (d x F)_z = -0.01 * 3
   p.torque[1] = Vec3(1.0, 1.0, 0.004);
   vane.setup_forces(p, 0.0);
   EXPECT_NEAR(vane.contact_torque(), 0.01 * 2.0 - 0.01 * 3.0 + 0.004, 1e-17);

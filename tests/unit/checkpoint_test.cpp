@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "io/checkpoint_file.hpp"
-#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {

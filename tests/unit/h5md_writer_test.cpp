@@ -1,6 +1,5 @@
 // H5mdWriter: round trip through the reader, the H5MD 1.1 layout, byte-identical repeats, the
 // atomic-output contract (nothing left behind on failure) and chunked observable appends.
-#include "scratch_dir_fixture.hpp"
 #include "io/h5md_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -17,6 +16,7 @@
 
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
+#include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <string>
 
-#include "core/errors.hpp"
-#include "io/atomic_file.hpp"
 #include "config/dem_config.hpp"
 #include "config/yaml_document.hpp"
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/particles_csv.hpp"
 #include "scratch_dir_fixture.hpp"
 
@@ -38,10 +38,12 @@ TEST(InputHardening, BaseConfigParses) { EXPECT_EQ(error_of(kBase), ""); }
 TEST(InputHardening, NonFiniteNumbersNameTheKey) {
   for (const char* bad : {".nan", ".inf", "-.inf"}) {
     EXPECT_NE(error_of(kBase + "gravity: [0, 0, " + bad + "]\n").find("'gravity'"),
-              std::string::npos) << bad;
+              std::string::npos)
+        << bad;
     EXPECT_NE(error_of(kBase + "drive: {amplitude: 1e-6, frequency: 10, phase: " + bad + "}\n")
                   .find("drive.phase"),
-              std::string::npos) << bad;
+              std::string::npos)
+        << bad;
   }
 }
 
@@ -88,8 +90,7 @@ TEST_F(ParticlesCsv, RowsAreStrict) {
             std::string::npos);
   EXPECT_NE(error_of_row("1,0,0,0.0021,0,0,0,0,0,0,-0.002,8057").find("(radius)"),
             std::string::npos);
-  EXPECT_NE(error_of_row("1.5,0,0,0.0021,0,0,0,0,0,0,0.002,8057").find("(id)"),
-            std::string::npos);
+  EXPECT_NE(error_of_row("1.5,0,0,0.0021,0,0,0,0,0,0,0.002,8057").find("(id)"), std::string::npos);
   EXPECT_NE(error_of_row("1,0,0,0.0021x,0,0,0,0,0,0,0.002,8057").find("not a number"),
             std::string::npos);
 }

@@ -1,6 +1,8 @@
 // The output spool of checkpointed runs: a replay makes the writer calls that were spooled; a
 // resume drops what was appended after the recorded length and refuses a spool whose prefix
 // does not hash to the recorded value.
+#include "io/output_spool.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
-#include "io/output_spool.hpp"
 #include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
@@ -22,7 +23,8 @@ class OutputSpoolTest : public vibro::testing::ScratchDirTest {
 
 std::vector<Vec3> points(double base, std::size_t n) {
   std::vector<Vec3> v;
-  for (std::size_t i = 0; i < n; ++i) v.emplace_back(base + static_cast<double>(i), base * 0.1 + 1.0 / 3.0, -base);
+  for (std::size_t i = 0; i < n; ++i)
+    v.emplace_back(base + static_cast<double>(i), base * 0.1 + 1.0 / 3.0, -base);
   return v;
 }
 

@@ -11,13 +11,13 @@
 #include <sstream>
 #include <string>
 
-#include "core/errors.hpp"
 #include "config/dem_config.hpp"
+#include "core/errors.hpp"
 #include "io/h5_reader.hpp"
 #include "run/dem_run.hpp"
-#include "scenes/scene_builder.hpp"
 #include "scenes/rheometer_packing.hpp"
 #include "scenes/rheometer_packing_metrics.hpp"
+#include "scenes/scene_builder.hpp"
 #include "scratch_dir_fixture.hpp"
 
 namespace vibro {
@@ -38,8 +38,8 @@ TEST(PackingMetrics, ContainerVolumeIsFunnelPlusCylinder) {
   EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.015), funnel, 1e-15);
   EXPECT_NEAR(funnel, 4.04e-5, 0.01e-5);
   // Above it the cylinder: pi R^2 per metre (SPEC: 6.36e-3 m^3 per metre).
-  EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.031), funnel + kPi * 0.045 * 0.045 * 0.016,
-              1e-15);
+  EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.031),
+              funnel + kPi * 0.045 * 0.045 * 0.016, 1e-15);
   // Halfway up the funnel: a frustum from 10 mm to 27.5 mm radius over 7.5 mm.
   EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.0075),
               kPi * 0.0075 * (1e-4 + 0.01 * 0.0275 + 0.0275 * 0.0275) / 3.0, 1e-15);
@@ -98,8 +98,8 @@ void make_old_sidecar(const std::string& csv) {
     if (line.rfind("# solid_fraction", 0) == 0 || line.rfind("# the lid", 0) == 0) continue;
     if (skip && line.rfind("  ", 0) == 0) continue;
     skip = false;
-    for (const char* k : {"  settle_time", "  pour_shake", "  compact", "  rest_time",
-                          "  lid_settle_time"}) {
+    for (const char* k :
+         {"  settle_time", "  pour_shake", "  compact", "  rest_time", "  lid_settle_time"}) {
       if (line.rfind(k, 0) == 0) skip = true;
     }
     if (skip) {
@@ -178,9 +178,10 @@ TEST_F(PackingSidecar, RunSummaryCarriesThePackingRecord) {
       "  lid: {count: 383}\n";
   const std::string csv = path("bed.csv");
   scenes::build_scene(config::parse_dem_config(
-      geometry + "  prepare: {settle_time: 0.15, pour_shake: {amplitude: 5.0e-4, duration: 0.02,"
-                 " taper: 0.02},"
-                 " compact: {time: 0}, rest_time: 0, lid_settle_time: 0.05}\n  save_packing: " +
+      geometry +
+          "  prepare: {settle_time: 0.15, pour_shake: {amplitude: 5.0e-4, duration: 0.02,"
+          " taper: 0.02},"
+          " compact: {time: 0}, rest_time: 0, lid_settle_time: 0.05}\n  save_packing: " +
           csv + "\ntime: {transient: 1.0e-5, measure: 1.0e-5}\n",
       "."));
   const scenes::RheometerPacking pk = scenes::read_rheometer_packing(
@@ -227,12 +228,12 @@ TEST(PourShakeConfig, KeysParseAndBadValuesNameTheirKey) {
   EXPECT_EQ(c.rheo.pour_shake_frequency_hz, 40.0);
   EXPECT_EQ(c.rheo.pour_shake_duration_s, 0.5);
   EXPECT_EQ(c.rheo.pour_shake_taper_s, 0.25);
-  for (const auto& [value, key] :
-       {std::pair<std::string, std::string>{"{amplitude: -1}", "scene.prepare.pour_shake.amplitude"},
-        {"{frequency: 0}", "scene.prepare.pour_shake.frequency"},
-        {"{duration: -0.1}", "scene.prepare.pour_shake.duration"},
-        {"{taper: -1}", "scene.prepare.pour_shake.taper"},
-        {"{time: 1}", "time"}}) {
+  for (const auto& [value, key] : {std::pair<std::string, std::string>{
+                                       "{amplitude: -1}", "scene.prepare.pour_shake.amplitude"},
+                                   {"{frequency: 0}", "scene.prepare.pour_shake.frequency"},
+                                   {"{duration: -0.1}", "scene.prepare.pour_shake.duration"},
+                                   {"{taper: -1}", "scene.prepare.pour_shake.taper"},
+                                   {"{time: 1}", "time"}}) {
     try {
       config::parse_dem_config(head + value + time, ".");
       ADD_FAILURE() << "accepted " << value;

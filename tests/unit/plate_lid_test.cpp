@@ -2,12 +2,13 @@
 // the engine as a wall. Checked against analytic motion (free fall, rest on a grain, an
 // undamped impact), against the wall contact law evaluated by hand with the plate's position
 // and velocity, and for the energy ledger and checkpoints.
+#include "bodies/plate_lid.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
-#include "bodies/plate_lid.hpp"
 #include "contact/hertz_history.hpp"
 #include "test_helpers.hpp"
 
@@ -23,12 +24,12 @@ struct PlateRig {
 
 // One grain (radius r, steel) at `grain_z` with velocity `grain_vz`, the plate's underside at
 // `plate_z` moving at `plate_vz`; an optional floor plane at z = 0 facing up.
-PlateRig make_rig(double grain_z, double grain_vz, double plate_z, double plate_vz,
-                  const Vec3& g, const Material& mat, bool floor) {
+PlateRig make_rig(double grain_z, double grain_vz, double plate_z, double plate_vz, const Vec3& g,
+                  const Material& mat, bool floor) {
   PlateRig rig;
   SimulationSetup s;
-  s.particles.add(1, Vec3(0.0, 0.0, grain_z), Vec3(0.0, 0.0, grain_vz), Vec3::Zero(),
-                  test::kRadius, test::sphere_mass(test::kRadius, test::kDensity));
+  s.particles.add(1, Vec3(0.0, 0.0, grain_z), Vec3(0.0, 0.0, grain_vz), Vec3::Zero(), test::kRadius,
+                  test::sphere_mass(test::kRadius, test::kDensity));
   if (floor) s.walls.push_back(test::make_wall(Plane{Vec3::Zero(), Vec3(0, 0, 1)}, "floor"));
   rig.plate = std::make_shared<PlateLid>(plate_z, kPlateMass, g.z());
   rig.plate->set_state(plate_z, plate_vz);

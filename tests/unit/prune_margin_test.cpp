@@ -7,9 +7,9 @@
 
 #include <string>
 
+#include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
-#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -70,7 +70,8 @@ TEST(PruneMargin, AMarginBeyondTheSkinIsRefused) {
     EXPECT_NE(what.find("neighbor.prune_margin"), std::string::npos) << what;
     EXPECT_NE(what.find("at most neighbor.skin"), std::string::npos) << what;
   }
-  EXPECT_THROW(config::parse_dem_config(box("neighbor: {prune_margin: -1.0e-5}\n"), "."), InputError);
+  EXPECT_THROW(config::parse_dem_config(box("neighbor: {prune_margin: -1.0e-5}\n"), "."),
+               InputError);
   EXPECT_THROW(config::parse_dem_config(box("neighbor: {prune_margin: 0}\n"), "."), InputError);
 }
 

@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
+#include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "engine/timestep_check.hpp"
-#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 #include "test_helpers.hpp"
 

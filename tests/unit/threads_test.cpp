@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "engine/thread_choice.hpp"
-#include "config/dem_config.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {
@@ -41,7 +41,7 @@ TEST(Threads, MoreThreadsAreKeptOnlyWhenClearlyFaster) {
   EXPECT_TRUE(more_threads_pay(0.90e-4, 1.0e-4));
   EXPECT_FALSE(more_threads_pay(0.96e-4, 1.0e-4));  // within the 5 % margin: timing noise
   EXPECT_FALSE(more_threads_pay(1.0e-4, 1.0e-4));
-  EXPECT_FALSE(more_threads_pay(2.6e-4, 1.5e-4));   // the bench scene's measured probe
+  EXPECT_FALSE(more_threads_pay(2.6e-4, 1.5e-4));  // the bench scene's measured probe
   EXPECT_FALSE(more_threads_pay(std::nan(""), 1.0e-4));
   EXPECT_FALSE(more_threads_pay(1.0e-4, std::nan("")));
 }
@@ -66,8 +66,10 @@ TEST(Threads, AnyThreadCountGivesTheSameBits) {
     ASSERT_EQ(many->threads(), threads);
     many->run(1500);
     for (std::size_t i = 0; i < one->particles().size(); ++i) {
-      ASSERT_EQ(one->particles().x[i], many->particles().x[i]) << threads << " threads, grain " << i;
-      ASSERT_EQ(one->particles().v[i], many->particles().v[i]) << threads << " threads, grain " << i;
+      ASSERT_EQ(one->particles().x[i], many->particles().x[i])
+          << threads << " threads, grain " << i;
+      ASSERT_EQ(one->particles().v[i], many->particles().v[i])
+          << threads << " threads, grain " << i;
       ASSERT_EQ(one->particles().omega[i], many->particles().omega[i])
           << threads << " threads, grain " << i;
     }
@@ -145,7 +147,8 @@ TEST(Threads, ShareOfEachThreadChangesNoBitWithBodies) {
     std::string yaml = kRheometer;
     if (!ledger) yaml.replace(yaml.find("energy: true"), 12, "energy: false");
     auto run_with = [&](int threads, const std::vector<double>& shares) {
-      auto sim = scenes::build_scene(config::parse_dem_config(yaml, "."));  // prepared on one thread
+      auto sim =
+          scenes::build_scene(config::parse_dem_config(yaml, "."));  // prepared on one thread
       sim->set_threads(threads);
       sim->set_adaptive_threads(false);
       if (!shares.empty()) sim->pin_range_shares(shares);

@@ -121,10 +121,10 @@ TEST(VerticalSlider, MemberStateIsWhatTheArraysHold) {
   const double mass = 0.06, g = -9.81;
   ParticleState p;
   for (int k = 0; k < 4; ++k) p.add(k + 1, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.002, 0.015);
-  VerticalSlider lid({0, 1, 2, 3},
-                     {Vec3(0.0123, 0, 0), Vec3(-0.01, 0.0031, 0), Vec3(0, 0.0107, 0),
-                      Vec3(0.0002, -0.01, 0)},
-                     0.03, mass, g);
+  VerticalSlider lid(
+      {0, 1, 2, 3},
+      {Vec3(0.0123, 0, 0), Vec3(-0.01, 0.0031, 0), Vec3(0, 0.0107, 0), Vec3(0.0002, -0.01, 0)},
+      0.03, mass, g);
   lid.place_members(p, 0.0);
   auto expect_same = [&](const char* when, int step) {
     for (std::size_t k = 0; k < 4; ++k) {
@@ -137,7 +137,8 @@ TEST(VerticalSlider, MemberStateIsWhatTheArraysHold) {
   };
   expect_same("placed", 0);
   for (int step = 1; step <= 50; ++step) {
-    for (std::size_t k = 0; k < 4; ++k) p.f[k] = Vec3(0.1, -0.2, 0.003 * static_cast<double>(k) + 0.01 * step);
+    for (std::size_t k = 0; k < 4; ++k)
+      p.f[k] = Vec3(0.1, -0.2, 0.003 * static_cast<double>(k) + 0.01 * step);
     lid.initial_integrate(p, 1e-5, 1e-5 * step);
     expect_same("after initial_integrate", step);
     lid.final_integrate(p, 1e-5, 1e-5 * step);

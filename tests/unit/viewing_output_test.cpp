@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
 #include "convert/container_surface.hpp"
+#include "convert/lammps_dump.hpp"
+#include "core/errors.hpp"
 #include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
-#include "convert/lammps_dump.hpp"
 #include "scratch_dir_fixture.hpp"
 
 namespace vibro::io {
@@ -155,7 +155,9 @@ TEST_F(ViewingOutputTest, SnapshotTypesFollowTheBodyNamesNotTheirOrder) {
   }
   EXPECT_EQ(read_particle_integers(file, "species", "snapshots"),
             (std::vector<std::int64_t>{3, 1, 3}));
-  EXPECT_EQ(convert::write_lammps_dump(file, path("snap.dump"), -1e300, 1e300, convert::DumpSource::kSnapshots), 1);
+  EXPECT_EQ(convert::write_lammps_dump(file, path("snap.dump"), -1e300, 1e300,
+                                       convert::DumpSource::kSnapshots),
+            1);
   const auto frames = parse_dump(path("snap.dump"));
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].at(1)[1], 3);
@@ -165,7 +167,8 @@ TEST_F(ViewingOutputTest, SnapshotTypesFollowTheBodyNamesNotTheirOrder) {
   EXPECT_THROW(convert::write_lammps_dump(file, path("none.dump")), InputError);
   write_split_run(path("run.h5"));
   try {
-    convert::write_lammps_dump(path("run.h5"), path("none.dump"), -1e300, 1e300, convert::DumpSource::kSnapshots);
+    convert::write_lammps_dump(path("run.h5"), path("none.dump"), -1e300, 1e300,
+                               convert::DumpSource::kSnapshots);
     ADD_FAILURE() << "no error for a file without snapshots";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("output.snapshots"), std::string::npos) << e.what();
@@ -201,7 +204,7 @@ TEST_F(ViewingOutputTest, XdmfReferencesResolveFromAnyFolder) {
   // Beside the file, in another branch of the tree, and with a detour in the HDF5 path.
   convert::write_xdmf_sidecar(h5.string(), (dir_ / "runs" / "run.xdmf").string());
   convert::write_xdmf_sidecar((dir_ / "views" / ".." / "runs" / "run.h5").string(),
-                     (dir_ / "views" / "deep" / "run.xdmf").string());
+                              (dir_ / "views" / "deep" / "run.xdmf").string());
   expect_references_resolve(dir_ / "runs" / "run.xdmf", h5);
   expect_references_resolve(dir_ / "views" / "deep" / "run.xdmf", h5);
   EXPECT_EQ(convert::xdmf_reference(h5.string(), (dir_ / "views" / "deep" / "v.xdmf").string()),

@@ -20,7 +20,8 @@ const std::string kRoot = VIBRO_SOURCE_DIR;
 const std::string kBed = kRoot + "/reference/lammps/shaken_bed_500";
 
 TEST(LammpsShakenBed, TrajectoryAgreesForFirst2000Steps) {
-  const config::DemConfig cfg = config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
+  const config::DemConfig cfg =
+      config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/shaken_bed_500.yaml");
   auto sim = scenes::build_scene(cfg);
   const auto rows = read_reference_trajectory(kBed + "/trajectory_all.csv");
   std::map<std::int64_t, std::size_t> index_of;
@@ -97,9 +98,10 @@ TEST(LammpsShakenBed, StatisticsAgreeWithinRunToRunSpread) {
   for (int q = 0; q < 4; ++q) {
     const double diff = sample_mean(vibro[q]) - sample_mean(lammps[q]);
     const double se = pooled_standard_error(vibro[q], lammps[q]);
-    std::cout << keys[q] << ": vibro " << sample_mean(vibro[q]) << " +- " << std::sqrt(sample_variance(vibro[q]))
-              << " (std of 5 runs), LAMMPS " << sample_mean(lammps[q]) << " +- "
-              << std::sqrt(sample_variance(lammps[q])) << "; difference " << diff / se << " standard errors\n";
+    std::cout << keys[q] << ": vibro " << sample_mean(vibro[q]) << " +- "
+              << std::sqrt(sample_variance(vibro[q])) << " (std of 5 runs), LAMMPS "
+              << sample_mean(lammps[q]) << " +- " << std::sqrt(sample_variance(lammps[q]))
+              << "; difference " << diff / se << " standard errors\n";
     // Student t with 8 degrees of freedom: |t| < 3.5 holds with probability 99.2 % when both
     // codes sample the same distribution.
     EXPECT_LT(std::fabs(diff), 3.5 * se) << keys[q];
@@ -107,7 +109,8 @@ TEST(LammpsShakenBed, StatisticsAgreeWithinRunToRunSpread) {
 }
 
 TEST(LammpsShakenBed, EnergyBalanceClosesAndMatchesLammps) {
-  const config::DemConfig cfg = config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/energy_shaken_bed.yaml");
+  const config::DemConfig cfg =
+      config::load_dem_config(kRoot + "/reference/lammps/vibro_configs/energy_shaken_bed.yaml");
   auto sim = scenes::build_scene(cfg);
   const double ke0 = sim->kinetic_energy_translational() + sim->kinetic_energy_rotational();
   const double pe0 = sim->gravitational_energy();
@@ -115,7 +118,8 @@ TEST(LammpsShakenBed, EnergyBalanceClosesAndMatchesLammps) {
   const EnergyLedger& L = sim->ledger();
   const double ke = sim->kinetic_energy_translational() + sim->kinetic_energy_rotational();
   // Exact discrete identity of velocity Verlet: round-off only (1e-12 of the works' size).
-  const double works = std::fabs(L.work_gravity) + std::fabs(L.work_pair) + std::fabs(L.work_wall_contact);
+  const double works =
+      std::fabs(L.work_gravity) + std::fabs(L.work_pair) + std::fabs(L.work_wall_contact);
   EXPECT_NEAR(ke - ke0, L.work_gravity + L.work_pair + L.work_wall_contact, 1e-12 * works);
 
   // LAMMPS' last row: W_walls and dissipation = W - d(KE + PE + E_el) at t = 0.2 s.
@@ -132,7 +136,8 @@ TEST(LammpsShakenBed, EnergyBalanceClosesAndMatchesLammps) {
   const double vibro_w = L.work_walls_injected, vibro_d = sim->dissipated_energy();
   std::cout << "energy over 0.2 s: W_walls vibro " << vibro_w << " J, LAMMPS " << lammps_w
             << " J; dissipated vibro " << vibro_d << " J, LAMMPS " << lammps_d
-            << " J; gravity work vs -dPE: " << L.work_gravity << " vs " << -(sim->gravitational_energy() - pe0) << "\n";
+            << " J; gravity work vs -dPE: " << L.work_gravity << " vs "
+            << -(sim->gravitational_energy() - pe0) << "\n";
   // Integrals over 40 drive periods of a chaotic bed: the two runs decorrelate after ~2000
   // steps, so they agree statistically; KE/grain varies by 0.4 % between runs, wall work is a
   // sum of ~40 periods of injected energy: 3 % covers the measured spread with margin.

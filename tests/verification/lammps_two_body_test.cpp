@@ -24,8 +24,8 @@ TEST_P(LammpsTwoBody, TrajectoryMatchesLammps) {
       replay_against_reference(root + "/reference/lammps/vibro_configs/" + c.name + ".yaml",
                                root + "/reference/lammps/" + c.name + "/trajectory.csv");
   std::cout << c.name << ": rows " << d.compared_rows << "  rel dev x " << d.rel[0] << "  v "
-            << d.rel[1] << "  omega " << d.rel[2] << "  f " << d.rel[3] << "  torque "
-            << d.rel[4] << "\n";
+            << d.rel[1] << "  omega " << d.rel[2] << "  f " << d.rel[3] << "  torque " << d.rel[4]
+            << "\n";
   ASSERT_GT(d.compared_rows, 100);
   for (int g = 0; g < 5; ++g) EXPECT_LT(d.rel[g], c.tolerance) << "quantity group " << g;
 }
@@ -47,7 +47,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(LammpsTwoBodyComparator, DetectsPerturbedPhysics) {
   const std::string root = VIBRO_SOURCE_DIR;
   const std::string csv = root + "/reference/lammps/oblique_sliding/trajectory.csv";
-  config::DemConfig cfg = config::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
+  config::DemConfig cfg =
+      config::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");
   cfg.material.kn *= 1.0 + 1e-6;
   EXPECT_GT(replay_against_reference(cfg, csv).worst(), 1e-8);
   cfg = config::load_dem_config(root + "/reference/lammps/vibro_configs/oblique_sliding.yaml");

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <memory>
 
-#include "state/checkpoint_state.hpp"
-#include "engine/simulation.hpp"
 #include "config/dem_config.hpp"
+#include "engine/simulation.hpp"
 #include "scenes/scene_builder.hpp"
+#include "state/checkpoint_state.hpp"
 
 namespace vibro {
 
@@ -22,8 +22,8 @@ struct StraightAndResumed {
 
 // `before` steps, a checkpoint, a fresh scene restored from it, `after` more steps; the
 // straight run takes before + after steps.
-inline StraightAndResumed run_straight_and_resumed(const config::DemConfig& cfg, std::int64_t before,
-                                                   std::int64_t after) {
+inline StraightAndResumed run_straight_and_resumed(const config::DemConfig& cfg,
+                                                   std::int64_t before, std::int64_t after) {
   StraightAndResumed out;
   out.straight = scenes::build_scene(cfg);
   out.straight->run(before + after);

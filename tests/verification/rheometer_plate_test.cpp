@@ -2,6 +2,7 @@
 // rheometer_test.cpp (600 grains, R = 22 mm): one pour settled under the plate, shared by all
 // tests, then short runs from it. The whole file takes ~15 s.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,16 +10,15 @@
 #include <map>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "bodies/plate_lid.hpp"
-#include "core/errors.hpp"
 #include "config/dem_config.hpp"
 #include "convert/lammps_export.hpp"
+#include "core/errors.hpp"
+#include "restart_check.hpp"
 #include "run/dem_run.hpp"
 #include "scenes/rheometer.hpp"
 #include "scenes/scene_builder.hpp"
-#include "restart_check.hpp"
 
 namespace vibro {
 namespace {
@@ -63,10 +63,10 @@ std::string run_yaml(double amplitude_m, double frequency_hz, double torque_n_m,
 class RheometerPlate : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scenes::build_scene(config::parse_dem_config(scene_yaml(kPrepare) + "  save_packing: " +
-                                         packing_path() +
-                                         "\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n",
-                                     "."));
+    scenes::build_scene(
+        config::parse_dem_config(scene_yaml(kPrepare) + "  save_packing: " + packing_path() +
+                                     "\ntime: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n",
+                                 "."));
   }
   static void TearDownTestSuite() {
     std::error_code ignored;
@@ -124,9 +124,8 @@ TEST_F(RheometerPlate, EnergyLedgerClosesWithThePlate) {
                         "output: {every: 100000, observe_every: 50, trajectory: false, "
                         "energy: true}\n"),
                "ledger");
-  std::cout << "ledger with the plate: max relative residual "
-            << v["ledger_max_relative_residual"] << ", lid force " << v["lid_contact_force_mean"]
-            << " N\n";
+  std::cout << "ledger with the plate: max relative residual " << v["ledger_max_relative_residual"]
+            << ", lid force " << v["lid_contact_force_mean"] << " N\n";
   // Exact discrete identities summed over ~600 grains and 5e3 steps: round-off only.
   EXPECT_LT(v["ledger_max_relative_residual"], 1e-12);
   EXPECT_GT(v["dissipated_energy"], 0.0);
@@ -136,14 +135,14 @@ TEST_F(RheometerPlate, EnergyLedgerClosesWithThePlate) {
 // reaction and wall-list reference) and the grain-plate tangential histories.
 TEST_F(RheometerPlate, CheckpointRestartIsBitwise) {
   const config::DemConfig cfg = config::parse_dem_config(
-      run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"),
-      ".");
+      run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"), ".");
   const auto [straight, resumed] = run_straight_and_resumed(cfg, 700, 800);
   expect_same_particles(*straight, *resumed);
   if (HasFatalFailure()) return;
   EXPECT_EQ(scenes::find_lid(*straight)->z(), scenes::find_lid(*resumed)->z());
   EXPECT_EQ(scenes::find_lid(*straight)->vz(), scenes::find_lid(*resumed)->vz());
-  EXPECT_EQ(scenes::find_lid(*straight)->contact_force_z(), scenes::find_lid(*resumed)->contact_force_z());
+  EXPECT_EQ(scenes::find_lid(*straight)->contact_force_z(),
+            scenes::find_lid(*resumed)->contact_force_z());
   EXPECT_EQ(scenes::find_vane(*straight)->angle(), scenes::find_vane(*resumed)->angle());
   EXPECT_EQ(straight->ledger().work_body_contacts, resumed->ledger().work_body_contacts);
 }
@@ -152,8 +151,7 @@ TEST_F(RheometerPlate, CheckpointRestartIsBitwise) {
 // thread count, and equal to the one-thread run up to the order of the sums.
 TEST_F(RheometerPlate, ThreadedReactionMatchesOneThread) {
   const config::DemConfig cfg = config::parse_dem_config(
-      run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"),
-      ".");
+      run_yaml(2.0e-4, 50.0, 0.006, "time: {dt: 1.0e-5, transient: 0.01, measure: 0.01}\n"), ".");
   auto one = scenes::build_scene(cfg);
   auto two_a = scenes::build_scene(cfg, {}, 2);
   auto two_b = scenes::build_scene(cfg, {}, 2);
@@ -180,8 +178,8 @@ TEST_F(RheometerPlate, ShakenBedTurnsTheVane) {
                         "energy: false}\n"),
                "shaken");
   std::cout << "plate lid, A = 0.2 mm, f = 50 Hz: <Omega> = " << v["mean_omega_deg_s"] << " +- "
-            << v["mean_omega_stderr_deg_s"] << " deg/s, K = " << v["K"] << " J (Kp "
-            << v["Kp"] << "), lid z " << v["lid_z_mean"] << " m\n";
+            << v["mean_omega_stderr_deg_s"] << " deg/s, K = " << v["K"] << " J (Kp " << v["Kp"]
+            << "), lid z " << v["lid_z_mean"] << " m\n";
   EXPECT_GT(v["mean_omega_deg_s"], 10.0);
   EXPECT_GT(v["K"], 1e-3 * v["Kp"]);
 }

@@ -1,7 +1,10 @@
 // Physics sanity checks of the rheometer scene in a reduced apparatus (600 grains, R = 22 mm,
 // the seed's 10 x 4 vane and torque): one pour shared by all tests, then short runs from the
 // saved packing. Each run is 0.2 s (2e4 steps, ~1 s); the whole file takes ~10 s.
+#include "scenes/rheometer.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -11,15 +14,13 @@
 #include <numbers>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
-#include "core/errors.hpp"
 #include "config/dem_config.hpp"
+#include "core/errors.hpp"
+#include "restart_check.hpp"
 #include "run/dem_run.hpp"
-#include "scenes/rheometer.hpp"
 #include "scenes/rheometer_packing.hpp"
 #include "scenes/scene_builder.hpp"
-#include "restart_check.hpp"
 
 namespace vibro {
 namespace {
@@ -76,10 +77,10 @@ class Rheometer : public ::testing::Test {
     opt.out_path = (work_dir() / (name + ".h5")).string();
     auto v = run::run_dem(config::parse_dem_config(y.str(), "."), opt).values;
     std::cout << name << ": <Omega> = " << v["mean_omega_deg_s"] << " +- "
-              << v["mean_omega_stderr_deg_s"] << " deg/s, final angle "
-              << v["vane_final_angle_deg"] << " deg, K = " << v["K"] << " J, K_container = "
-              << v["K_container"] << " J, Kp = " << v["Kp"] << " J, lid force "
-              << v["lid_contact_force_mean"] << " N vs weight " << v["lid_weight"] << " N\n";
+              << v["mean_omega_stderr_deg_s"] << " deg/s, final angle " << v["vane_final_angle_deg"]
+              << " deg, K = " << v["K"] << " J, K_container = " << v["K_container"]
+              << " J, Kp = " << v["Kp"] << " J, lid force " << v["lid_contact_force_mean"]
+              << " N vs weight " << v["lid_weight"] << " N\n";
     return v;
   }
 };
@@ -105,9 +106,11 @@ TEST_F(Rheometer, StrongVibrationTurnsTheVane) {
 
 TEST_F(Rheometer, StaticBedCarriesTheLidsWeight) {
   auto v = run(0.0, 100.0, 0.0, "lid");
-  const double weight = scenes::rheometer_lid_mass(config::parse_dem_config(scene_yaml("") +
-                                               "time: {transient: 1, measure: 1}\n", ".").rheo,
-                                           Vec3(0, 0, -9.81)) * 9.81;
+  const double weight =
+      scenes::rheometer_lid_mass(
+          config::parse_dem_config(scene_yaml("") + "time: {transient: 1, measure: 1}\n", ".").rheo,
+          Vec3(0, 0, -9.81)) *
+      9.81;
   EXPECT_NEAR(v["lid_weight"], weight, 1e-12 * weight);
   // After settling the grains push the lid up with its weight M g (measured to 4e-5; the
   // residual is the lid's slow creep on the bed); 1 % is the required accuracy.
@@ -139,7 +142,8 @@ TEST_F(Rheometer, RunFromAPackingIsDeterministic) {
 TEST_F(Rheometer, PackingIsListedAlongXAndTheOrderIsALabelling) {
   const config::DemConfig base =
       config::parse_dem_config(scene_yaml("") + "time: {transient: 1, measure: 1}\n", ".");
-  const scenes::RheometerPacking packing = scenes::read_rheometer_packing(packing_path(), base.rheo);
+  const scenes::RheometerPacking packing =
+      scenes::read_rheometer_packing(packing_path(), base.rheo);
   const ParticleState& g = packing.grains;
   ASSERT_EQ(g.size(), 600u);
   for (std::size_t i = 0; i < g.size(); ++i) {
@@ -168,9 +172,8 @@ TEST_F(Rheometer, PackingIsListedAlongXAndTheOrderIsALabelling) {
   auto a = run_from(packing_path(), "order_x");
   auto b = run_from(reversed_path, "order_reversed");
   auto rel = [&](const char* key) { return std::abs(a[key] - b[key]) / std::abs(a[key]); };
-  std::cout << "listed along x against reversed, relative differences: K " << rel("K")
-            << ", lid z " << rel("lid_z_mean") << ", <Omega> " << rel("mean_omega_deg_s")
-            << "\n";
+  std::cout << "listed along x against reversed, relative differences: K " << rel("K") << ", lid z "
+            << rel("lid_z_mean") << ", <Omega> " << rel("mean_omega_deg_s") << "\n";
   // Sums in another order differ by round-off, which the bed's chaos amplifies: over these 500
   // steps measured 5e-15 (K), 2e-16 (lid z), 3e-15 (<Omega>). 1e-10 leaves four decades for
   // other compilers and instruction sets; a contact missed or counted twice in either order
@@ -242,7 +245,6 @@ TEST(RheometerScene, ShallowBedFailsTheImmersionCheck) {
   }
 }
 
-
 // The energy ledger closes with the bodies in: the change of kinetic energy of grains, lid and
 // vane equals the works of gravity, contacts, bodies' contact loads, lid weight and vane torque.
 TEST_F(Rheometer, EnergyLedgerClosesWithBodies) {
@@ -273,13 +275,13 @@ TEST_F(Rheometer, CheckpointRestartIsBitwiseWithBodies) {
   EXPECT_EQ(scenes::find_lid(*straight)->z(), scenes::find_lid(*resumed)->z());
 }
 
-
 // The seed's wall-power variant (its Appendix B, Figure 6): no lid, no vane, walls without
 // tangential forces. The scene then holds free grains only, the walls inject energy, and the
 // lab-frame agitation is that of a driven bed.
 TEST_F(Rheometer, WallPowerVariantWithoutLidVaneAndWallFriction) {
   std::ostringstream y;
-  y << "scene:\n  kind: rheometer\n  vane: false\n" << kGeometry
+  y << "scene:\n  kind: rheometer\n  vane: false\n"
+    << kGeometry
     << "  container: {disk_radius: 0.005, cone_height: 0.007, radius: 0.022, height: 0.07,"
        " friction: false}\n";
   std::string yaml = y.str();
