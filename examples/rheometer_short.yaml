@@ -1,5 +1,5 @@
-# A short vane-rheometer run in the seed's apparatus (SPEC section 2, every dimension at its
-# default): 2600 grains poured above the funnel around the vane, settled, compacted by strong
+# A short vane-rheometer run in the seed's apparatus (docs/model.md, Apparatus; every dimension
+# at its default): 2600 grains poured above the funnel around the vane, settled, compacted by strong
 # shaking, the lid (p = 92 Pa) dropped on the bed; then the container is shaken at A = 58 um,
 # f = 100 Hz (Gamma = 2.3) with the torque T = 0.006 N m on the vane for t0 + T = 0.1 + 0.4 s
 # (the seed runs 13 + 33 s). SI units throughout.

@@ -1,4 +1,4 @@
-# The seed paper's claims as checks (SPEC section 6). Each check names its data table, the
+# The seed paper's claims as checks (docs/model.md, Claims). Each check names its data table, the
 # measured quantity and the tolerance; workflow/scripts/verify_claims.py evaluates them and
 # writes the verdict: holds, fails, or insufficient data (the table is missing or too small).
 # Nothing here states a verdict. DEM tables: results/<scale>/tables/ (rules/dem.smk, figures_dem.smk).

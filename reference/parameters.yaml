@@ -1,6 +1,6 @@
 # Model parameters of the report and README (one source for both): value, unit, meaning and
 # where the value comes from.
-#   source: seed     - stated by the seed paper (or its specification, SPEC)
+#   source: seed     - stated by the seed paper (docs/model.md)
 #           assumed  - our choice where the seed is silent (docs/rheometer.md marks these)
 # Rows come from docs/rheometer.md's table, src/contact/material.hpp, docs/twoblock.md and the
 # workflow configs (workflow/config/*.yaml: dt, t0, T). Where docs/rheometer.md leaves a row

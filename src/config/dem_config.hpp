@@ -31,8 +31,8 @@ struct ShakenBoxSpec {
   double settle_time_s = 0.2;
 };
 
-// scene.kind: rheometer — the seed's vane rheometer (SPEC section 2). Every dimension is a
-// config key; the defaults are the SPEC's (several of them assumed there).
+// scene.kind: rheometer — the seed's vane rheometer (docs/model.md, Apparatus). Every dimension
+// is a config key; the defaults are docs/model.md's (several of them assumed there).
 struct RheometerSpec {
   // Drive of the measuring run dz = A sin(2 pi f t) and the confining pressure p = M g / (pi R^2).
   double amplitude_m = 0.0;

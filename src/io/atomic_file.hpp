@@ -1,5 +1,5 @@
 #pragma once
-// Atomic output files (DESIGN.md CLI contract: a failed run never leaves its output behind).
+// Atomic output files (docs/architecture.md, Command line: a failed run leaves no output).
 // Everything is written to `<path>.partial`, which is renamed onto `<path>` only once complete;
 // rename(2) within one directory is atomic, so readers see either no file or the whole file.
 #include <fstream>

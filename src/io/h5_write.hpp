@@ -1,8 +1,8 @@
 #pragma once
 // Building blocks for HDF5 files that can be checked byte for byte: every group and dataset is
 // created without object timestamps (H5MD recommends them, but two identical runs would then
-// differ; STYLE.md "Outputs that can be checked byte for byte"). Strings are fixed-length,
-// null-terminated UTF-8, as H5MD asks. Failures throw RuntimeFailure naming `file`.
+// differ; docs/architecture.md, "Outputs that can be checked byte for byte"). Strings are
+// fixed-length, null-terminated UTF-8, as H5MD asks. Failures throw RuntimeFailure naming `file`.
 #include <hdf5.h>
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The DEM run's output file in the H5MD 1.1 layout (DESIGN.md "HDF5 output"):
+// The DEM run's output file in the H5MD 1.1 layout (docs/architecture.md, "Output file"):
 //   /h5md                      version = [1, 1]; author/name; creator/{name, version}
 //   /particles/grains/box      dimension = 3, boundary = [none, none, none] (walls, no periodicity)
 //   /particles/grains/{position,velocity,angular_velocity}/{value [frames][N][3], step, time}

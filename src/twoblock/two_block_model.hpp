@@ -7,7 +7,7 @@
 //   top spring:    compression c2 = max(0, l0 - (z_t - z)),   force -F2 on the particle,
 //                                                             force +F2 on the top plate.
 // Two spring laws (identical for beta = 1), for a spring of length d = l0 - c < l0:
-//   kCompression: F = k c^beta                 (SPEC section 4; a Hertz contact for beta = 3/2)
+//   kCompression: F = k c^beta                 (docs/model.md, Two-block model; Hertz: beta 3/2)
 //   kLength:      F = k (l0^beta - |d|^beta sign(d))   (seed appendix C: the spring term
 //                 k |z - z_t|^beta sign(z - z_t) plus the reaction N = k l0^beta; in
 //                 y = (d - l0) / l0 it is -k l0^beta (beta y + (3/8) y^2 + ...), the seed's

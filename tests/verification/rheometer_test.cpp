@@ -221,7 +221,7 @@ TEST(RheometerConfig, BadValuesNameTheirKey) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
-  // The defaults are the SPEC's.
+  // The defaults are docs/model.md's.
   const config::DemConfig c = config::parse_dem_config(base + time, ".");
   EXPECT_EQ(c.rheo.count, 2600);
   EXPECT_EQ(c.rheo.pressure_pa, 92.0);

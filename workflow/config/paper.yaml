@@ -1,4 +1,4 @@
-# Paper scale: the seed's full grids (SPEC section 5b; grids marked "assumed" there are ours).
+# Paper scale: the seed's full grids (docs/model.md, Sweeps; grids marked "assumed" there are ours).
 # Two-block model: denser grids than the examples in workflow/config/twoblock/ (minutes on 2 cores).
 # DEM (Figures 1-6): the full sweeps with t0 = 13 s and T = 33 s and 3 seeds: a cluster job
 # (`--profile workflow/profiles/slurm`; cost in core-hours in workflow/README.md).
@@ -47,7 +47,7 @@ dem:
   threads: auto
   thread_probe: {steps: 4000, rounds: 3}
   checkpoint_every: 500000   # steps; a killed run resumes from its last checkpoint
-  # The seed's t0 = 13 s and T = 33 s, 3 independent packings, SPEC section 5b's grids.
+  # The seed's t0 = 13 s and T = 33 s, 3 independent packings, the grids of docs/model.md, Sweeps.
   # The preparation: the compacting shaken pour (1 mm at 50 Hz for 0.5 s, tapered off over 8 s;
   # solid fraction 0.57 against 0.54-0.55 without it). Chosen from the convergence study at the
   # seed's windows (reference/convergence/README.md): K differs by 15 % (26 um, 300 Hz) and

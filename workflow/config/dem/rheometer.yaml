@@ -1,6 +1,7 @@
-# Base vibro config of every DEM job of the workflow (the seed's apparatus, SPEC defaults; SI
-# units). workflow/scripts/make_dem_config.py fills in, per job: the variant (vane, lid, wall
-# friction), A, f, p, the seed, the packing, t0 and T from the scale's config (section dem).
+# Base vibro config of every DEM job of the workflow (the seed's apparatus, the defaults of
+# docs/model.md; SI units). workflow/scripts/make_dem_config.py fills in, per job: the variant
+# (vane, lid, wall friction), A, f, p, the seed, the packing, t0 and T from the scale's config
+# (section dem).
 scene:
   kind: rheometer
   torque: 0.006

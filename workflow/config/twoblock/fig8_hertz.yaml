@@ -1,5 +1,5 @@
 # Seed Figure 8 (hertz contacts): mu_min over A for the seed's two F_P, 0.1 and 0.001 (caption of
-# seed Figure 8; SPEC section 5 item 8). The seed gives no A or f grid: A spans 1e-4 to 1 (4 per
+# seed Figure 8; docs/model.md, Figures, item 8). The seed gives no A or f grid: A spans 1e-4 to 1 (4 per
 # decade), so that both curves run from the plateau mu_min = 1 down to mu_min < 0.1.
 # Run: vibro twoblock workflow/config/twoblock/fig8_hertz.yaml --mu-min --out fig8_hertz.csv
 model: {kind: two_block, beta: 1.5, spring: compression, k1: 1, k2: 1, gamma: 5, l0: 1, mass: 1}
