@@ -300,7 +300,7 @@ properties:
           lid_z: {$ref: "#/definitions/positive_number"}
 
   speed:
-    description: speed against error (rules/speed.smk; SPEC section 7)
+    description: speed against error (rules/speed.smk; docs/model.md, Speed against error)
     type: object
     additionalProperties: false
     required: [point, time, dt_s, skin_m, lid, impact_speeds_m_s]
