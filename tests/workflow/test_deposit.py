@@ -1,5 +1,6 @@
 """The deposit: MANIFEST.sha256 lists every file with its digest; .zenodo.json and CITATION.cff
-against their schemas (and against each other, the LICENSE and the CMake version)."""
+against their schemas (and against each other, the LICENSE and the VERSION file); the deposit
+check's version comparison and its warning about placeholder creators."""
 import hashlib
 import json
 import re
@@ -121,10 +122,61 @@ def test_citation_schema_catches_mistakes():
 
 
 def test_metadata_agree_with_each_other_and_the_build():
-    version = re.search(r"project\(vibro VERSION ([0-9.]+)",
-                        (REPO / "CMakeLists.txt").read_text())[1]
+    version = (REPO / "VERSION").read_text().splitlines()[0].strip()   # the one source
+    assert deposit.repo_version() == version
     assert ZENODO["version"] == str(CFF["version"]) == version
     assert ZENODO["license"] == CFF["license"] == "MIT"
     assert (REPO / "LICENSE").read_text().startswith("MIT License")
     assert "vibro developers" in (REPO / "LICENSE").read_text()
     assert [c["name"] for c in ZENODO["creators"]] == [a["name"] for a in CFF["authors"]]
+
+
+def deposit_with_metadata(tmp_path, zenodo, cff):
+    """A deposit holding the given .zenodo.json and CITATION.cff (dicts), built by deposit.py."""
+    src = tmp_path / "meta"
+    src.mkdir()
+    (src / ".zenodo.json").write_text(json.dumps(zenodo))
+    (src / "CITATION.cff").write_text(yaml.safe_dump(cff))
+    out = tmp_path / "deposit"
+    cmd = [sys.executable, str(SCRIPTS / "deposit.py"), "--out", str(out), "--file",
+           f".zenodo.json={src}/.zenodo.json", f"CITATION.cff={src}/CITATION.cff",
+           "--text", "README.txt=hello"]
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    return out
+
+
+def check_deposit(out):
+    return subprocess.run([sys.executable, str(SCRIPTS / "deposit.py"), "--check", str(out)],
+                          capture_output=True, text=True, timeout=60)
+
+
+def test_check_warns_but_passes_while_the_creators_are_the_placeholder(tmp_path):
+    assert [c["name"] for c in ZENODO["creators"]] == ["vibro developers"]  # as committed
+    out = deposit_with_metadata(tmp_path, ZENODO, CFF)
+    run = check_deposit(out)
+    assert run.returncode == 0, run.stderr
+    assert "warning" in run.stderr and "placeholder 'vibro developers'" in run.stderr
+    assert ".zenodo.json" in run.stderr and "CITATION.cff" in run.stderr
+    assert f"version {deposit.repo_version()}" in run.stdout
+
+
+def test_check_is_quiet_once_the_creators_are_real_people(tmp_path):
+    zenodo = dict(ZENODO, creators=[{"name": "Doe, Jane", "affiliation": "Somewhere"}])
+    cff = dict(CFF, authors=[{"family-names": "Doe", "given-names": "Jane"}])
+    run = check_deposit(deposit_with_metadata(tmp_path, zenodo, cff))
+    assert run.returncode == 0, run.stderr
+    assert "warning" not in run.stderr
+    assert deposit.creator_warnings(tmp_path / "deposit") == []
+
+
+def test_check_refuses_a_version_other_than_the_version_file(tmp_path):
+    out = deposit_with_metadata(tmp_path, dict(ZENODO, version="9.9.9"), CFF)
+    run = check_deposit(out)
+    assert run.returncode == 1
+    assert ".zenodo.json: version '9.9.9'" in run.stderr and "VERSION" in run.stderr
+    other = tmp_path / "VERSION"
+    other.write_text("9.9.9\n")
+    problems = deposit.check(out, version_file=other)
+    assert problems == [f"CITATION.cff: version {CFF['version']!r}, expected '9.9.9' "
+                        "(the VERSION file)"]

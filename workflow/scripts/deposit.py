@@ -18,13 +18,17 @@ MANIFEST.sha256 (sha256sum format, sorted, every file but itself) is written las
 resolves with its digest; no file holds an absolute path of the machine that made it (the
 working directory, the repository root, $HOME); every path a vibro config in it names
 (scene.packing, scene.save_packing, scene.particles_file) is relative and resolves to a file
-of the deposit. Exit 1 with every problem listed.
+of the deposit; .zenodo.json and CITATION.cff carry the version of the top-level VERSION file.
+Exit 1 with every problem listed. Creators that are still the placeholder "vibro developers"
+are only warned about: put your own names and affiliations in .zenodo.json and CITATION.cff
+before uploading.
 """
 import argparse
 import sys
 from pathlib import Path
 
-from lib.deposit import MANIFEST, DepositError, split_pair, build, check, plan
+from lib.deposit import (MANIFEST, DepositError, split_pair, build, check, creator_warnings,
+                         plan, repo_version)
 
 
 def main(argv=None):
@@ -40,10 +44,13 @@ def main(argv=None):
         problems = check(a.check)
         for msg in problems:
             print(f"deposit: {a.check}: {msg}", file=sys.stderr)
+        for msg in creator_warnings(a.check):
+            print(f"deposit: {a.check}: warning: {msg}", file=sys.stderr)
         if problems:
             return 1
         n = len((Path(a.check) / MANIFEST).read_text().splitlines())
-        print(f"deposit: {a.check}: {n} files, every entry resolves, no absolute path")
+        print(f"deposit: {a.check}: {n} files, every entry resolves, no absolute path, "
+              f"version {repo_version()}")
         return 0
     if not a.out:
         p.error("--out DIR is required (or --check DIR)")

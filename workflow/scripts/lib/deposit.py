@@ -17,7 +17,11 @@ MANIFEST.sha256 (sha256sum format, sorted, every file but itself) is written las
 resolves with its digest; no file holds an absolute path of the machine that made it (the
 working directory, the repository root, $HOME); every path a vibro config in it names
 (scene.packing, scene.save_packing, scene.particles_file) is relative and resolves to a file
-of the deposit. Exit 1 with every problem listed.
+of the deposit; the version of its .zenodo.json and CITATION.cff is the checkout's, the first
+line of the top-level VERSION file (the one source of the version). Exit 1 with every problem
+listed. Creators that are still the placeholder "vibro developers" are a warning, not a
+problem: the person making a deposit puts their own names and affiliations in .zenodo.json and
+CITATION.cff before uploading it.
 """
 import glob
 import os
@@ -28,6 +32,8 @@ from pathlib import Path
 from .wfio import REPO, sha256_of
 
 MANIFEST = "MANIFEST.sha256"
+VERSION_FILE = REPO / "VERSION"
+PLACEHOLDER_CREATORS = {"vibro developers"}
 
 
 class DepositError(ValueError):
@@ -128,11 +134,66 @@ def machine_paths():
     return sorted(p for p in paths if len(p) > 1)
 
 
-def check(folder):
+def repo_version(version_file=None):
+    """The version of the checkout: the first line of VERSION (the one source of the number)."""
+    return Path(version_file or VERSION_FILE).read_text().splitlines()[0].strip()
+
+
+def _metadata(folder):
+    """{name: parsed document} of the deposit's top-level .zenodo.json and CITATION.cff."""
+    import json
+    import yaml
+    docs = {}
+    for name, load in ((".zenodo.json", json.loads), ("CITATION.cff", yaml.safe_load)):
+        path = Path(folder) / name
+        if path.is_file():
+            try:
+                docs[name] = load(path.read_text())
+            except (ValueError, yaml.YAMLError):  # json.JSONDecodeError is a ValueError
+                docs[name] = None
+    return docs
+
+
+def _creator_names(name, doc):
+    people = doc.get("creators" if name == ".zenodo.json" else "authors", []) or []
+    return [str(p.get("name") or " ".join(filter(None, [p.get("given-names"),
+                                                        p.get("family-names")])))
+            for p in people if isinstance(p, dict)]
+
+
+def version_problems(folder, version_file=None):
+    """The deposit's .zenodo.json and CITATION.cff must carry the version of VERSION."""
+    want = repo_version(version_file)
+    problems = []
+    for name, doc in _metadata(folder).items():
+        if not isinstance(doc, dict):
+            problems.append(f"{name} cannot be read")
+        elif str(doc.get("version")) != want:
+            problems.append(f"{name}: version {doc.get('version')!r}, expected {want!r} "
+                            f"(the VERSION file)")
+    return problems
+
+
+def creator_warnings(folder):
+    """Warnings while the creators of .zenodo.json or CITATION.cff are the placeholder."""
+    warnings = []
+    for name, doc in _metadata(folder).items():
+        if not isinstance(doc, dict):
+            continue
+        names = _creator_names(name, doc)
+        if not names or all(n.strip() in PLACEHOLDER_CREATORS for n in names):
+            key = "creators" if name == ".zenodo.json" else "authors"
+            warnings.append(f"{name}: the {key} are still the placeholder 'vibro developers': "
+                            f"put your own names and affiliations in .zenodo.json and "
+                            f"CITATION.cff before uploading")
+    return warnings
+
+
+def check(folder, version_file=None):
     """Problems of a finished deposit (an empty list when it is sound)."""
     import yaml
     folder = Path(folder)
-    problems = []
+    problems = version_problems(folder, version_file)
     manifest = folder / MANIFEST
     if not manifest.is_file():
         return [f"{manifest} is missing"]
