@@ -2,11 +2,12 @@
 include(GoogleTest)
 include(${CMAKE_SOURCE_DIR}/cmake/sanitize.cmake)
 function(vibro_add_test_dir dir label libs)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main vibro_warnings)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE VIBRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                VIBRO_BINARY="$<TARGET_FILE:vibro>")
     add_dependencies(${name} vibro)
@@ -15,9 +16,16 @@ function(vibro_add_test_dir dir label libs)
   endforeach()
 endfunction()
 
-vibro_add_test_dir(unit unit vibro_dem)
+# tests/unit mirrors src/: tests/unit/<layer>/<file>_test.cpp tests src/<layer>/<file>.
+# The two-block tests link only the two-block library (it does not need the DEM engine).
+vibro_add_test_dir(unit/twoblock unit vibro_twoblock)
+foreach(layer core state geometry motion contact neighbor bodies engine io config scenes observe
+        run convert)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer})
+    vibro_add_test_dir(unit/${layer} unit vibro_dem)
+  endif()
+endforeach()
 vibro_add_test_dir(verification verification vibro_dem)
-vibro_add_test_dir(twoblock unit vibro_twoblock)
 
 # Live LAMMPS reruns: only when lmp is installed.
 find_program(LMP_EXECUTABLE lmp)

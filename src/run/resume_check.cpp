@@ -53,7 +53,8 @@ void require_same_run(const RunState& saved, const config::DemConfig& config,
                      "text; restore the text or start afresh without --resume)");
   }
   // The thread count may differ: a run gives the same bits for any count (the engine's force
-  // sums have a fixed order, tests/unit/threads_test.cpp), so a resume may use another one.
+  // sums have a fixed order, tests/unit/engine/simulation_threads_test.cpp), so a resume may use
+  // another one.
 }
 
 }  // namespace vibro::run

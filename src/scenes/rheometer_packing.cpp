@@ -85,34 +85,31 @@ void write_rheometer_packing(const std::string& csv_path, const config::Rheomete
   out.commit();
 }
 
-RheometerPacking read_rheometer_packing(const std::string& csv_path,
-                                        const config::RheometerSpec& spec) {
-  const std::string side = packing_sidecar_path(csv_path);
-  if (!std::filesystem::exists(side)) {
-    throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
-                     side + "' is missing, expected a packing written by the rheometer scene");
+namespace {
+
+// A finite number at `key` of the map `n` of the sidecar `side`, or an InputError naming both.
+double sidecar_number(const std::string& side, const YAML::Node& n, const std::string& key) {
+  double v = 0.0;
+  try {
+    if (!n.IsMap() || !n[key] || !n[key].IsScalar()) throw InputError("");
+    v = n[key].as<double>();
+  } catch (const std::exception&) {
+    throw InputError("packing sidecar '" + side + "': key '" + key +
+                     "' is missing or not a number");
   }
-  const YAML::Node root = config::load_one_yaml_document(
-      io::read_input_text(side, "packing sidecar"), "packing sidecar '" + side + "'");
+  if (!std::isfinite(v)) {
+    throw InputError("packing sidecar '" + side + "': key '" + key + "' is '" + n[key].Scalar() +
+                     "', expected a finite number");
+  }
+  return v;
+}
+
+// A packing is only valid in the geometry it was prepared in.
+void check_packing_geometry(const std::string& side, const std::string& csv_path,
+                            const YAML::Node& geo, const config::RheometerSpec& spec) {
   auto number = [&](const YAML::Node& n, const std::string& key) {
-    double v = 0.0;
-    try {
-      if (!n.IsMap() || !n[key] || !n[key].IsScalar()) throw InputError("");
-      v = n[key].as<double>();
-    } catch (const std::exception&) {
-      throw InputError("packing sidecar '" + side + "': key '" + key +
-                       "' is missing or not a number");
-    }
-    if (!std::isfinite(v)) {
-      throw InputError("packing sidecar '" + side + "': key '" + key + "' is '" + n[key].Scalar() +
-                       "', expected a finite number");
-    }
-    return v;
+    return sidecar_number(side, n, key);
   };
-  if (!root.IsMap()) {
-    throw InputError("packing sidecar '" + side + "': expected a map with geometry and state");
-  }
-  const YAML::Node geo = root["geometry"];
   for (const auto& [k, want] : geometry_of(spec)) {
     const double have = number(geo, k);
     // Written with 17 digits, so a value from the same config reads back exactly; the
@@ -125,6 +122,11 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
       throw InputError(s.str());
     }
   }
+}
+
+// The lid the packing was settled under, which must be this config's.
+std::string check_packing_lid(const std::string& side, const std::string& csv_path,
+                              const YAML::Node& geo, const config::RheometerSpec& spec) {
   // Sidecars from before the plate lid have no lid.model: they were settled under spheres.
   std::string have_lid = "spheres";
   if (geo && geo["lid.model"]) {
@@ -139,8 +141,15 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
                      "', but the packing '" + csv_path + "' was settled under the " + have_lid +
                      " lid; prepare a packing with this lid model");
   }
-  RheometerPacking out;
-  const YAML::Node st = root["state"];
+  return have_lid;
+}
+
+// The lid's state at the end of the preparation, bounded to a settled lid in the container.
+void read_packing_state(const std::string& side, const YAML::Node& st,
+                        const config::RheometerSpec& spec, RheometerPacking& out) {
+  auto number = [&](const YAML::Node& n, const std::string& key) {
+    return sidecar_number(side, n, key);
+  };
   out.lid_z_m = number(st, "lid_z");
   out.lid_vz_m_s = number(st, "lid_vz");
   out.vane_angle_rad = number(st, "vane_angle");
@@ -162,6 +171,11 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
       << " m/s, expected a settled lid (|lid_vz| <= 1 m/s)";
     throw InputError(s.str());
   }
+}
+
+// The grains of the CSV: the configured count, each inside the container's bounding box.
+void read_packing_grains(const std::string& csv_path, const config::RheometerSpec& spec,
+                         RheometerPacking& out) {
   const auto list = io::read_particles_csv(csv_path);
   if (static_cast<std::int64_t>(list.size()) != spec.count) {
     throw InputError("packing '" + csv_path + "' holds " + std::to_string(list.size()) +
@@ -182,7 +196,15 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
         p.density_kg_m3 * 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m * p.radius_m;
     out.grains.add(p.id, p.x, p.v, p.omega, p.radius_m, m);
   }
-  const bool plate = have_lid == "plate";
+}
+
+// The packing metrics and the preparation it was made with, as recorded (or measured on load
+// for a sidecar from before the record).
+void read_packing_record(const std::string& side, const YAML::Node& root,
+                         const config::RheometerSpec& spec, bool plate, RheometerPacking& out) {
+  auto number = [&](const YAML::Node& n, const std::string& key) {
+    return sidecar_number(side, n, key);
+  };
   const YAML::Node rec = root["packing"];
   if (rec) {
     out.metrics.solid_fraction = number(rec, "solid_fraction");
@@ -211,6 +233,29 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
     pr.rest_time_s = number(prep, "rest_time");
     pr.lid_settle_time_s = number(prep, "lid_settle_time");
   }
+}
+
+}  // namespace
+
+RheometerPacking read_rheometer_packing(const std::string& csv_path,
+                                        const config::RheometerSpec& spec) {
+  const std::string side = packing_sidecar_path(csv_path);
+  if (!std::filesystem::exists(side)) {
+    throw InputError("config key 'scene.packing' is '" + csv_path + "': its geometry sidecar '" +
+                     side + "' is missing, expected a packing written by the rheometer scene");
+  }
+  const YAML::Node root = config::load_one_yaml_document(
+      io::read_input_text(side, "packing sidecar"), "packing sidecar '" + side + "'");
+  if (!root.IsMap()) {
+    throw InputError("packing sidecar '" + side + "': expected a map with geometry and state");
+  }
+  const YAML::Node geo = root["geometry"];
+  check_packing_geometry(side, csv_path, geo, spec);
+  const std::string have_lid = check_packing_lid(side, csv_path, geo, spec);
+  RheometerPacking out;
+  read_packing_state(side, root["state"], spec, out);
+  read_packing_grains(csv_path, spec, out);
+  read_packing_record(side, root, spec, have_lid == "plate", out);
   return out;
 }
 

@@ -136,6 +136,130 @@ double beta_value(const YAML::Node& model) {
   return b;
 }
 
+// model, drive and sweep of the two-block model (ModelKind::kTwoBlock).
+void parse_two_block_model(const YAML::Node& model, const YAML::Node& drive,
+                           const YAML::Node& sweep, TwoBlockConfig& c) {
+  c.kind = ModelKind::kTwoBlock;
+  reject_unknown(model, "model.", {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
+  auto& m = c.two_block;
+  m.beta = beta_value(model);
+  if (model["spring"].IsDefined()) {
+    const YAML::Node n = model["spring"];
+    if (!n.IsScalar() || (n.Scalar() != "compression" && n.Scalar() != "length")) {
+      fail("model.spring", n, "compression (F = k c^beta) or length (F = k (l0^beta - d^beta))");
+    }
+    m.law = n.Scalar() == "length" ? SpringLaw::kLength : SpringLaw::kCompression;
+  }
+  m.k1 = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
+  m.k2 = number(model, "k2", "model.k2", Bound::kPositive, 1.0, false);
+  m.gamma = number(model, "gamma", "model.gamma", Bound::kPositive, 5.0, false);
+  m.l0 = number(model, "l0", "model.l0", Bound::kPositive, 1.0, false);
+  m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
+  reject_unknown(drive, "drive.", {"A", "F_P"});
+  c.amplitudes = value_list(drive, "A", "drive.A");
+  c.forces = value_list(drive, "F_P", "drive.F_P");
+  reject_unknown(sweep, "sweep.", {"f", "Gamma"});
+}
+
+// model, drive and sweep of the one-particle model (ModelKind::kOneParticle).
+void parse_one_particle_model(const YAML::Node& model, const YAML::Node& drive,
+                              const YAML::Node& sweep, TwoBlockConfig& c) {
+  c.kind = ModelKind::kOneParticle;
+  reject_unknown(model, "model.", {"kind", "beta", "k1", "gamma0", "alpha", "mass"});
+  auto& m = c.one_particle;
+  m.beta = beta_value(model);
+  m.stiffness = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
+  m.alpha = number(model, "alpha", "model.alpha", Bound::kNonNegative, 0.67, false);
+  m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
+  c.gamma0_values = value_list(model, "gamma0", "model.gamma0");
+  reject_unknown(drive, "drive.", {"A"});
+  c.amplitudes = value_list(drive, "A", "drive.A");
+  reject_unknown(sweep, "sweep.", {"f"});
+}
+
+// sweep: exactly one of f or Gamma (the one-particle model takes f only).
+void parse_sweep(const YAML::Node& sweep, const std::string& kind, TwoBlockConfig& c) {
+  const bool has_f = sweep["f"].IsDefined();
+  const bool has_gamma = sweep["Gamma"].IsDefined();
+  if (has_f == has_gamma) {
+    fail("sweep", sweep, kind == "two_block" ? "exactly one of 'f' or 'Gamma'" : "the key 'f'");
+  }
+  c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
+  c.sweep_values =
+      has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
+}
+
+// The two-block model's damping bound (see the comment inside).
+void check_two_block_work(const TwoBlockConfig& c) {
+  // The same stiffness as in the one-particle model below: the integration time grows about
+  // linearly with gamma (0.2 s at the seed's 5, 1.5 s at 2000 for the fuzz seed), and a fuzzed
+  // gamma = 9.2e18 never finished. The bound is 80 times the seed's value.
+  const auto& m = c.two_block;
+  const double limit = 200.0 * 2.0 * std::sqrt(std::max(m.k1, m.k2) * m.mass);
+  if (!(m.gamma <= limit)) {
+    std::ostringstream msg;
+    msg << "config key 'model.gamma' is " << m.gamma << ", expected at most " << limit
+        << " (200 times critical damping 2 sqrt(max(k1, k2) mass)); the model is not "
+           "integrated that far into the overdamped regime";
+    throw InputError(msg.str());
+  }
+}
+
+// The one-particle model's stiffness and damping bounds (see the comments inside).
+void check_one_particle_work(const TwoBlockConfig& c) {
+  // gamma = gamma0 f^alpha far above critical damping makes the ODE stiff: the explicit
+  // integrator then needs ~gamma/omega steps per period and a case runs for minutes (a fuzzed
+  // gamma0 = 5000 did not finish in 30 s). 200 times critical (2 sqrt(k m)) is ~10x beyond the
+  // seed's range (gamma0 up to 16 at f <= 1).
+  const auto& m = c.one_particle;
+  const double f_max = *std::max_element(c.sweep_values.begin(), c.sweep_values.end());
+  const double g0_max = *std::max_element(c.gamma0_values.begin(), c.gamma0_values.end());
+  const double gamma_max = g0_max * std::pow(f_max, m.alpha);
+  // A spring far stiffer than the drive makes the integrator follow its fast oscillation,
+  // ~omega_0 / omega steps a drive period (fuzz_long case 16276: k1 = 1e20 did not finish).
+  // omega_0 = sqrt(k_eff / m) with k_eff = beta k1 A^(beta - 1), the stiffness at the drive
+  // amplitude; 1e4 drive periods' worth of oscillations is ~100 times the seed's ratio.
+  const double a_max = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
+  const double f_min = *std::min_element(c.sweep_values.begin(), c.sweep_values.end());
+  const double k_eff = m.beta * m.stiffness * std::pow(a_max, m.beta - 1.0);
+  const double stiffness_ratio = std::sqrt(k_eff / m.mass) / (2.0 * std::numbers::pi * f_min);
+  if (!(stiffness_ratio <= 1e4)) {
+    std::ostringstream msg;
+    msg << "config key 'model.k1' is " << m.stiffness << ": the spring's natural frequency "
+        << "sqrt(beta k1 A^(beta - 1) / mass) is " << stiffness_ratio
+        << " times the lowest drive frequency (A = " << a_max << ", f = " << f_min
+        << "), expected at most 1e4 (the integration follows every oscillation)";
+    throw InputError(msg.str());
+  }
+  const double limit = 200.0 * 2.0 * std::sqrt(m.stiffness * m.mass);
+  if (!(gamma_max <= limit)) {
+    std::ostringstream msg;
+    msg << "config key 'model.gamma0': gamma = gamma0 f^alpha reaches " << gamma_max
+        << " (gamma0 = " << g0_max << ", f = " << f_max << "), expected at most " << limit
+        << " (200 times critical damping 2 sqrt(k1 mass)); the model is not integrated that "
+           "far into the overdamped regime";
+    throw InputError(msg.str());
+  }
+}
+
+// The integration and measurement settings at the top level.
+void parse_run_settings(const YAML::Node& root, TwoBlockConfig& c) {
+  auto& s = c.measure;
+  s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);
+  s.measure_periods = integer(root, "measure_periods", s.measure_periods, 2);
+  s.irregular_periods = integer(root, "irregular_periods", s.irregular_periods, 2);
+  s.max_orbit_period = integer(root, "max_orbit_period", s.max_orbit_period, 1);
+  s.max_transient_time = number(root, "max_transient_time", "max_transient_time",
+                                Bound::kNonNegative, s.max_transient_time, false);
+  s.tolerance = number(root, "tolerance", "tolerance", Bound::kPositive, s.tolerance, false);
+  if (s.tolerance > 1e-4 || s.tolerance < 1e-14) {
+    fail("tolerance", root["tolerance"], "a number in [1e-14, 1e-4]");
+  }
+  c.energy.transient_periods = s.transient_periods;
+  c.energy.measure_periods = s.measure_periods;
+  c.energy.tolerance = s.tolerance;
+}
+
 }  // namespace
 
 TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
@@ -157,111 +281,14 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
   const YAML::Node sweep = require_map(root, "sweep", "sweep");
 
   if (kind == "two_block") {
-    c.kind = ModelKind::kTwoBlock;
-    reject_unknown(model, "model.", {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
-    auto& m = c.two_block;
-    m.beta = beta_value(model);
-    if (model["spring"].IsDefined()) {
-      const YAML::Node n = model["spring"];
-      if (!n.IsScalar() || (n.Scalar() != "compression" && n.Scalar() != "length")) {
-        fail("model.spring", n, "compression (F = k c^beta) or length (F = k (l0^beta - d^beta))");
-      }
-      m.law = n.Scalar() == "length" ? SpringLaw::kLength : SpringLaw::kCompression;
-    }
-    m.k1 = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
-    m.k2 = number(model, "k2", "model.k2", Bound::kPositive, 1.0, false);
-    m.gamma = number(model, "gamma", "model.gamma", Bound::kPositive, 5.0, false);
-    m.l0 = number(model, "l0", "model.l0", Bound::kPositive, 1.0, false);
-    m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
-    reject_unknown(drive, "drive.", {"A", "F_P"});
-    c.amplitudes = value_list(drive, "A", "drive.A");
-    c.forces = value_list(drive, "F_P", "drive.F_P");
-    reject_unknown(sweep, "sweep.", {"f", "Gamma"});
+    parse_two_block_model(model, drive, sweep, c);
   } else {
-    c.kind = ModelKind::kOneParticle;
-    reject_unknown(model, "model.", {"kind", "beta", "k1", "gamma0", "alpha", "mass"});
-    auto& m = c.one_particle;
-    m.beta = beta_value(model);
-    m.stiffness = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
-    m.alpha = number(model, "alpha", "model.alpha", Bound::kNonNegative, 0.67, false);
-    m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
-    c.gamma0_values = value_list(model, "gamma0", "model.gamma0");
-    reject_unknown(drive, "drive.", {"A"});
-    c.amplitudes = value_list(drive, "A", "drive.A");
-    reject_unknown(sweep, "sweep.", {"f"});
+    parse_one_particle_model(model, drive, sweep, c);
   }
-  const bool has_f = sweep["f"].IsDefined();
-  const bool has_gamma = sweep["Gamma"].IsDefined();
-  if (has_f == has_gamma) {
-    fail("sweep", sweep, kind == "two_block" ? "exactly one of 'f' or 'Gamma'" : "the key 'f'");
-  }
-  c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
-  c.sweep_values =
-      has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
-
-  if (c.kind == ModelKind::kTwoBlock) {
-    // The same stiffness as in the one-particle model below: the integration time grows about
-    // linearly with gamma (0.2 s at the seed's 5, 1.5 s at 2000 for the fuzz seed), and a fuzzed
-    // gamma = 9.2e18 never finished. The bound is 80 times the seed's value.
-    const auto& m = c.two_block;
-    const double limit = 200.0 * 2.0 * std::sqrt(std::max(m.k1, m.k2) * m.mass);
-    if (!(m.gamma <= limit)) {
-      std::ostringstream msg;
-      msg << "config key 'model.gamma' is " << m.gamma << ", expected at most " << limit
-          << " (200 times critical damping 2 sqrt(max(k1, k2) mass)); the model is not "
-             "integrated that far into the overdamped regime";
-      throw InputError(msg.str());
-    }
-  }
-  if (c.kind == ModelKind::kOneParticle) {
-    // gamma = gamma0 f^alpha far above critical damping makes the ODE stiff: the explicit
-    // integrator then needs ~gamma/omega steps per period and a case runs for minutes (a fuzzed
-    // gamma0 = 5000 did not finish in 30 s). 200 times critical (2 sqrt(k m)) is ~10x beyond the
-    // seed's range (gamma0 up to 16 at f <= 1).
-    const auto& m = c.one_particle;
-    const double f_max = *std::max_element(c.sweep_values.begin(), c.sweep_values.end());
-    const double g0_max = *std::max_element(c.gamma0_values.begin(), c.gamma0_values.end());
-    const double gamma_max = g0_max * std::pow(f_max, m.alpha);
-    // A spring far stiffer than the drive makes the integrator follow its fast oscillation,
-    // ~omega_0 / omega steps a drive period (fuzz_long case 16276: k1 = 1e20 did not finish).
-    // omega_0 = sqrt(k_eff / m) with k_eff = beta k1 A^(beta - 1), the stiffness at the drive
-    // amplitude; 1e4 drive periods' worth of oscillations is ~100 times the seed's ratio.
-    const double a_max = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
-    const double f_min = *std::min_element(c.sweep_values.begin(), c.sweep_values.end());
-    const double k_eff = m.beta * m.stiffness * std::pow(a_max, m.beta - 1.0);
-    const double stiffness_ratio = std::sqrt(k_eff / m.mass) / (2.0 * std::numbers::pi * f_min);
-    if (!(stiffness_ratio <= 1e4)) {
-      std::ostringstream msg;
-      msg << "config key 'model.k1' is " << m.stiffness << ": the spring's natural frequency "
-          << "sqrt(beta k1 A^(beta - 1) / mass) is " << stiffness_ratio
-          << " times the lowest drive frequency (A = " << a_max << ", f = " << f_min
-          << "), expected at most 1e4 (the integration follows every oscillation)";
-      throw InputError(msg.str());
-    }
-    const double limit = 200.0 * 2.0 * std::sqrt(m.stiffness * m.mass);
-    if (!(gamma_max <= limit)) {
-      std::ostringstream msg;
-      msg << "config key 'model.gamma0': gamma = gamma0 f^alpha reaches " << gamma_max
-          << " (gamma0 = " << g0_max << ", f = " << f_max << "), expected at most " << limit
-          << " (200 times critical damping 2 sqrt(k1 mass)); the model is not integrated that "
-             "far into the overdamped regime";
-      throw InputError(msg.str());
-    }
-  }
-  auto& s = c.measure;
-  s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);
-  s.measure_periods = integer(root, "measure_periods", s.measure_periods, 2);
-  s.irregular_periods = integer(root, "irregular_periods", s.irregular_periods, 2);
-  s.max_orbit_period = integer(root, "max_orbit_period", s.max_orbit_period, 1);
-  s.max_transient_time = number(root, "max_transient_time", "max_transient_time",
-                                Bound::kNonNegative, s.max_transient_time, false);
-  s.tolerance = number(root, "tolerance", "tolerance", Bound::kPositive, s.tolerance, false);
-  if (s.tolerance > 1e-4 || s.tolerance < 1e-14) {
-    fail("tolerance", root["tolerance"], "a number in [1e-14, 1e-4]");
-  }
-  c.energy.transient_periods = s.transient_periods;
-  c.energy.measure_periods = s.measure_periods;
-  c.energy.tolerance = s.tolerance;
+  parse_sweep(sweep, kind, c);
+  if (c.kind == ModelKind::kTwoBlock) check_two_block_work(c);
+  if (c.kind == ModelKind::kOneParticle) check_one_particle_work(c);
+  parse_run_settings(root, c);
   return c;
 }
 

@@ -115,7 +115,7 @@ restore_ckpt
 $compare "$tmp/straight.h5" "$tmp/run.h5" >/dev/null || fail "resume after refusals differs"
 
 # 2b. resume_other_threads: a run gives the same bits for any thread count
-#     (tests/unit/threads_test.cpp), so the checkpoint of a --threads 1 run resumes with
+#     (tests/unit/engine/simulation_threads_test.cpp), so the checkpoint of a --threads 1 run resumes with
 #     --threads 2 --fixed-threads (really two threads for the rest of the run, the preparation
 #     repeated with two) and equals the uninterrupted one-thread run bit for bit; only
 #     /provenance@threads records the resuming process's count. The reverse direction too.

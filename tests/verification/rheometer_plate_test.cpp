@@ -163,7 +163,8 @@ TEST_F(RheometerPlate, ThreadedReactionMatchesOneThread) {
   EXPECT_EQ(lid2->z(), scenes::find_lid(*two_b)->z());
   EXPECT_EQ(lid2->contact_force_z(), scenes::find_lid(*two_b)->contact_force_z());
   // Round-off of reordered sums (1e-16 per step) amplified over 1000 steps of a dense bed:
-  // as in tests/unit/threads_test.cpp, 1e-11 m is 1000x the expected divergence. The force
+  // as in tests/unit/engine/simulation_threads_test.cpp, 1e-11 m is 1000x the expected divergence.
+  // The force
   // (~0.14 N, from ~50 stiff contacts) is the more sensitive: 1e-6 relative.
   EXPECT_NEAR(lid1->z(), lid2->z(), 1e-11);
   EXPECT_NEAR(lid1->contact_force_z(), lid2->contact_force_z(),

@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "engine/simulation.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

@@ -2,14 +2,15 @@
 // here: static Hertz force for pairs and walls, normal damping, Newton's third law and the torque
 // relation, the shear history and its Coulomb rescale, and the two-grain restitution and contact
 // time the SPEC quotes.
+#include "contact/hertz_history.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "contact/hertz_history.hpp"
 #include "engine/timestep_check.hpp"
 #include "geometry/wall.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

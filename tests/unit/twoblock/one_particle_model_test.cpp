@@ -1,12 +1,12 @@
 // The one-particle model: the integrated kinetic energy equals the linear-response formula, and
 // with gamma = gamma0 f^0.67 the energy has an interior maximum in f that moves to lower f as
 // gamma0 grows.
+#include "twoblock/one_particle_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "twoblock/one_particle_model.hpp"
 
 namespace vibro::twoblock {
 namespace {

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "engine/simulation.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

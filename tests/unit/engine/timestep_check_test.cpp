@@ -1,6 +1,8 @@
 // Robustness: hard impacts at the default dt stay finite and rebound, a dt too coarse for the
 // contact is refused with the numbers, deep initial overlaps never produce NaN, and a NaN that
 // appears is reported with the grain and the quantity.
+#include "engine/timestep_check.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,9 +13,8 @@
 #include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
-#include "engine/timestep_check.hpp"
 #include "scenes/scene_builder.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

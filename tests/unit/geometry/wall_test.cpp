@@ -1,15 +1,16 @@
 // Analytic walls against hand-computed distances and normals, and the rheometer container's
 // junctions (cone-cylinder, cone-disk rim): a grain sliding along the wall sees a continuous
 // total force.
+#include "geometry/wall.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "contact/hertz_history.hpp"
-#include "geometry/wall.hpp"
 #include "neighbor/wall_list.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

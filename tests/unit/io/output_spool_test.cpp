@@ -11,7 +11,7 @@
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {

@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "engine/simulation.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

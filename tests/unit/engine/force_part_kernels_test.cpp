@@ -2,6 +2,8 @@
 // replaced give, bit for bit: the contact test's split, the sum of the force parts, the ledger's
 // works, and the kicks with scalar factors against per-component factors. The engine's runs
 // stay equal to the LAMMPS-order evaluation only if they do.
+#include "engine/detail/force_part_kernels.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "engine/detail/force_part_kernels.hpp"
 #include "engine/detail/kick_kernels.hpp"
 #include "neighbor/touching_pairs.hpp"
 

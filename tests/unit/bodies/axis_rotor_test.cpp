@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "engine/simulation.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

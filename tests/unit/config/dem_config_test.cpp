@@ -12,7 +12,7 @@
 
 #include "core/errors.hpp"
 #include "scenes/scene_builder.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "contact/hertz_history.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

@@ -1,12 +1,13 @@
 // Hooke contacts with a large F_P: the contacts never open and the model is the linear two-mass
 // oscillator. Its steady state is the static compression under F_P plus the harmonic response
 //   [k1 + k2 - m w^2 + i w gamma, -k2; -k2, k2 - m w^2] (X, X_t) = ((k1 + i w gamma) A, 0).
+#include "twoblock/event_locating_integrator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 
-#include "twoblock/event_locating_integrator.hpp"
 #include "twoblock/mu_measurement.hpp"
 
 namespace vibro::twoblock {

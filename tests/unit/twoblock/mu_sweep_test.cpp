@@ -1,5 +1,7 @@
 // mu_min over A at several F_P: small A gives mu_min = 1 (the contact never opens); for Hertz
 // contacts, in the seed's Figure 8 setting, how well the curves collapse over A^n / F_P.
+#include "twoblock/mu_sweep.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "twoblock/collapse_metric.hpp"
-#include "twoblock/mu_sweep.hpp"
 #include "twoblock/result_table.hpp"
 #include "twoblock/twoblock_config.hpp"
 #include "twoblock/twoblock_job.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/simulation.hpp"
-#include "test_helpers.hpp"
+#include "unit/test_helpers.hpp"
 
 namespace vibro {
 namespace {

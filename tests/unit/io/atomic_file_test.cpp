@@ -12,7 +12,7 @@
 #include <iterator>
 
 #include "core/errors.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {

@@ -16,7 +16,7 @@
 
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {

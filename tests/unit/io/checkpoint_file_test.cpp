@@ -1,5 +1,7 @@
 // Checkpoint and restart: a run restored from a checkpoint (through the file) continues bit for
 // bit like one that was never interrupted; corrupt, truncated or foreign checkpoints are refused.
+#include "io/checkpoint_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 
 #include "config/dem_config.hpp"
 #include "core/errors.hpp"
-#include "io/checkpoint_file.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro {

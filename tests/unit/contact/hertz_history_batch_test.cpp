@@ -1,13 +1,14 @@
 // The vectorised contact law (hertz_history_block) must give bit for bit what the one-contact
 // function gives, for every branch: sticking, Coulomb-capped with and without history, history
 // update on and off. The engine relies on it to stay equal to the LAMMPS-order evaluation.
+#include "contact/hertz_history_batch.hpp"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
 #include <random>
 
 #include "contact/hertz_history.hpp"
-#include "contact/hertz_history_batch.hpp"
 
 namespace vibro {
 namespace {

@@ -1,17 +1,18 @@
 // Parse-time hardening (issue 12) at the library level, so that the sanitizer build runs it
 // too: one YAML document without repeated keys, finite numbers only, bounded step counts,
 // regular files or pipes only, strict particle CSV rows, and outputs that are not inputs.
+#include "config/yaml_document.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
 #include "config/dem_config.hpp"
-#include "config/yaml_document.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/particles_csv.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro {
 namespace {

@@ -2,9 +2,9 @@
 // values measured with an independent integrator (quoted in the issue to 3 decimals) and against
 // our own scipy DOP853 cross-check (rtol 1e-11, 400001 samples over 40 periods after 300):
 // 0.4792 (f = 0.31) and 0.5107 (f = 0.45).
-#include <gtest/gtest.h>
-
 #include "twoblock/mu_measurement.hpp"
+
+#include <gtest/gtest.h>
 
 namespace vibro::twoblock {
 namespace {

@@ -3,6 +3,8 @@
 // XDMF references that resolve from wherever the .xdmf lies, and a unit on every number of the
 // file (observables, /summary, /parameters), with the vane angle in degrees in the series and in
 // the snapshots alike. The last tests run two small rheometers (600 grains, ~1 s each).
+#include "convert/lammps_dump.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>  // cross products
@@ -19,11 +21,10 @@
 #include <vector>
 
 #include "convert/container_surface.hpp"
-#include "convert/lammps_dump.hpp"
 #include "core/errors.hpp"
 #include "io/h5_reader.hpp"
 #include "io/h5md_writer.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro::io {
 namespace {

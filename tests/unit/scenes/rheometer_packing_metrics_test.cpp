@@ -2,6 +2,8 @@
 // container volume below a height, the bed height from either lid model, the record in the
 // packing's sidecar, and an older sidecar without the record still loading, with the metrics
 // computed from its grains and the preparation marked unknown.
+#include "scenes/rheometer_packing_metrics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,9 +18,8 @@
 #include "io/h5_reader.hpp"
 #include "run/dem_run.hpp"
 #include "scenes/rheometer_packing.hpp"
-#include "scenes/rheometer_packing_metrics.hpp"
 #include "scenes/scene_builder.hpp"
-#include "scratch_dir_fixture.hpp"
+#include "unit/scratch_dir_fixture.hpp"
 
 namespace vibro {
 namespace {
