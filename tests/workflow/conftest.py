@@ -17,3 +17,17 @@ sys.path.insert(0, str(SCRIPTS))
 @pytest.fixture
 def repo():
     return REPO
+
+
+def private_config(tmp_path, scale="smoke", name=None, **changes):
+    """A copy of workflow/config/<scale>.yaml whose results folder is tmp_path/results (plus
+    `changes`, top-level keys), written to tmp_path: a dry run of it plans from an empty
+    results tree, whatever the checkout's own results/<scale>/ holds (a finished or an
+    interrupted `tools/run.sh`), and writes nothing there. Returns the file's path."""
+    import yaml
+    cfg = yaml.safe_load((REPO / f"workflow/config/{scale}.yaml").read_text())
+    cfg["results"] = str(tmp_path / "results")
+    cfg.update(changes)
+    path = tmp_path / (name or f"{scale}.yaml")
+    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    return path

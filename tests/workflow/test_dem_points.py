@@ -8,7 +8,7 @@ import pytest
 import pandas as pd
 import yaml
 
-from conftest import REPO, SNAKEMAKE
+from conftest import REPO, SNAKEMAKE, private_config
 from lib.points import all_points, dem_num, packing_kind, packings
 
 DEM = {"studies": {
@@ -97,13 +97,14 @@ def test_fast_mode_cost_scales_the_study_runs_only(tmp_path):
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
 @pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
-def test_cost_table_counts_what_the_dry_run_makes(scale):
-    """The packing and run counts of the cost table are the dry run's job counts."""
+def test_cost_table_counts_what_the_dry_run_makes(scale, tmp_path):
+    """The packing and run counts of the cost table are the dry run's job counts (of a private
+    results folder: the checkout's own results/<scale>/ cannot change them)."""
     from lib import plan
     from lib.points import all_packings
     cfg = yaml.safe_load((REPO / f"workflow/config/{scale}.yaml").read_text())
     r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", "--nolock",
-                        "--configfile", f"workflow/config/{scale}.yaml"], cwd=REPO,
+                        "--configfile", str(private_config(tmp_path, scale))], cwd=REPO,
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
     jobs = [rule for rule, _ in plan.parse_dry_run(r.stdout + r.stderr)]

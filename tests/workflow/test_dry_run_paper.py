@@ -6,15 +6,15 @@ import subprocess
 import pytest
 import yaml
 
-from conftest import REPO, SNAKEMAKE
+from conftest import REPO, SNAKEMAKE, private_config
 from test_dry_run import dry_run
 
 pytestmark = pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
 
 
 @pytest.mark.parametrize("scale", ["smoke", "quick", "paper"])
-def test_paper_and_deposit_dry_run(scale):
-    out = dry_run(f"workflow/config/{scale}.yaml", "paper", "deposit")
+def test_paper_and_deposit_dry_run(scale, tmp_path):
+    out = dry_run(private_config(tmp_path, scale), "paper", "deposit")
     assert out.returncode == 0, out.stdout + out.stderr
 
 
@@ -48,6 +48,7 @@ def test_speed_table_becomes_an_input(tmp_path):
 def test_unknown_report_key_is_refused(tmp_path):
     cfg = yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())
     cfg["report"] = {"speed_tabel": True}
+    cfg["results"] = str(tmp_path / "results")
     f = tmp_path / "bad.yaml"
     f.write_text(yaml.safe_dump(cfg))
     out = dry_run(f, "paper")

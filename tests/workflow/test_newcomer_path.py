@@ -183,7 +183,7 @@ def test_citation_names_the_seed_and_no_placeholder():
 
 
 @pytest.mark.parametrize("target", ["all", "deposit", "verify"])
-def test_targets_write_only_under_results(target):
+def test_targets_write_only_under_results(target, tmp_path):
     """A run leaves the checkout clean (so `git describe --dirty`, which vibro --version and
     every sidecar record, stays clean): every output of these targets' jobs is under results/,
     which git ignores. figures/ and reference/lammps/ are written only by `publish` and
@@ -192,24 +192,30 @@ def test_targets_write_only_under_results(target):
     from conftest import SNAKEMAKE
     if not shutil.which(SNAKEMAKE):
         pytest.skip("Snakemake 7 not installed")
+    from conftest import private_config
+    # The scale's results folder is results/ (git-ignored); the dry run plans into a private
+    # one, so that what the checkout's results/ holds cannot change the job list.
+    assert yaml.safe_load((REPO / "workflow/config/smoke.yaml").read_text())["results"] == "results"
+    res = tmp_path / "results"
     r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", target, "-n", "--nolock",
-                        "--forceall", "--configfile", "workflow/config/smoke.yaml"], cwd=REPO,
+                        "--forceall", "--configfile", str(private_config(tmp_path))], cwd=REPO,
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
     outputs = [p.strip() for ln in (r.stdout + r.stderr).splitlines()
                if ln.strip().startswith("output:") for p in ln.split(":", 1)[1].split(",")]
     assert outputs or target == "verify"
-    assert [p for p in outputs if not p.startswith("results/")] == []
+    assert [p for p in outputs if not p.startswith(f"{res}/")] == []
     ignored = subprocess.run(["git", "check-ignore", "-q", "results/smoke/x"], cwd=REPO)
     assert ignored.returncode == 0
 
 
-def test_verify_runs_nothing_unless_asked(capsys):
+def test_verify_runs_nothing_unless_asked(capsys, tmp_path):
     import shutil
     from conftest import SNAKEMAKE
     if not shutil.which(SNAKEMAKE):
         pytest.skip("Snakemake 7 not installed")
-    smoke = str(REPO / "workflow/config/smoke.yaml")
+    from conftest import private_config
+    smoke = str(private_config(tmp_path))
     assert plan.main(["verify", "--configfile", smoke, "--forceall"]) == 0
     out = capsys.readouterr().out
     assert "1 jobs: verify 1" in out and "dem_run" not in out

@@ -55,8 +55,13 @@ def test_unknown_keys_rejected():
     assert mutate(lambda c: c["dem"]["studies"]["fig4_eta_pressure"].update(presure_Pa=[92]))
 
 
-def test_unknown_scale_rejected():
-    assert mutate(lambda c: c.update(scale="huge"))
+def test_a_scale_of_ones_own_needs_a_safe_name():
+    # A study of one's own names its own results/<scale>/ (workflow/config/examples/); the name
+    # becomes part of paths and commands, so it is letters, digits, _ and - only.
+    for ok in ("mystudy", "huge", "study-2_b"):
+        assert not mutate(lambda c: c.update(scale=ok)), ok
+    for bad in ("my study", "../x", "a;b", "", "-x", "a/b"):
+        assert mutate(lambda c: c.update(scale=bad)), bad
 
 
 def test_sweep_needs_exactly_one_variable():

@@ -7,7 +7,7 @@ import subprocess
 import pytest
 import yaml
 
-from conftest import REPO, SNAKEMAKE
+from conftest import REPO, SNAKEMAKE, private_config
 
 PROFILE = REPO / "workflow/profiles/slurm"
 
@@ -31,17 +31,23 @@ def test_no_site_details_in_the_profiles():
         assert "CHANGE_ME" not in text and "slurm_account" not in yaml.safe_dump(load(name)), name
 
 
-def slurm_dry_run(env, extra=(), quiet=True):
+def _slurm_dry_run(env, extra=(), quiet=True, configfile="workflow/config/smoke.yaml"):
     cmd = [SNAKEMAKE, "-s", "workflow/Snakefile", "all", "-n", *(["-q"] if quiet else []),
-           "--nolock", "--profile", str(PROFILE), "--configfile", "workflow/config/smoke.yaml",
-           *extra]
+           "--nolock", "--profile", str(PROFILE), "--configfile", str(configfile), *extra]
     clean = {k: v for k, v in os.environ.items() if not k.startswith("VIBRO_SLURM_")}
     return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=300,
                           env={**clean, **env})
 
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
-def test_account_and_partition_are_required_and_named():
+def test_account_and_partition_are_required_and_named(tmp_path):
+    # A private results folder: the checkout's results/smoke/ (made by `tools/run.sh smoke`)
+    # would leave no job to show the slurm_account of.
+    cfgfile = private_config(tmp_path)
+
+    def slurm_dry_run(env, extra=(), quiet=True):
+        return _slurm_dry_run(env, extra, quiet, cfgfile)
+
     r = slurm_dry_run({})
     assert r.returncode != 0
     assert "VIBRO_SLURM_ACCOUNT and VIBRO_SLURM_PARTITION not set" in r.stdout + r.stderr

@@ -97,8 +97,8 @@ REPORT_CONVERGENCE_FILES = {k: [f"{d}/{k}.csv" for d in REPORT_CONVERGENCE]
 REPORT_HAS_CONVERGENCE = bool(REPORT_CONVERGENCE) and all(
     os.path.exists(f) for files in REPORT_CONVERGENCE_FILES.values() for f in files)
 SEED_WINDOW_TABLE = REPORT_CONVERGENCE_FILES["table"] if REPORT_HAS_CONVERGENCE else []
-SEED_WINDOW_ARG = (f"--seed-window {' '.join(SEED_WINDOW_TABLE)}" if REPORT_HAS_CONVERGENCE
-                   else "")
+SEED_WINDOW_ARG = (f"--seed-window {' '.join(map(shlex.quote, SEED_WINDOW_TABLE))}"
+                   if REPORT_HAS_CONVERGENCE else "")
 
 
 def file_digest(path):
@@ -117,6 +117,16 @@ def json_arg(value):
     return shlex.quote(json.dumps(value, sort_keys=True))
 
 
+# No shell from data: every path or name a rule's `shell:` command interpolates is quoted, as
+# `{input:q}`, `{output:q}`, `{params.x:q}`, or, for a parameter that is several words built
+# here (a list of files, `--set` items), each word through words() or shlex.quote. The
+# path-valued config keys are also held to safe characters by the schema
+# (schemas/config.schema.yaml, definitions.path; tests/workflow/test_shell_quoting.py).
+def words(items):
+    """Items as shell words, each quoted: one parameter that is several arguments."""
+    return " ".join(shlex.quote(str(i)) for i in items)
+
+
 def figure_files(name):
     """The three files a figure rule writes: PNG, PDF and the provenance sidecar."""
     return {"png": f"{FIG}/{name}.png", "pdf": f"{FIG}/{name}.pdf", "sidecar": f"{FIG}/{name}.json"}
@@ -124,4 +134,5 @@ def figure_files(name):
 
 def figure_args(name, rule, section):
     """The arguments every figure script takes (see lib/figlib.figure_parser)."""
-    return f"--out {FIG}/{name} --scale {SCALE} --rule {rule} --section {json_arg(section)}"
+    return (f"--out {shlex.quote(f'{FIG}/{name}')} --scale {shlex.quote(SCALE)} --rule {rule}"
+            f" --section {json_arg(section)}")

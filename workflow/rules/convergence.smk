@@ -41,8 +41,8 @@ rule conv_pack_config:
     params:
         packing=lambda w: f"{CONV_DIR}/packings/{w.prep}_{w.ckind}.csv",
     shell:
-        "{PY} workflow/scripts/make_convergence_config.py pack {input.base} --section {CONV_SECTION}"
-        " --prep {wildcards.prep} --kind {wildcards.ckind} --packing {params.packing} --out {output}"
+        "{PY:q} workflow/scripts/make_convergence_config.py pack {input.base:q} --section {CONV_SECTION}"
+        " --prep {wildcards.prep:q} --kind {wildcards.ckind:q} --packing {params.packing:q} --out {output:q}"
 
 
 rule conv_pack:
@@ -68,8 +68,8 @@ rule conv_pack:
         runtime=30,
         mem_mb=1000,
     shell:
-        "{input.vibro} dem {input.config} --out {params.scratch} --threads {threads} 2> {log} && "
-        "rm -f {params.scratch}"
+        "{input.vibro:q} dem {input.config:q} --out {params.scratch:q} --threads {threads} 2> {log:q} && "
+        "rm -f {params.scratch:q}"
 
 
 rule conv_run_config:
@@ -83,9 +83,9 @@ rule conv_run_config:
         cvariant="vane|novane",
         prep="[A-Za-z0-9]+",
     shell:
-        "{PY} workflow/scripts/make_convergence_config.py run {input.base} --section {CONV_SECTION}"
-        " --prep {wildcards.prep} --variant {wildcards.cvariant} --amplitude-um {wildcards.A}"
-        " --frequency {wildcards.f} --packing {input.packing} --out {output}"
+        "{PY:q} workflow/scripts/make_convergence_config.py run {input.base:q} --section {CONV_SECTION}"
+        " --prep {wildcards.prep:q} --variant {wildcards.cvariant:q} --amplitude-um {wildcards.A:q}"
+        " --frequency {wildcards.f:q} --packing {input.packing:q} --out {output:q}"
 
 
 rule conv_run:
@@ -115,10 +115,10 @@ rule conv_run:
                     / CONV.get("time", {}).get("dt", 1.0) / 2000.0 / 60),
         mem_mb=2000,
     shell:
-        "if [ -e {output}.ckpt ] && [ {output}.ckpt -ot {input.config} ]; then"
-        " rm -f {output}.ckpt {output}.spool; fi && "
-        "{input.vibro} dem {input.config} --out {output} --threads {threads} {params.checkpoint}"
-        " 2> {log}"
+        "if [ -e {output:q}.ckpt ] && [ {output:q}.ckpt -ot {input.config:q} ]; then"
+        " rm -f {output:q}.ckpt {output:q}.spool; fi && "
+        "{input.vibro:q} dem {input.config:q} --out {output:q} --threads {threads} {params.checkpoint}"
+        " 2> {log:q}"
 
 
 rule conv_analysis:
@@ -131,11 +131,11 @@ rule conv_analysis:
         table=f"{CONV_DIR}/table.csv",
         answers=f"{CONV_DIR}/answers.csv",
     params:
-        runs=" ".join(f"{p}:{v}:{pt['A']}:{pt['f']}:{conv_run_file(p, v, pt)}"
+        runs=words(f"{p}:{v}:{pt['A']}:{pt['f']}:{conv_run_file(p, v, pt)}"
                       for p, v, pt in conv_runs()),
     shell:
-        "{PY} {input.script} --section {CONV_SECTION} --series-out {output.series}"
-        " --table-out {output.table} --answers-out {output.answers} {params.runs}"
+        "{PY:q} {input.script:q} --section {CONV_SECTION} --series-out {output.series:q}"
+        " --table-out {output.table:q} --answers-out {output.answers:q} {params.runs}"
 
 
 rule conv_figure:
@@ -149,7 +149,7 @@ rule conv_figure:
     params:
         args=figure_args("convergence", "conv_figure", CONV),
     shell:
-        "{PY} {input.script} --series {input.series} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --series {input.series:q} --table {input.table:q} {params.args}"
 
 
 rule conv_report_figure:
@@ -166,7 +166,7 @@ rule conv_report_figure:
     params:
         args=figure_args("convergence_seed", "conv_report_figure", {"source": REPORT_CONVERGENCE}),
     shell:
-        "{PY} {input.script} --series {input.series} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --series {input.series:q} --table {input.table:q} {params.args}"
 
 
 rule convergence:

@@ -42,7 +42,7 @@ rule crosscheck_test:
         runtime=10,
         mem_mb=1000,
     shell:
-        "{PY} {input.script} {input.binary} --json {output.json} --stdout {output.stdout}"
+        "{PY:q} {input.script:q} {input.binary:q} --json {output.json:q} --stdout {output.stdout:q}"
 
 
 rule crosscheck_table:
@@ -54,10 +54,10 @@ rule crosscheck_table:
     output:
         f"{RES}/crosscheck/table.csv",
     params:
-        runs=" ".join(f"{k}:{RES}/crosscheck/{k}.txt:{RES}/crosscheck/{k}.json"
+        runs=words(f"{k}:{RES}/crosscheck/{k}.txt:{RES}/crosscheck/{k}.json"
                       for k in sorted(CROSSCHECK_TESTS)),
     shell:
-        "{PY} {input.script} --out {output} {params.runs}"
+        "{PY:q} {input.script:q} --out {output:q} {params.runs}"
 
 
 rule crosscheck_figure:
@@ -70,7 +70,7 @@ rule crosscheck_figure:
     params:
         args=figure_args("crosscheck_lammps", "crosscheck_figure", config["crosscheck"]),
     shell:
-        "{PY} {input.script} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
 
 
 rule crosscheck_report:

@@ -7,10 +7,12 @@ DEM = config["dem"]
 # The runs and packings of the config (workflow/scripts/lib/points.py, also used by scale_cost.py).
 from lib.points import (PACKING_KINDS, all_points, dem_num, packing_kind as _packing_kind,
                         packings, study_points)
+# What the scale adds to every job config (also applied by `make_dem_config.py --scale`).
+from lib.jobconfig import scale_lid, scale_pack_overrides, scale_run_overrides
 
 # The scale's lid (config dem.lid): `plate` with dem.time.dt = 2.5e-5 s is the fast mode
 # (docs/rheometer.md, "Fast mode"): lidded variants run under the plate, from plate packings.
-DEM_LID = DEM.get("lid", "spheres")
+DEM_LID = scale_lid(DEM)
 
 
 def dem_packing_kind(variant):
@@ -40,7 +42,7 @@ def dem_run_file(pt, ext="h5"):
 
 def set_args(overrides):
     """make_dem_config.py --set arguments for a mapping of dotted vibro keys to values."""
-    return " ".join(f"--set {k}={json_arg(v)}" for k, v in overrides.items())
+    return " ".join(f"--set {shlex.quote(k)}={json_arg(v)}" for k, v in overrides.items())
 
 
 def dem_runtime_min(steps_per_s=2000.0):
@@ -119,11 +121,11 @@ rule dem_pack_config:
         lid=lambda w: PACKING_KINDS[w.kind][1],
         packing=lambda w: f"{RES}/dem/packings/{w.kind}_p{w.p}_s{w.seed}.csv",
         # The scale's preparation of the bed (config dem.pack_overrides; reference/convergence).
-        overrides=set_args(DEM.get("pack_overrides", {})),
+        overrides=set_args(scale_pack_overrides(DEM)),
     shell:
-        "{PY} {input.script} pack {input.base} --pressure {wildcards.p} --seed {wildcards.seed}"
-        " --vane {params.vane} --lid {params.lid} --packing {params.packing} {params.overrides}"
-        " --out {output}"
+        "{PY:q} {input.script:q} pack {input.base:q} --pressure {wildcards.p:q} --seed {wildcards.seed:q}"
+        " --vane {params.vane:q} --lid {params.lid:q} --packing {params.packing:q} {params.overrides}"
+        " --out {output:q}"
 
 
 rule dem_pack:
@@ -146,9 +148,10 @@ rule dem_pack:
         runtime=30,
         mem_mb=1000,
     shell:
-        "echo 'packing: kind {wildcards.kind}, p = {wildcards.p} Pa, seed {wildcards.seed}' > {log} && "
-        "{input.vibro} dem {input.config} --out {params.scratch} --threads {threads} 2>> {log} && "
-        "rm -f {params.scratch}"
+        "echo packing: kind {wildcards.kind:q}, p = {wildcards.p:q} Pa, seed {wildcards.seed:q}"
+        " > {log:q} && "
+        "{input.vibro:q} dem {input.config:q} --out {params.scratch:q} --threads {threads} 2>> {log:q} && "
+        "rm -f {params.scratch:q}"
 
 
 rule dem_run_config:
@@ -162,14 +165,14 @@ rule dem_run_config:
     params:
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
-        overrides=set_args({"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {})}),
+        overrides=set_args(scale_run_overrides(DEM)),
         # dem.lid = plate: the plate replaces the glued lid of the variants that have one.
         lid=DEM_LID,
     shell:
-        "{PY} {input.script} run {input.base} --variant {wildcards.variant} --lid {params.lid}"
-        " --amplitude-um {wildcards.A} --frequency {wildcards.f} --pressure {wildcards.p}"
-        " --seed {wildcards.seed} --packing {input.packing} --transient {params.t0}"
-        " --measure {params.T} {params.overrides} --out {output}"
+        "{PY:q} {input.script:q} run {input.base:q} --variant {wildcards.variant:q} --lid {params.lid:q}"
+        " --amplitude-um {wildcards.A:q} --frequency {wildcards.f:q} --pressure {wildcards.p:q}"
+        " --seed {wildcards.seed:q} --packing {input.packing:q} --transient {params.t0:q}"
+        " --measure {params.T:q} {params.overrides} --out {output:q}"
 
 
 rule dem_run:
@@ -198,12 +201,12 @@ rule dem_run:
         runtime=dem_runtime_min(),
         mem_mb=1000,
     shell:
-        "echo 'run: variant {wildcards.variant}, A = {wildcards.A} um, f = {wildcards.f} Hz,"
-        " p = {wildcards.p} Pa, seed {wildcards.seed}' > {log} && "
-        "if [ -e {output}.ckpt ] && [ {output}.ckpt -ot {input.config} ]; then"
-        " rm -f {output}.ckpt {output}.spool; fi && "
-        "{input.vibro} dem {input.config} --out {output} --threads {threads} {params.checkpoint}"
-        " 2>> {log}"
+        "echo run: variant {wildcards.variant:q}, A = {wildcards.A:q} um, f = {wildcards.f:q} Hz,"
+        " p = {wildcards.p:q} Pa, seed {wildcards.seed:q} > {log:q} && "
+        "if [ -e {output:q}.ckpt ] && [ {output:q}.ckpt -ot {input.config:q} ]; then"
+        " rm -f {output:q}.ckpt {output:q}.spool; fi && "
+        "{input.vibro:q} dem {input.config:q} --out {output:q} --threads {threads} {params.checkpoint}"
+        " 2>> {log:q}"
 
 
 checkpoint dem_thread_choice:
@@ -231,9 +234,9 @@ checkpoint dem_thread_choice:
         mem_mb=1000,
         choice_cores=dem_cores(),
     shell:
-        "{PY} {input.script} --vibro {input.vibro} --config {input.config} --max-threads {threads}"
-        " --jobs {params.jobs} --cores {resources.choice_cores} --steps {params.steps}"
-        " --rounds {params.rounds} --out {output} 2> {log}"
+        "{PY:q} {input.script:q} --vibro {input.vibro:q} --config {input.config:q} --max-threads {threads}"
+        " --jobs {params.jobs:q} --cores {resources.choice_cores} --steps {params.steps:q}"
+        " --rounds {params.rounds:q} --out {output:q} 2> {log:q}"
 
 
 rule dem_summarize:
@@ -248,12 +251,12 @@ rule dem_summarize:
     wildcard_constraints:
         study="|".join(sorted(DEM["studies"])),
     params:
-        points=lambda w: " ".join(
+        points=lambda w: words(
             f"{pt['variant']}:{pt['A']}:{pt['f']}:{pt['p']}:{pt['seed']}:{dem_run_file(pt)}"
             for pt in dem_study_points(w.study)),
     shell:
-        "{PY} {input.script} --study {wildcards.study} --runs-out {output.runs}"
-        " --out {output.mean} {params.points}"
+        "{PY:q} {input.script:q} --study {wildcards.study:q} --runs-out {output.runs:q}"
+        " --out {output.mean:q} {params.points}"
 
 
 rule dem_cost:
@@ -270,12 +273,12 @@ rule dem_cost:
     output:
         f"{RES}/cost/scales.csv",
     params:
-        runs=" ".join(f"{pt['variant']}:{dem_run_file(pt)}" for pt in all_points(DEM)),
-        packs=" ".join(f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)),
+        runs=words(f"{pt['variant']}:{dem_run_file(pt)}" for pt in all_points(DEM)),
+        packs=words(f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)),
         steps=int(round((DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"])),
-        modes=lambda w: (f"--mode-runs {' '.join(fast_mode_runs())}"
+        modes=lambda w: (f"--mode-runs {words(fast_mode_runs())}"
                          if fast_mode_runs() else ""),
     shell:
-        "{PY} {input.script} --steps-per-run {params.steps} --runs {params.runs}"
-        " --packs {params.packs} --configs {input.configs} --measured-scale {SCALE}"
-        " {params.modes} --out {output}"
+        "{PY:q} {input.script:q} --steps-per-run {params.steps:q} --runs {params.runs}"
+        " --packs {params.packs} --configs {input.configs:q} --measured-scale {SCALE:q}"
+        " {params.modes} --out {output:q}"

@@ -86,5 +86,5 @@ rule deposit:
     params:
         args=deposit_args(),
     shell:
-        "{PY} {input.script} --out {RES}/deposit {params.args} && "
-        "{PY} {input.script} --check {RES}/deposit"
+        "{PY:q} {input.script:q} --out {RES:q}/deposit {params.args} && "
+        "{PY:q} {input.script:q} --check {RES:q}/deposit"

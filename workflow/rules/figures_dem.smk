@@ -24,9 +24,9 @@ rule dem_eta_analysis:
         collapse=f"{TAB}/fig4_collapse.csv",
         fit=f"{TAB}/eta_K_fit.csv",
     shell:
-        "{PY} {input.script} --table {input.table} --eta-min {output.eta_min}"
-        " --collapse {output.collapse} --fit {output.fit}"
-        " --fig3-eta {input.fig3_eta} --fig3-K {input.fig3_K}"
+        "{PY:q} {input.script:q} --table {input.table:q} --eta-min {output.eta_min:q}"
+        " --collapse {output.collapse:q} --fit {output.fit:q}"
+        " --fig3-eta {input.fig3_eta:q} --fig3-K {input.fig3_K:q}"
 
 
 rule fig1_K_map:
@@ -41,7 +41,7 @@ rule fig1_K_map:
         args=figure_args("fig1_K_map", "fig1_K_map", DEM["studies"]["fig1_K_map"]),
         seed_window=SEED_WINDOW_ARG,
     shell:
-        "{PY} {input.script} --table {input.table} {params.seed_window} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} {params.seed_window} {params.args}"
 
 
 rule fig2_apparatus:
@@ -54,7 +54,7 @@ rule fig2_apparatus:
     params:
         args=figure_args("fig2_apparatus", "fig2_apparatus", DEM["snapshot"]),
     shell:
-        "{PY} {input.script} --run {input.run} {params.args}"
+        "{PY:q} {input.script:q} --run {input.run:q} {params.args}"
 
 
 rule fig3_eta_gamma:
@@ -76,8 +76,8 @@ rule fig3_eta_gamma:
         args=figure_args("fig3_eta_gamma", "fig3_eta_gamma",
                          {k: DEM["studies"][k] for k in ("fig3_eta_gamma", "fig3_K_gamma")}),
     shell:
-        "{PY} {input.script} --eta {input.eta} --K {input.K} --fit {input.fit}"
-        " --experiment {params.experiment} {params.seed_window}"
+        "{PY:q} {input.script:q} --eta {input.eta:q} --K {input.K:q} --fit {input.fit:q}"
+        " --experiment {params.experiment:q} {params.seed_window}"
         " {params.args}"
 
 
@@ -94,8 +94,8 @@ rule fig4_eta_min:
     params:
         args=figure_args("fig4_eta_min", "fig4_eta_min", DEM["studies"]["fig4_eta_pressure"]),
     shell:
-        "{PY} {input.script} --table {input.table} --eta-min {input.eta_min}"
-        " --collapse {input.collapse} --fit {input.fit} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} --eta-min {input.eta_min:q}"
+        " --collapse {input.collapse:q} --fit {input.fit:q} {params.args}"
 
 
 rule fig5_K_pressure:
@@ -108,7 +108,7 @@ rule fig5_K_pressure:
     params:
         args=figure_args("fig5_K_pressure", "fig5_K_pressure", DEM["studies"]["fig5_K_pressure"]),
     shell:
-        "{PY} {input.script} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
 
 
 rule fig6_wall_power:
@@ -121,7 +121,7 @@ rule fig6_wall_power:
     params:
         args=figure_args("fig6_wall_power", "fig6_wall_power", DEM["studies"]["fig6_wall_power"]),
     shell:
-        "{PY} {input.script} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
 
 
 rule dem_figures:

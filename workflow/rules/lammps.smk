@@ -1,6 +1,7 @@
 # LAMMPS cross-check references (reference/lammps/<case>/).
 # `snakemake -s workflow/Snakefile -c1 crosscheck` reruns every case with the installed
 # `lmp` (Debian LAMMPS 29Sep2021, one process) and rewrites the reference folders.
+import shlex
 import sys
 
 LAMMPS_SMALL = ["head_on_slow", "head_on_mid", "head_on_fast", "oblique_sliding",
@@ -31,7 +32,8 @@ rule lammps_small_case:
     resources:
         runtime=5,
     shell:
-        f"{sys.executable} workflow/scripts/lammps_run.py {{wildcards.case}} --lmp {LAMMPS_BIN}"
+        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py {{wildcards.case:q}}"
+        f" --lmp {shlex.quote(LAMMPS_BIN)}"
 
 
 rule lammps_shaken_bed:
@@ -49,7 +51,8 @@ rule lammps_shaken_bed:
     resources:
         runtime=15,
     shell:
-        f"{sys.executable} workflow/scripts/lammps_run.py shaken_bed_500 --lmp {LAMMPS_BIN}"
+        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py shaken_bed_500"
+        f" --lmp {shlex.quote(LAMMPS_BIN)}"
 
 
 rule lammps_energy:
@@ -65,7 +68,8 @@ rule lammps_energy:
     resources:
         runtime=5,
     shell:
-        f"{sys.executable} workflow/scripts/lammps_run.py energy_shaken_bed --lmp {LAMMPS_BIN}"
+        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py energy_shaken_bed"
+        f" --lmp {shlex.quote(LAMMPS_BIN)}"
 
 
 rule crosscheck:

@@ -122,16 +122,17 @@ rule report_inputs:
         figures=report_figures_json(),
         section=json_arg({"scale": SCALE, "dem": config["dem"], "report": config.get("report", {}),
                           "experiment": config.get("experiment", {})}),
-        speed=f"--speed {SPEED_CSV}" if SPEED_TABLE else "",
-        cost=f"--cost {RES}/cost/scales.csv" if config["dem"]["enabled"] else "",
-        twoblock=" ".join(f"{j}={RES}/twoblock/{j}.yaml" for j in sorted(TWOBLOCK)),
-        packings=(f"--packings {' '.join(REPORT_RUN_TABLES)}" if REPORT_RUN_TABLES else ""),
-        convergence=(f"--convergence-table {' '.join(REPORT_CONVERGENCE_USED['table'])}"
-                     f" --convergence-answers {' '.join(REPORT_CONVERGENCE_USED['answers'])}"
+        speed=f"--speed {shlex.quote(SPEED_CSV)}" if SPEED_TABLE else "",
+        cost=(f"--cost {shlex.quote(f'{RES}/cost/scales.csv')}" if config["dem"]["enabled"]
+              else ""),
+        twoblock=words(f"{j}={RES}/twoblock/{j}.yaml" for j in sorted(TWOBLOCK)),
+        packings=(f"--packings {words(REPORT_RUN_TABLES)}" if REPORT_RUN_TABLES else ""),
+        convergence=(f"--convergence-table {words(REPORT_CONVERGENCE_USED['table'])}"
+                     f" --convergence-answers {words(REPORT_CONVERGENCE_USED['answers'])}"
                      if REPORT_CONVERGENCE_USED else ""),
     shell:
-        "{PY} {input.script} --outdir {REPORT}/generated --tex-dir {REPORT} --claims {input.claims}"
-        " --crosscheck {input.crosscheck} {params.speed} {params.cost} --parameters {input.parameters}"
+        "{PY:q} {input.script:q} --outdir {REPORT:q}/generated --tex-dir {REPORT:q} --claims {input.claims:q}"
+        " --crosscheck {input.crosscheck:q} {params.speed} {params.cost} --parameters {input.parameters:q}"
         " --figures {params.figures} --section {params.section} {params.packings}"
         " {params.convergence} --twoblock {params.twoblock}"
 
@@ -150,4 +151,4 @@ rule paper:
     log:
         f"{RES}/logs/paper/report.log",
     shell:
-        "{PY} {input.script} {input.tex} --workdir {REPORT} --out {output} --log {log}"
+        "{PY:q} {input.script:q} {input.tex:q} --workdir {REPORT:q} --out {output:q} --log {log:q}"

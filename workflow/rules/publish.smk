@@ -32,4 +32,4 @@ rule publish:
     params:
         files=publish_args(),
     shell:
-        "{PY} {input.script} --scale {SCALE} --to figures --file {params.files}"
+        "{PY:q} {input.script:q} --scale {SCALE:q} --to figures --file {params.files}"

@@ -73,9 +73,9 @@ rule speed_run_config:
         t0=SPEED["time"]["transient"],
         T=SPEED["time"]["measure"],
     shell:
-        "{PY} {input.script} run {input.base} --variant {params.variant} --amplitude-um {params.A}"
-        " --frequency {params.f} --pressure {params.p} --seed 1 --packing {input.packing}"
-        " --transient {params.t0} --measure {params.T} {params.overrides} --out {output}"
+        "{PY:q} {input.script:q} run {input.base:q} --variant {params.variant:q} --amplitude-um {params.A:q}"
+        " --frequency {params.f:q} --pressure {params.p:q} --seed 1 --packing {input.packing:q}"
+        " --transient {params.t0:q} --measure {params.T:q} {params.overrides} --out {output:q}"
 
 
 rule speed_run:
@@ -97,8 +97,8 @@ rule speed_run:
         runtime=60,
         mem_mb=1000,
     shell:
-        "echo 'speed run: dt = {wildcards.dt} s, skin = {wildcards.skin} m, lid {wildcards.lid}'"
-        " > {log} && {input.vibro} dem {input.config} --out {output} 2>> {log}"
+        "echo speed run: dt = {wildcards.dt:q} s, skin = {wildcards.skin:q} m, lid {wildcards.lid:q}"
+        " > {log:q} && {input.vibro:q} dem {input.config:q} --out {output:q} 2>> {log:q}"
 
 
 rule speed_impact:
@@ -115,8 +115,8 @@ rule speed_impact:
         vibro_sha256=file_digest(VIBRO),
     threads: 1
     shell:
-        "{PY} {input.script} --vibro {input.vibro} --material {input.base} --speeds {params.speeds}"
-        " --dts {params.dts} --out {output}"
+        "{PY:q} {input.script:q} --vibro {input.vibro:q} --material {input.base:q} --speeds {params.speeds}"
+        " --dts {params.dts} --out {output:q}"
 
 
 rule speed_table:
@@ -128,11 +128,11 @@ rule speed_table:
     output:
         f"{RES}/speed/speed_vs_error.csv",
     params:
-        runs=" ".join(f"{k}:{v}:{speed_run_file(k, v)}:{speed_run_file(k, v, 'benchmark.tsv')}"
+        runs=words(f"{k}:{v}:{speed_run_file(k, v)}:{speed_run_file(k, v, 'benchmark.tsv')}"
                       for k, v in speed_cases()),
         dt=f"{DEM['time']['dt']:g}",
     shell:
-        "{PY} {input.script} --impact {input.impact} --production-dt {params.dt} --out {output}"
+        "{PY:q} {input.script:q} --impact {input.impact:q} --production-dt {params.dt:q} --out {output:q}"
         " {params.runs}"
 
 
@@ -146,4 +146,4 @@ rule speed_vs_error_figure:
     params:
         args=figure_args("speed_vs_error", "speed_vs_error_figure", SPEED),
     shell:
-        "{PY} {input.script} --table {input.table} {params.args}"
+        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"

@@ -23,7 +23,7 @@ rule twoblock_config:
     params:
         override=lambda w: json_arg(TWOBLOCK[w.job].get("override", {})),
     shell:
-        "{PY} {input.script} {input.base} --override {params.override} --out {output}"
+        "{PY:q} {input.script:q} {input.base:q} --override {params.override} --out {output:q}"
 
 
 rule twoblock_run:
@@ -43,8 +43,8 @@ rule twoblock_run:
         runtime=60,
         mem_mb=1000,
     shell:
-        "{input.vibro} --version > {log} && "
-        "{input.vibro} twoblock {input.config} {params.mode} --out {output} 2>> {log}"
+        "{input.vibro:q} --version > {log:q} && "
+        "{input.vibro:q} twoblock {input.config:q} {params.mode} --out {output:q} 2>> {log:q}"
 
 
 rule twoblock_collapse:
@@ -57,7 +57,7 @@ rule twoblock_collapse:
     output:
         f"{RES}/twoblock/fig8_collapse.csv",
     shell:
-        "{PY} {input.script} --hertz {input.hertz} --hooke {input.hooke} --out {output}"
+        "{PY:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q} --out {output:q}"
 
 
 rule fig7_twoblock_mu:
@@ -71,7 +71,7 @@ rule fig7_twoblock_mu:
     params:
         args=figure_args("fig7_twoblock_mu", "fig7_twoblock_mu", TWOBLOCK["fig7"]),
     shell:
-        "{PY} {input.script} --data {input.data} --config {input.config} {params.args}"
+        "{PY:q} {input.script:q} --data {input.data:q} --config {input.config:q} {params.args}"
 
 
 rule fig8_twoblock_mumin:
@@ -88,8 +88,8 @@ rule fig8_twoblock_mumin:
         args=figure_args("fig8_twoblock_mumin", "fig8_twoblock_mumin",
                          {k: TWOBLOCK[k] for k in ("fig8_hertz", "fig8_hooke")}),
     shell:
-        "{PY} {input.script} --hertz {input.hertz} --hooke {input.hooke}"
-        " --collapse {input.collapse} --configs {input.configs} {params.args}"
+        "{PY:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q}"
+        " --collapse {input.collapse:q} --configs {input.configs:q} {params.args}"
 
 
 rule fig9_twoblock_schematic:
@@ -103,7 +103,7 @@ rule fig9_twoblock_schematic:
     params:
         args=figure_args("fig9_twoblock_schematic", "fig9_twoblock_schematic", TWOBLOCK["fig7"]),
     shell:
-        "{PY} {input.script} --config {input.config} {params.args}"
+        "{PY:q} {input.script:q} --config {input.config:q} {params.args}"
 
 
 rule one_particle_energy_figure:
@@ -118,7 +118,7 @@ rule one_particle_energy_figure:
         args=figure_args("one_particle_energy", "one_particle_energy_figure",
                          TWOBLOCK["one_particle_energy"]),
     shell:
-        "{PY} {input.script} --data {input.data} --config {input.config} {params.args}"
+        "{PY:q} {input.script:q} --data {input.data:q} --config {input.config:q} {params.args}"
 
 
 rule twoblock_figures:

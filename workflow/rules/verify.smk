@@ -28,7 +28,7 @@ rule claims:
     output:
         f"{RES}/verify/claims.csv",
     shell:
-        "{PY} {input.script} {input.claims} {RES} {output}"
+        "{PY:q} {input.script:q} {input.claims:q} {RES:q} {output:q}"
 
 
 rule verify:
@@ -46,4 +46,4 @@ rule verify:
               "--config verify_runs=true` (DEM runs included; its plan prints the cost first)"),
     # No output file: the target always reevaluates what exists now.
     shell:
-        "{PY} {input.script} {input.claims} {RES} {params.out} --hint {params.hint:q}"
+        "{PY:q} {input.script:q} {input.claims:q} {RES:q} {params.out:q} --hint {params.hint:q}"

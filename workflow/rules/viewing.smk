@@ -28,14 +28,13 @@ rule viewing_run_config:
         pt=dem_snapshot_point(),
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
-        overrides=" ".join(f"--set {k}={json_arg(v)}" for k, v in
-                           {"time.dt": DEM["time"]["dt"], **DEM.get("overrides", {}),
-                            "output.every": viewing_every()}.items()),
+        overrides=" ".join(f"--set {shlex.quote(k)}={json_arg(v)}" for k, v in
+                           {**scale_run_overrides(DEM), "output.every": viewing_every()}.items()),
     shell:
-        "{PY} {input.script} run {input.base} --variant {params.pt[variant]}"
-        " --amplitude-um {params.pt[A]} --frequency {params.pt[f]} --pressure {params.pt[p]}"
-        " --seed {params.pt[seed]} --packing {input.packing} --transient {params.t0}"
-        " --measure {params.T} {params.overrides} --out {output}"
+        "{PY:q} {input.script:q} run {input.base:q} --variant {params.pt[variant]:q}"
+        " --amplitude-um {params.pt[A]:q} --frequency {params.pt[f]:q} --pressure {params.pt[p]:q}"
+        " --seed {params.pt[seed]:q} --packing {input.packing:q} --transient {params.t0:q}"
+        " --measure {params.T:q} {params.overrides} --out {output:q}"
 
 
 rule viewing_run:
@@ -56,7 +55,7 @@ rule viewing_run:
         runtime=dem_runtime_min(),
         mem_mb=1000,
     shell:
-        "{input.vibro} dem {input.config} --out {output} --threads {threads} 2> {log}"
+        "{input.vibro:q} dem {input.config:q} --out {output:q} --threads {threads} 2> {log:q}"
 
 
 rule viewing_bundle:
@@ -73,9 +72,9 @@ rule viewing_bundle:
         stl=f"{VIEW}/container.stl",
         readme=f"{VIEW}/README.txt",
     shell:
-        "{input.vibro} dump {input.run} --out {output.dump} --xdmf {output.xdmf}"
-        " --container {output.vtk} && {input.vibro} dump {input.run} --container {output.stl} &&"
-        " {PY} {input.script} --bundle {VIEW} --scale {SCALE}"
+        "{input.vibro:q} dump {input.run:q} --out {output.dump:q} --xdmf {output.xdmf:q}"
+        " --container {output.vtk:q} && {input.vibro:q} dump {input.run:q} --container {output.stl:q} &&"
+        " {PY:q} {input.script:q} --bundle {VIEW:q} --scale {SCALE:q}"
 
 
 rule fig2_movie:
@@ -91,7 +90,7 @@ rule fig2_movie:
     params:
         args=figure_args("fig2_movie", "fig2_movie", DEM["snapshot"]),
     shell:
-        "{PY} {input.script} --run {input.run} {params.args}"
+        "{PY:q} {input.script:q} --run {input.run:q} {params.args}"
 
 
 rule viewing:

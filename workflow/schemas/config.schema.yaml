@@ -9,6 +9,20 @@ additionalProperties: false
 required: [scale, twoblock, crosscheck, dem, speed]
 
 definitions:
+  # A path the rules put into shell commands (quoted, rules/common.smk): held to letters, digits
+  # and / . _ - (not first), so no value can carry a shell command, and so that every tool the
+  # workflow runs (vibro, pdflatex, the scripts' space-separated lists) reads it as written.
+  path:
+    type: string
+    pattern: "^[A-Za-z0-9_./][A-Za-z0-9_./-]*$"
+  # A name that becomes part of a path (the scale, a preparation) or a command word.
+  name:
+    type: string
+    pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"
+  # Dotted vibro config keys (dem.overrides, dem.pack_overrides).
+  dotted_keys:
+    type: object
+    propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*([.][A-Za-z_][A-Za-z0-9_]*)*$"}
   positive_number:
     type: number
     exclusiveMinimum: 0
@@ -75,7 +89,7 @@ definitions:
     additionalProperties: false
     required: [base, mu_min]
     properties:
-      base: {type: string, description: "vibro twoblock config the job starts from"}
+      base: {$ref: "#/definitions/path", description: "vibro twoblock config the job starts from"}
       mu_min: {type: boolean, description: "run with --mu-min"}
       override: {$ref: "#/definitions/twoblock_override", default: {}}
   dem_study:
@@ -96,18 +110,21 @@ definitions:
 
 properties:
   scale:
-    enum: [smoke, quick, paper]
-    description: "names the results folder results/<scale>/ and is recorded in every sidecar"
-  vibro: {type: string, default: build/vibro, description: "the vibro binary"}
-  lmp: {type: string, default: lmp, description: "LAMMPS binary (rules/lammps.smk)"}
-  results: {type: string, default: results, description: "root of the results/<scale>/ trees"}
+    $ref: "#/definitions/name"
+    description: >-
+      names the results folder results/<scale>/ and is recorded in every sidecar: smoke, quick
+      and paper are the shipped scales; a study of one's own takes a name of its own (letters,
+      digits, _ and -; workflow/config/examples/mystudy.yaml)
+  vibro: {$ref: "#/definitions/path", default: build/vibro, description: "the vibro binary"}
+  lmp: {$ref: "#/definitions/path", default: lmp, description: "LAMMPS binary (rules/lammps.smk)"}
+  results: {$ref: "#/definitions/path", default: results, description: "root of the results/<scale>/ trees"}
   slurm:
     type: object
     additionalProperties: false
     description: "SLURM site details (rules/slurm.smk); the environment's VIBRO_SLURM_ACCOUNT / VIBRO_SLURM_PARTITION take precedence"
     properties:
-      account: {type: string}
-      partition: {type: string}
+      account: {$ref: "#/definitions/name"}
+      partition: {$ref: "#/definitions/name"}
   verify_runs: {enum: [true, false, "true", "false"], default: false, description: "target verify: make every table first (DEM runs included) instead of evaluating the existing ones (--config verify_runs=true)"}
 
   twoblock:
@@ -131,8 +148,8 @@ properties:
         additionalProperties: false
         required: [two_body, shaken_bed]
         properties:
-          two_body: {type: string}
-          shaken_bed: {type: string}
+          two_body: {$ref: "#/definitions/path"}
+          shaken_bed: {$ref: "#/definitions/path"}
 
   experiment:
     description: >-
@@ -140,7 +157,7 @@ properties:
     type: object
     additionalProperties: false
     properties:
-      fig3a: {type: string, default: reference/experiment/fig3a_eta_vs_gamma.csv}
+      fig3a: {$ref: "#/definitions/path", default: reference/experiment/fig3a_eta_vs_gamma.csv}
     default: {}
 
   report:
@@ -155,8 +172,10 @@ properties:
           include the speed-against-error table, results/<scale>/speed/speed_vs_error.csv
           (columns knob, value, cost_s, quantity, error); true makes that file an input
       convergence:
-        type: [string, array, "null"]
-        items: {type: string}
+        oneOf:
+          - {$ref: "#/definitions/path"}
+          - {type: array, items: {$ref: "#/definitions/path"}}
+          - {type: "null"}
         default: reference/convergence/seed_windows
         description: >-
           folder, or list of folders (a study run in parts), of a convergence study at the
@@ -174,7 +193,7 @@ properties:
     required: [enabled, base, time, threads, studies, snapshot]
     properties:
       enabled: {type: boolean, description: "false: the DEM figures and claims are skipped"}
-      base: {type: string, description: "base vibro config of every DEM job"}
+      base: {$ref: "#/definitions/path", description: "base vibro config of every DEM job"}
       threads:
         description: >-
           threads per DEM job: a count, or auto (chosen from timings on this machine, rule
@@ -207,7 +226,7 @@ properties:
           transient: {$ref: "#/definitions/positive_number", description: "t0 [s]"}
           measure: {$ref: "#/definitions/positive_number", description: "T [s]"}
       overrides:
-        type: object
+        $ref: "#/definitions/dotted_keys"
         description: "dotted vibro config keys set in every run config (e.g. output.observe_every)"
       lid:
         enum: [spheres, plate]
@@ -216,7 +235,7 @@ properties:
           the lid of the lidded variants (vane, novane) and the lid their packings settle
           under; plate with time.dt = 2.5e-5 is the fast mode (docs/rheometer.md, "Fast mode")
       pack_overrides:
-        type: object
+        $ref: "#/definitions/dotted_keys"
         description: >-
           dotted vibro config keys set in every packing config: the scale's preparation of the
           bed (e.g. scene.prepare.pour_shake, the compacting shaken pour;
@@ -253,7 +272,7 @@ properties:
     required: [base, threads, pressure_Pa, points, time, compare_window, window_s, preparations,
                targets]
     properties:
-      base: {type: string, description: "base vibro config of every job"}
+      base: {$ref: "#/definitions/path", description: "base vibro config of every job"}
       threads: {type: integer, minimum: 1}
       seed: {type: integer, minimum: 0, default: 1}
       checkpoint_every: {type: integer, minimum: 0, default: 0}
@@ -290,6 +309,7 @@ properties:
         description: "name -> scene.prepare keys (two names: the first two are compared)"
         type: object
         minProperties: 2
+        propertyNames: {pattern: "^[A-Za-z0-9]+$"}
       scene: {type: object, description: "overrides of the base config's scene (e.g. a reduced apparatus)"}
       targets:
         type: object

@@ -81,6 +81,31 @@ def run_config(base, variant, amplitude_um, frequency, pressure, seed, packing, 
                         f"  kind: rheometer\n  amplitude: {amplitude_um}e-6\n", 1)
 
 
+# What a scale (a workflow config's `dem` section) adds to the job configs, beyond the point:
+# the rules (rules/dem.smk, viewing.smk, speed.smk) pass these as --set items and --lid, and
+# `make_dem_config.py --scale CONFIG` applies the same, so that a point made by hand is the
+# workflow's point.
+def scale_lid(dem):
+    """The lid of the scale's lidded variants and of the packings they settle under."""
+    return dem.get("lid", "spheres")
+
+
+def scale_pack_overrides(dem):
+    """Dotted keys set in every packing config of the scale (the bed's preparation)."""
+    return dict(dem.get("pack_overrides", {}))
+
+
+def scale_run_overrides(dem):
+    """Dotted keys set in every run config of the scale: its time step and dem.overrides."""
+    return {"time.dt": dem["time"]["dt"], **dem.get("overrides", {})}
+
+
+def override_items(overrides):
+    """{dotted key: value} as the KEY=VALUE items of --set (values as JSON, which is YAML)."""
+    import json
+    return [f"{k}={json.dumps(v, sort_keys=True)}" for k, v in overrides.items()]
+
+
 REPLACED_WHOLE = {"sweep"}
 
 

@@ -62,30 +62,51 @@ def _duration(seconds):
     return f"{seconds / 3600:.1f} h"
 
 
+def dem_estimate(jobs, config, cores=None, costs=None):
+    """(DEM job counts per rule, CPU seconds, wall seconds on `cores` or None, costs) of jobs."""
+    costs = costs or load_costs(f"{config['results']}/{config['scale']}")
+    counts = Counter(rule for rule, _ in jobs)
+    cpu = sum(job_cpu_s(rule, wc, config, costs) or 0.0 for rule, wc in jobs)
+    dem = {r: counts[r] for r in DEM_RULES if counts[r]}
+    wall = cpu / max(1, min(int(cores), sum(dem.values()))) if cores and dem else None
+    return dem, cpu, wall, costs
+
+
 def summary(jobs, config, cores=None, costs=None):
     """Lines that say what the jobs (a list of (rule, wildcards dict)) are and cost."""
-    costs = costs or load_costs(f"{config['results']}/{config['scale']}")
     if not jobs:
         return ["plan: nothing to run"]
     counts = Counter(rule for rule, _ in jobs)
     lines = [f"plan: scale {config['scale']}, {len(jobs)} jobs: "
              + ", ".join(f"{r} {n}" for r, n in sorted(counts.items(),
                                                        key=lambda x: (-x[1], x[0])))]
-    cpu = 0.0
-    for rule, wc in jobs:
-        c = job_cpu_s(rule, wc, config, costs)
-        cpu += c or 0.0
-    dem = {r: counts[r] for r in DEM_RULES if counts[r]}
+    dem, cpu, wall, costs = dem_estimate(jobs, config, cores, costs)
     if dem:
         what = ", ".join(f"{n} {r}" for r, n in dem.items())
         text = f"plan: DEM jobs ({what}): about {_duration(cpu)} of CPU"
-        if cores:
-            wall = cpu / max(1, min(int(cores), sum(dem.values())))
+        if wall is not None:
             text += f", {_duration(wall)} of wall time on {cores} cores"
         lines.append(text + f"; per-step costs from {costs['source']}")
     else:
         lines.append("plan: no DEM job (the other jobs take seconds to minutes)")
     return lines
+
+
+def default_scale_warning(jobs, config, default_configfile, cores=None, costs=None):
+    """The line printed first when no --configfile was given and the targets would run DEM
+    jobs: the scale that was picked for the user, its job count and its cost (empty list when
+    no DEM job would run)."""
+    dem, cpu, wall, costs = dem_estimate(jobs, config, cores, costs)
+    if not dem:
+        return []
+    cost = f"about {_duration(cpu)} of CPU"
+    if wall is not None:
+        cost += f", {_duration(wall)} of wall time on {cores} cores"
+    return [f"plan: WARNING: no --configfile given, so this is the default scale "
+            f"{config['scale']} ({default_configfile}): {len(jobs)} jobs, "
+            f"{sum(dem.values())} of them DEM jobs, {cost}. Stop now (Ctrl-C) and add "
+            "--configfile workflow/config/smoke.yaml for the CI-sized run, or give the scale "
+            "you mean; workflow/scripts/plan.py TARGET prints a plan without running anything."]
 
 
 def parse_dry_run(text):
