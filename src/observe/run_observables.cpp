@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "core/errors.hpp"
-#include "scenes/rheometer.hpp"
 
 namespace vibro::observe {
 
@@ -26,8 +25,9 @@ enum Average : std::size_t {
 
 }  // namespace
 
-RunObservables::RunObservables(const config::DemConfig& config, const Simulation& sim)
-    : config_(config), sim_(sim), vane_(scenes::find_vane(sim)), lid_(scenes::find_lid(sim)) {
+RunObservables::RunObservables(const config::DemConfig& config, const scenes::Scene& scene)
+    : config_(config), sim_(*scene.sim), vane_(scene.vane), lid_(scene.lid) {
+  const Simulation& sim = sim_;
   const ParticleState& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (sim.body_of(i) < 0) grains_.push_back(i);

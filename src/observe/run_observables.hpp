@@ -18,6 +18,7 @@
 #include "io/h5md_writer.hpp"
 #include "observe/run_sanity.hpp"
 #include "observe/time_average.hpp"
+#include "scenes/scene_builder.hpp"
 
 namespace vibro::observe {
 
@@ -33,7 +34,7 @@ class RunObservables {
   // The averages, in the fixed order a checkpoint stores their samples in.
   static constexpr std::size_t kAverages = 7;
 
-  RunObservables(const config::DemConfig& config, const Simulation& sim);
+  RunObservables(const config::DemConfig& config, const scenes::Scene& scene);
 
   // One sample of every series at the simulation's current step (sanity checks first); inside
   // the measuring window the averages take it too.

@@ -88,8 +88,8 @@ class DemRun {
   std::optional<RunState> saved_;
   std::optional<io::OutputSpool> spool_;
   std::int64_t checkpoint_every_ = 0;
-  std::unique_ptr<Simulation> sim_;
-  std::map<std::string, double> packing_record_;
+  scenes::Scene scene_;
+  Simulation* sim_ = nullptr;  // scene_.sim
   double prepare_s_ = 0.0, prepare_cpu_s_ = 0.0;
   bool spooled_ = false;
   std::vector<std::int64_t> body_of_;
@@ -141,7 +141,7 @@ void DemRun::read_resume() {
 // of the config (for any thread count), and the checkpoint then overwrites the state.
 void DemRun::build() {
   const bool terminal = options_.progress_to_terminal;
-  sim_ = scenes::build_scene(
+  scene_ = scenes::build_scene(
       config_,
       [terminal](const std::string& phase, double frac) {
         if (terminal) {
@@ -151,11 +151,8 @@ void DemRun::build() {
       },
       options_.threads);
   if (terminal) std::cerr << "\r";
+  sim_ = scene_.sim.get();
   sim_->set_adaptive_threads(options_.adaptive_threads);
-  // The packing's density and preparation, read before a resume overwrites the state.
-  if (config_.kind == config::SceneKind::kRheometer) {
-    packing_record_ = scenes::rheometer_packing_summary(config_, *sim_);
-  }
   if (restored_) sim_->restore_checkpoint(restored_->state);
   prepare_s_ = std::chrono::duration<double>(Clock::now() - start_).count();
   prepare_cpu_s_ = cpu_seconds_since(start_cpu_);
@@ -195,7 +192,7 @@ void DemRun::start_output() {
     write_static(*writer_);
   }
   output_.emplace(writer_ ? &*writer_ : nullptr, spool_ ? &*spool_ : nullptr);
-  observables_.emplace(config_, *sim_);
+  observables_.emplace(config_, scene_);
   if (saved_) observables_->restore(saved_->averages, saved_->max_ledger_residual, ckpt_path_);
 }
 
@@ -278,7 +275,8 @@ DemRunSummary DemRun::summarize() const {
   // the engine's timing found faster, or the preparation's own steps).
   v["multithreaded_steps"] = static_cast<double>(sim_->multithreaded_steps());
   observables_->add_summary(v);
-  for (const auto& [key, value] : packing_record_) v[key] = value;
+  // The packing's density and preparation, recorded before a resume overwrote the state.
+  for (const auto& [key, value] : scene_.packing_record) v[key] = value;
   // A value without enough samples (a standard error from fewer than 4, a mean of none) is
   // absent from /summary rather than NaN: readers treat a missing key as "not measured".
   std::erase_if(v, [](const auto& kv) { return !std::isfinite(kv.second); });

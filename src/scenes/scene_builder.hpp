@@ -3,9 +3,12 @@
 // `shaken_box` inserts grains at random non-overlapping positions (from the seed), lets them
 // settle under gravity with the walls at rest, and restarts the clock for the shaking run.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
+#include "bodies/axis_rotor.hpp"
+#include "bodies/lid.hpp"
 #include "config/dem_config.hpp"
 #include "engine/simulation.hpp"
 
@@ -14,9 +17,21 @@ namespace vibro::scenes {
 // Progress callback for long preparation phases (settling): (phase, fraction done).
 using PrepareProgress = std::function<void(const std::string&, double)>;
 
+// A prepared scene: the simulation and, where the scene has them, its bodies and the record of
+// the packing it starts from (rheometer: /summary's packing_* values). It hands out its
+// simulation like a pointer (scene->step(), *scene).
+struct Scene {
+  std::unique_ptr<Simulation> sim;
+  std::shared_ptr<AxisRotor> vane;  // null without a vane
+  std::shared_ptr<Lid> lid;         // null without a lid
+  std::map<std::string, double> packing_record;
+  Simulation* operator->() const { return sim.get(); }
+  Simulation& operator*() const { return *sim; }
+};
+
 // `threads` is the OpenMP thread count of the Simulation (preparation phases included).
-std::unique_ptr<Simulation> build_scene(const config::DemConfig& config,
-                                        const PrepareProgress& progress = {}, int threads = 1);
+Scene build_scene(const config::DemConfig& config, const PrepareProgress& progress = {},
+                  int threads = 1);
 
 // Input checks shared by scenes: overlaps beyond a tolerance and grains on the wrong side of a
 // wall raise InputError naming the grains.

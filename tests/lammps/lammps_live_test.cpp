@@ -27,6 +27,10 @@ TEST_P(LammpsLive, FreshLammpsRunMatchesReferenceAndVibro) {
            fs::copy_options::recursive);
   fs::copy(root / "workflow" / "scripts", scratch / "workflow" / "scripts",
            fs::copy_options::recursive);
+  // The material constants the reduction reads (workflow/scripts/lib/material.py).
+  fs::copy(root / "workflow" / "config", scratch / "workflow" / "config",
+           fs::copy_options::recursive);
+  fs::copy(root / "reference" / "parameters.yaml", scratch / "reference" / "parameters.yaml");
   const std::string cmd =
       "cd '" + scratch.string() +
       "' && OMPI_MCA_btl=self /usr/bin/python3 workflow/scripts/lammps_run.py " + name +

@@ -25,13 +25,13 @@ struct StraightAndResumed {
 inline StraightAndResumed run_straight_and_resumed(const config::DemConfig& cfg,
                                                    std::int64_t before, std::int64_t after) {
   StraightAndResumed out;
-  out.straight = scenes::build_scene(cfg);
+  out.straight = scenes::build_scene(cfg).sim;
   out.straight->run(before + after);
   auto first = scenes::build_scene(cfg);
   first->run(before);
   const CheckpointState state = first->save_checkpoint();
-  first.reset();
-  out.resumed = scenes::build_scene(cfg);
+  first.sim.reset();
+  out.resumed = scenes::build_scene(cfg).sim;
   out.resumed->restore_checkpoint(state);
   out.resumed->run(after);
   return out;

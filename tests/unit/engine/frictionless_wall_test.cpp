@@ -21,7 +21,7 @@ scene:
 time: {dt: 1.0e-6, steps: 1}
 drive: {amplitude: 1.0e-5, frequency: 100}
 )";
-  return scenes::build_scene(config::parse_dem_config(yaml, "."));
+  return scenes::build_scene(config::parse_dem_config(yaml, ".")).sim;
 }
 
 TEST(FrictionlessWall, KeepsTangentialVelocityAndSpin) {

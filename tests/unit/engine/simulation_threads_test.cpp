@@ -31,7 +31,7 @@ seed: 3
 )";
 
 std::unique_ptr<Simulation> make(int threads) {
-  auto sim = scenes::build_scene(config::parse_dem_config(kBox, "."));
+  auto sim = scenes::build_scene(config::parse_dem_config(kBox, ".")).sim;
   sim->set_threads(threads);
   sim->set_adaptive_threads(false);  // really step with `threads`
   return sim;

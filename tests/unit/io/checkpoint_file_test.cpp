@@ -41,7 +41,7 @@ TEST(Checkpoint, RestartThroughFileIsBitwiseIdentical) {
   first->run(1234);  // mid-way between list rebuilds, with open contact histories
   const std::string path = scratch("restart.bin");
   io::write_checkpoint(path, first->save_checkpoint(), io::fingerprint(cfg.yaml_text));
-  first.reset();
+  first.sim.reset();
 
   auto resumed = scenes::build_scene(cfg);
   resumed->restore_checkpoint(io::read_checkpoint(path, io::fingerprint(cfg.yaml_text)));

@@ -32,7 +32,7 @@ seed: 5
 }
 
 std::unique_ptr<Simulation> make(const std::string& neighbor) {
-  return scenes::build_scene(config::parse_dem_config(box(neighbor), "."));
+  return scenes::build_scene(config::parse_dem_config(box(neighbor), ".")).sim;
 }
 
 TEST(PruneMargin, AutomaticMarginGrowsWithTheStep) {
