@@ -1,5 +1,5 @@
 #pragma once
-// scene.kind: rheometer — the seed's vibrated vane rheometer (SPEC section 2).
+// scene.kind: rheometer — the seed's vibrated vane rheometer (docs/model.md, Apparatus).
 //   Container: a flat disk of radius disk_radius at z = 0, a cone from the disk's rim up to the
 //   cylinder (radius R) at z = cone_height, the cylinder up to `height`; all three follow the
 //   drive dz = A sin(2 pi f t).

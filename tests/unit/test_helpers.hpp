@@ -16,7 +16,7 @@
 
 namespace vibro::test {
 
-// The SPEC's grain: r = 2 mm, steel (8057 kg/m^3).
+// The default grain (docs/model.md): r = 2 mm, steel (8057 kg/m^3).
 inline constexpr double kRadius = 0.002;
 inline constexpr double kDensity = 8057.0;
 

@@ -1,4 +1,4 @@
-# Speed against error (SPEC section 7): one rheometer point rerun with each shortcut the engine
+# Speed against error (docs/model.md, Speed against error): one rheometer point rerun with each shortcut the engine
 # offers (time step, Verlet skin, plate lid instead of glued spheres) from the same packing, the
 # fast mode (speed.fast: the plate lid and a larger dt together) against the default mode, and
 # two-grain impacts at several time steps; errors against the finest/full setting, cost = the

@@ -19,7 +19,7 @@ preparation); a --packing that does not exist is refused (exit 2) before anythin
 Packing paths are written relative to the folder of OUT.yaml (vibro resolves them from there),
 so a config stays valid wherever its folder and the packings are moved together.
 
-Variants (SPEC section 3; seed Appendix B):
+Variants (docs/model.md, Observables; seed Appendix B):
   vane       vane turning under the torque, glued-sphere lid (eta and K)
   novane     no vane, lid (K-only studies)
   wallpower  no vane, no lid, walls without tangential force (wall power w_d)

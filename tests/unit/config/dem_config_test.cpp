@@ -57,13 +57,13 @@ TEST(DemConfig, BaseConfigParsesWithDefaults) {
   EXPECT_EQ(c.kind, config::SceneKind::kParticles);
   ASSERT_EQ(c.particles.size(), 2u);
   EXPECT_EQ(c.particles[1].v, Vec3(-0.1, 0, 0));
-  EXPECT_EQ(c.particles[0].radius_m, 0.002);  // SPEC default grain
+  EXPECT_EQ(c.particles[0].radius_m, 0.002);  // default grain, docs/model.md
   EXPECT_EQ(c.particles[0].density_kg_m3, 8057.0);
   ASSERT_EQ(c.walls.size(), 2u);
   EXPECT_EQ(c.walls[1].shape.index(), 1u);
   EXPECT_EQ(c.dt_s, 1e-5);
   EXPECT_EQ(c.steps, 100);
-  EXPECT_EQ(c.material.kn, 6.1e7);  // SPEC section 1 values
+  EXPECT_EQ(c.material.kn, 6.1e7);  // docs/model.md, Grains and contacts
   EXPECT_EQ(c.material.gamma_n, 2.9e7);
   EXPECT_EQ(c.material.mu, 0.5);
   EXPECT_EQ(c.gravity, Vec3(0, 0, -9.81));

@@ -1,7 +1,7 @@
 // The Hertz contact with history (LAMMPS gran/hertz/history) against its formulas written out
 // here: static Hertz force for pairs and walls, normal damping, Newton's third law and the torque
 // relation, the shear history and its Coulomb rescale, and the two-grain restitution and contact
-// time the SPEC quotes.
+// time docs/model.md quotes.
 #include "contact/hertz_history.hpp"
 
 #include <gtest/gtest.h>
@@ -305,7 +305,8 @@ TEST(ContactLaw, RestitutionAtTenthMeterPerSecondIsAboutHalf) {
   // dt = 1e-6 resolves the ~0.45 ms contact with ~450 steps: restitution converged to < 1e-3.
   const test::ImpactResult r = test::run_head_on(0.1, Material{}, 1e-6);
   const double e = r.v_rel_after / 0.1;
-  // SPEC: "about 0.5 at 0.1 m/s" (measured 0.595); the band allows the model's value near it.
+  // docs/model.md: "about 0.5 at 0.1 m/s" (measured 0.595); the band allows the model's value near
+  // it.
   EXPECT_GT(e, 0.4);
   EXPECT_LT(e, 0.65);
   // Velocity dependent (damping ~ a grows with the overlap): softer impacts bounce more.
@@ -324,7 +325,7 @@ TEST(ContactLaw, ContactTimeAtOneCentimeterPerSecond) {
   const double t_formula = 2.9432 * d_max / v;
   const double t_engine = hertz_contact_time(Material{}.kn, r_star, m_star, v);
   EXPECT_NEAR(t_engine, t_formula, 2e-3 * t_formula);  // the engine rounds 2.9432 to 2.94
-  EXPECT_GT(t_engine, 0.5e-3);                         // SPEC: "about 1 ms at 1 cm/s"
+  EXPECT_GT(t_engine, 0.5e-3);                         // docs/model.md: "about 1 ms at 1 cm/s"
   EXPECT_LT(t_engine, 1.5e-3);
 
   // Measured durations, dt = 1e-6 (~700 steps per contact: 0.15 % resolution).

@@ -342,7 +342,8 @@ TEST_F(ViewingOutputTest, RheometerWithoutVanePrintsNoNan) {
 
 // --- The container surface -------------------------------------------------------------------
 
-// The seed's apparatus (SPEC section 2): disk 10 mm, cone to 45 mm at 15 mm, wall to 100 mm.
+// The seed's apparatus (docs/model.md, Apparatus): disk 10 mm, cone to 45 mm at 15 mm, wall to 100
+// mm.
 const convert::ContainerDimensions kSeed{0.010, 0.015, 0.045, 0.100};
 
 // Which analytic wall a point lies on (0 disk, 1 cone, 2 cylinder), or -1. 1e-15 m: the

@@ -27,18 +27,18 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 config::RheometerSpec seed_spec() {
-  config::RheometerSpec r;  // SPEC defaults: funnel 10 -> 45 mm over 15 mm, R = 45 mm
+  config::RheometerSpec r;  // defaults (docs/model.md): funnel 10 -> 45 mm over 15 mm, R = 45 mm
   r.count = 4;
   return r;
 }
 
 TEST(PackingMetrics, ContainerVolumeIsFunnelPlusCylinder) {
   const config::RheometerSpec r = seed_spec();
-  // The whole funnel, a frustum: pi h (r0^2 + r0 R + R^2) / 3 (SPEC: 4.04e-5 m^3).
+  // The whole funnel, a frustum: pi h (r0^2 + r0 R + R^2) / 3 (4.04e-5 m^3).
   const double funnel = kPi * 0.015 * (0.01 * 0.01 + 0.01 * 0.045 + 0.045 * 0.045) / 3.0;
   EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.015), funnel, 1e-15);
   EXPECT_NEAR(funnel, 4.04e-5, 0.01e-5);
-  // Above it the cylinder: pi R^2 per metre (SPEC: 6.36e-3 m^3 per metre).
+  // Above it the cylinder: pi R^2 per metre (6.36e-3 m^3 per metre).
   EXPECT_NEAR(scenes::rheometer_container_volume_below(r, 0.031),
               funnel + kPi * 0.045 * 0.045 * 0.016, 1e-15);
   // Halfway up the funnel: a frustum from 10 mm to 27.5 mm radius over 7.5 mm.
@@ -49,9 +49,9 @@ TEST(PackingMetrics, ContainerVolumeIsFunnelPlusCylinder) {
 }
 
 TEST(PackingMetrics, SeedArithmeticOfTheBedHeight) {
-  // SPEC section 2: 2600 grains of 2 mm radius (8.71e-5 m^3) under a bed top at 31 mm are "a
-  // solid fraction near 0.60", at 35.5 mm "near 0.51"; exactly, 8.71e-5 / (4.04e-5 +
-  // 6.36e-3 * 0.016) = 0.612 and 8.71e-5 / (4.04e-5 + 6.36e-3 * 0.0205) = 0.510.
+  // docs/model.md, Apparatus: 2600 grains of 2 mm radius (8.71e-5 m^3) under a bed top at 31 mm are
+  // "a solid fraction near 0.60", at 35.5 mm "near 0.51"; exactly, 8.71e-5 / (4.04e-5 + 6.36e-3 *
+  // 0.016) = 0.612 and 8.71e-5 / (4.04e-5 + 6.36e-3 * 0.0205) = 0.510.
   config::RheometerSpec r = seed_spec();
   const double vg = 2600 * 4.0 / 3.0 * kPi * 8e-9;
   EXPECT_NEAR(vg / scenes::rheometer_container_volume_below(r, 0.031), 0.612, 0.001);

@@ -101,8 +101,9 @@ ResultTable fig8(const std::string& name) {
 }
 
 TEST(MuMin, HertzCollapseInTheSeedSetting) {
-  // Compression law F = k c^1.5 (SPEC section 4), F_P = 0.1 and 0.001, A = 1e-4 ... 1.
-  // Measured (docs/twoblock.md, "Collapse variable"); mean spread of the interpolated curves:
+  // Compression law F = k c^1.5 (docs/model.md, Two-block model), F_P = 0.1 and 0.001, A = 1e-4
+  // ... 1. Measured (docs/twoblock.md, "Collapse variable"); mean spread of the interpolated
+  // curves:
   //                 whole overlap   decreasing branch
   //   A / F_P           0.215            0.290
   //   A^1.5 / F_P       0.065            0.053

@@ -1,5 +1,5 @@
-// The two spring laws of the two-block model: the compression law F = k c^beta (SPEC section 4)
-// and the seed appendix-C length law F = k (l0^beta - d^beta), d = l0 - c.
+// The two spring laws of the two-block model: the compression law F = k c^beta (docs/model.md,
+// Two-block model) and the seed appendix-C length law F = k (l0^beta - d^beta), d = l0 - c.
 #include "twoblock/two_block_model.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 """The vibro job configs the workflow writes (make_dem_config.py, make_twoblock_config.py,
 make_convergence_config.py; packing_study.py): a base config plus one job's point.
 
-DEM variants (SPEC section 3; seed Appendix B):
+DEM variants (docs/model.md, Observables; seed Appendix B):
   vane       vane turning under the torque, glued-sphere lid (eta and K)
   novane     no vane, lid (K-only studies)
   wallpower  no vane, no lid, walls without tangential force (wall power w_d)
