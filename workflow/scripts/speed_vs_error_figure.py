@@ -1,9 +1,9 @@
 """Speed against error (docs/model.md, Speed against error): relative error of each quantity
-against the reference setting, over the cost of the run, one panel per shortcut (time step, Verlet skin, lid model
-with the fast mode beside it) and one for the contact-level impacts. Errors with their standard
-error (rheometer runs);
-points at exactly zero error (the reference itself, or a bit-identical result) cannot sit on a
-log axis: they are drawn as open triangles on the panel's bottom edge and the legend says so."""
+against the reference setting, over the cost of the run, one panel per shortcut (time step,
+Verlet skin, lid model with the fast mode beside it) and one for the contact-level impacts.
+Errors with their standard error (rheometer runs); points at exactly zero error (the reference
+itself, or a bit-identical result) cannot sit on a log axis: they are drawn as open triangles on
+the panel's bottom edge and the legend says so."""
 
 import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
