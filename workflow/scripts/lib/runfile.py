@@ -17,9 +17,59 @@ here only:
 
 Text attributes come back as str (vibro stores them as byte strings); numbers as h5py gives them.
 Missing groups raise KeyError, as h5py does, unless a function says otherwise.
+
+vibro writes each run file's SHA-256 beside it (RUN.h5.sha256, the format of sha256sum). Every
+reader here checks a run file against it first: a run file whose digest file exists and does not
+match (damaged in place after it was written, the same size or not) raises RunFileDigestError
+naming both; a run file without a digest file (written before digests existed) is read as is.
 """
+import hashlib
+import os
+
 import h5py
 import numpy as np
+
+
+class RunFileDigestError(ValueError):
+    """A run file that does not match its digest file RUN.h5.sha256."""
+
+
+_verified = {}  # path -> (size, mtime_ns) of the file when its digest last matched
+
+
+def digest_path(path):
+    """The digest file vibro writes beside a run file."""
+    return f"{path}.sha256"
+
+
+def check_digest(path):
+    """Raises RunFileDigestError if `path` has a digest file that does not match its contents."""
+    dpath = digest_path(path)
+    if not os.path.exists(dpath):
+        return
+    st = os.stat(path)
+    key = (st.st_size, st.st_mtime_ns)
+    if _verified.get(path) == key:
+        return
+    with open(dpath, encoding="utf-8") as f:
+        fields = f.read().split()
+    recorded = fields[0].lower() if fields else ""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    actual = h.hexdigest()
+    if actual != recorded:
+        raise RunFileDigestError(
+            f"run file {path} does not match its digest file {dpath} (sha256 {recorded or 'missing'}"
+            f" recorded, {actual} now): it was changed or damaged after vibro wrote it; rerun it "
+            f"(remove both files)")
+    _verified[path] = key
+
+
+def _open(path):
+    check_digest(path)
+    return h5py.File(path, "r")
 
 
 def _text(value):
@@ -32,20 +82,20 @@ def _attrs(f, group):
 
 def read_summary(path):
     """The /summary attributes of a run: {name: value}."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return _attrs(f, "summary")
 
 
 def read_parameters(path):
     """The /parameters attributes of a run (its resolved config): {dotted key: value}."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return _attrs(f, "parameters")
 
 
 def read_observable(path, name, fields=("time", "value"), required=True):
     """The arrays `fields` of the series /observables/NAME, as a tuple in that order; None for a
     run without that series when not `required` (else KeyError)."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         key = f"observables/{name}"
         if key not in f:
             if required:
@@ -66,7 +116,7 @@ def read_trajectory(path, groups=None, arrays=True):
     Returns a dict: groups (names; empty when the run wrote no trajectory), counts {group:
     particles}, steps and times of the frames (the first group's) and, with `arrays`, x and v
     (frames x particles x 3), radius and species (1 for a group without species)."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         names = trajectory_groups(f) if groups is None else list(groups)
         if not names:
             return {"groups": []}
@@ -89,7 +139,7 @@ def read_last_snapshot(path):
     """The last full frame of /particles/snapshots, or None for a run that wrote none: a dict
     with x, v (particles x 3), time, body (per particle: -1 for a free grain, else the index of
     its body in `names`), names and lid_z (the lid's height at that frame, None without one)."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         if "particles/snapshots" not in f:
             return None
         snap = f["particles/snapshots"]
