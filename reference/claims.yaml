@@ -2,6 +2,11 @@
 # measured quantity and the tolerance; workflow/scripts/verify_claims.py evaluates them and
 # writes the verdict: holds, fails, or insufficient data (the table is missing or too small).
 # Nothing here states a verdict. DEM tables: results/<scale>/tables/ (rules/dem.smk, figures_dem.smk).
+# Decision rules of issue 21.3, fixed before the seed-window runs are read (docs/statistics.md,
+# Claims): both alphas judged on the weighted AND the unweighted fit, the two-block minima
+# counted on curves that dip, the Hertz collapse as the best exponent of A^n/F_P, "K weak in p"
+# against the f-variation, the Fig. 6 inset and eta's span on the branch. Errors are the
+# series' autocorrelation errors (lib/run_errors.py) wherever the tables carry them.
 claims:
   - id: twoblock_mu_minimum_beyond_gamma_1
     text: "<mu>(Gamma) has its minimum at Gamma > 1 (two-block, Hertz, Gamma = A f^2 / F_P)"
@@ -12,9 +17,14 @@ claims:
     group: [A, F_P]
     threshold: 1.0
     min_fraction: 1.0        # every curve must have its minimum beyond the threshold
+    dip_below: 0.99          # a curve whose mu never drops below 0.99 has no minimum to locate
   # The same minima read with the angular frequency, Gamma_omega = A (2 pi f)^2 / F_P = (2 pi)^2
   # Gamma: the seed prints Gamma = A f^2 / F_P for the two-block model but (2 pi f)^2 A / g for
-  # the DEM, so both readings are checked; the explanations give the minima under each.
+  # the DEM, so both readings are checked; the explanations give the minima under each. The
+  # printed convention is the seed's inconsistency: its drive is A cos(2 pi f t), so the plate's
+  # acceleration is A (2 pi f)^2 and contact is lost from A (2 pi f)^2 / F_P ~ 1 (unit mass), the
+  # angular reading. Only curves that dip (mu_min < 0.99) count: a flat curve (mu = 1 to
+  # round-off, e.g. A = 0.03, F_P = 0.1) has a "minimum" set by round-off.
   - id: twoblock_mu_minimum_beyond_gamma_1_angular
     text: "<mu>(Gamma) has its minimum at Gamma > 1, read as Gamma = A (2 pi f)^2 / F_P (two-block, Hertz)"
     table: twoblock/fig7.csv
@@ -26,6 +36,7 @@ claims:
     group: [A, F_P]
     threshold: 1.0
     min_fraction: 1.0
+    dip_below: 0.99
   - id: twoblock_mu_min_one_at_small_A
     text: "mu_min -> 1 at small A (two-block, Hertz)"
     table: twoblock/fig8_hertz.csv
@@ -50,14 +61,16 @@ claims:
     model: hooke
     variable: A/F_P
     tolerance: 0.05          # irregular points alone leave ~0.01
+  # The seed: the collapse is recovered only with A^2. So n = 2 must be the best exponent of
+  # A^n / F_P: the spread of the mu_min(A) curves' decreasing branches (from mu_min < 0.99) is
+  # scanned over n = 0.5 ... 3 (step 0.01); the best n's interval is where the spread stays
+  # within one jackknife standard error (points left out one at a time) of its minimum.
   - id: twoblock_hertz_collapse_a2_over_fp
-    text: "Hertz: mu_min collapses better on A^2/F_P than on A/F_P"
-    table: twoblock/fig8_collapse.csv
-    check: collapse_better
-    model: hertz
-    variable: A^2/F_P
-    than: A/F_P
-    margin: 0.03             # spreads must differ by more than the irregular points' noise
+    text: "Hertz: mu_min collapses best on A^2/F_P (n = 2 the best exponent of A^n/F_P)"
+    table: twoblock/fig8_hertz.csv
+    check: best_collapse_exponent
+    expected: 2.0
+    branch_below: 0.99
   - id: one_particle_energy_interior_maximum
     text: "One-particle model: the energy has an interior maximum in f for every gamma0"
     table: twoblock/one_particle_energy.csv
@@ -115,20 +128,28 @@ claims:
     group: [f_Hz]
     n_sigma: 2.0
     min_fraction: 1.0
+  # As the seed compares it: the variation of K over p (Figure 5, at its frequency) against
+  # its variation over f (Figure 1, p = 92 Pa), at the same amplitudes.
   - id: dem_K_weak_in_pressure
-    text: "K depends on p much less than on A (no vane, Figure 5's frequency)"
+    text: "K depends on p much less than on f (no vane; p at Figure 5's frequency, f in Figure 1)"
     table: tables/fig5_K_pressure.csv
-    check: weaker_dependence
+    check: weaker_dependence_than
+    strong_table: tables/fig1_K_map.csv
     y: K
     weak: p_Pa
-    strong: A_m
-    tolerance: 0.5           # "much less": under half the decades that A spans
+    strong: f_Hz
+    fixed: A_m
+    tolerance: 0.5           # "much less": under half the decades that f spans
   # Figure 3(d): the decreasing trend over every (A, f) point of Figure 3, eta from the vane
   # runs and K from the runs without the vane (dem_eta_analysis.py, row variable K).
+  # Decision rule (issue 21.3, both alphas): the claim holds when BOTH the fit weighted by the
+  # points' errors (alpha, alpha_err) AND the unweighted fit (alpha_unweighted,
+  # alpha_unweighted_err) reach [lo, hi] within n_sigma of their own standard errors; it fails
+  # when either does not (the weighting must not decide the verdict).
   - id: dem_eta_power_law_in_K
-    text: "eta ~ K^alpha with alpha in [-2, -1.5] (Figure 3: every (A, f); eta with vane, K without)"
+    text: "eta ~ K^alpha with alpha in [-2, -1.5], weighted and unweighted fits (Figure 3: every (A, f); eta with vane, K without)"
     table: tables/eta_K_fit.csv
-    check: value_in_range
+    check: power_law_both_fits
     select: {variable: K}
     value: alpha
     error: alpha_err
@@ -138,9 +159,9 @@ claims:
     min_points: 4
   # Figure 4(d): the branch Gamma >= Gamma_m of every (A, p) curve (row variable Kbar).
   - id: dem_eta_power_law_in_Kbar
-    text: "eta ~ Kbar^alpha with alpha in [-2, -1.5] (Figure 4: branch Gamma >= Gamma_m)"
+    text: "eta ~ Kbar^alpha with alpha in [-2, -1.5], weighted and unweighted fits (Figure 4: branch Gamma >= Gamma_m)"
     table: tables/eta_K_fit.csv
-    check: value_in_range
+    check: power_law_both_fits
     select: {variable: Kbar}
     value: alpha
     error: alpha_err
@@ -167,3 +188,29 @@ claims:
     group: [A_m]
     n_sigma: 2.0
     min_fraction: 1.0
+  # Figure 6's inset: the seed's w_d (Appendix B: the grains' displacement under the wall force,
+  # column wall_power_grains_mean, issue 21.1) decreases at large f: over f >= 400 Hz, no step up
+  # beyond 2 s.e. and a fall beyond 2 s.e. overall. Tables without that column: "no data".
+  - id: dem_wall_power_decreasing_at_large_f
+    text: "w_d decreases at large f (Figure 6 inset; the seed's w_d, no lid, no vane)"
+    table: tables/fig6_wall_power.csv
+    check: monotonic
+    direction: decreasing
+    x: f_Hz
+    x_from: 400.0
+    y: wall_power_grains_mean
+    y_err: wall_power_grains_mean_err
+    group: [A_m]
+    n_sigma: 2.0
+    min_fraction: 1.0
+  # "eta varies over orders of magnitude" on the branch Gamma >= Gamma_m at fixed (A, p): at
+  # least 2 decades between the branch's largest and smallest eta once each is moved 2 s.e.
+  # toward the other, in at least 75 % of the branches with 3 points or more.
+  - id: dem_eta_branch_spans_decades
+    text: "eta varies over orders of magnitude on the branch Gamma >= Gamma_m at fixed (A, p)"
+    table: tables/fig4_eta_pressure.csv
+    check: branch_span_decades
+    decades: 2.0
+    n_sigma: 2.0
+    min_points: 3
+    min_fraction: 0.75

@@ -2,18 +2,24 @@
 
   dem_summarize.py --study NAME --runs-out RUNS.csv --out MEAN.csv VARIANT:A_UM:F:P:SEED:RUN.h5 ...
 
-RUNS.csv: one row per run, the run's /summary values (vibro's block-average standard errors)
-plus the wall power per grain w_d (seed Appendix B) from the /observables series.
-MEAN.csv: one row per (variant, A, f, p): the mean over seeds, its uncertainty (standard error
-of the seeds' spread, or the run's own error for one seed), and the seeds' min and max.
+RUNS.csv: one row per run, the run's /summary values plus the wall power per grain w_d (the
+drive's input F . v_wall per grain, /observables/wall_power) from the /observables series. Every
+time mean's standard error `<col>_err` comes from its series' autocorrelation over the window
+[t0, t0 + T] (lib/run_errors.py, pymbar; with `_g`, `_n_eff`, `_t_eq_s`); the engine's 16-block
+error is kept as `<col>_err_block`. docs/statistics.md.
+MEAN.csv: one row per (variant, A, f, p): the seeds combined with their in-run errors
+(stats.combine_seeds: inverse-variance weighted mean, its error scaled by the Birge ratio
+`<col>_birge` when the seeds scatter more than their errors; `<col>_err_internal` unscaled),
+the block errors combined as before (`<col>_err_block`), and the seeds' min and max.
 """
 import argparse
 import math
 
 import pandas as pd
 
+from lib.run_errors import acf_columns
 from lib.runfile import read_observable, read_parameters, read_summary
-from lib.stats import block_mean_stderr, mean_over_seeds
+from lib.stats import block_mean_stderr, combine_seeds, mean_over_seeds
 from lib.wfio import write_csv_atomic
 
 # (table column, /summary attribute, its standard error attribute)
@@ -23,6 +29,9 @@ SUMMARY = [("K", "K", "K_stderr"), ("K_container", "K_container", "K_container_s
            ("eta", "eta", "eta_stderr"), ("lid_z", "lid_z_mean", "lid_z_stderr")]
 # The packing a run started from (vibro's /summary packing_*; nan for runs of older vibro):
 # solid fraction, bed height (the lid's underside) and lid height at the end of preparation.
+# The time means whose error comes from the series' autocorrelation (lib/run_errors.py).
+ERROR_COLUMNS = [c for c, _, _ in SUMMARY] + ["w_d"]
+SEED_WALL_POWER = "wall_power_grains_mean"   # present only for runs that record it
 PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
            ("packing_bed_height_m", "packing_bed_height_m"), ("packing_lid_z_m", "packing_lid_z_m")]
 
@@ -33,17 +42,50 @@ def read_run(path):
     t0 = float(par["time.transient"]) if "time.transient" in par else math.nan
     row = {"Gamma": float(s["gamma"]), "Kp": float(s["Kp"]), "particles": int(s["particles"]),
            "loop_wall_time_s": float(s["loop_wall_time_s"]), "steps": int(s["steps"])}
+    acf = acf_columns(path)
     for col, key, err in SUMMARY:
         row[col] = float(s.get(key, math.nan))
-        row[col + "_err"] = float(s.get(err, math.nan))
+        row[col + "_err_block"] = float(s.get(err, math.nan))
     for col, key in PACKING:
         row[col] = float(s.get(key, math.nan))
-    # w_d = (N dt)^-1 sum_i F_i^wall . dS_i: the wall power per grain over the window.
+    # The drive's input F . v_wall per grain over the window (not yet the seed's Appendix B
+    # w_d = (N dt)^-1 sum_i F_i^wall . dS_i of the grains: issue 21.1).
     t, value = read_observable(path, "wall_power")
     sel = t >= (t0 if math.isfinite(t0) else t[0])
-    wd, wd_err = block_mean_stderr(value[sel] / row["particles"])
-    row["w_d"], row["w_d_err"] = wd, wd_err
+    row["w_d"], row["w_d_err_block"] = block_mean_stderr(value[sel] / row["particles"])
+    if math.isfinite(acf["wall_power_grains_mean_acf_mean"]):
+        # The seed's w_d, from a run that records /observables/wall_power_grains (issue 21.1).
+        row["wall_power_grains_mean"] = acf["wall_power_grains_mean_acf_mean"]
+    for col in [c for c in ERROR_COLUMNS + [SEED_WALL_POWER] if c in row]:
+        row[col + "_err"] = acf[col + "_se_acf"]
+        for suffix in ("_g", "_n_eff", "_t_eq_s"):
+            row[col + suffix] = acf[col + suffix]
     return row
+
+
+def seed_columns(col, g):
+    """A point's columns for one quantity from its runs g (docs/statistics.md, Seeds)."""
+    m, e, internal, birge, _ = combine_seeds(g[col], g[col + "_err"])
+    if not math.isfinite(m):   # no run with a finite error (e.g. one-sample windows): plain mean
+        m = float(g[col].mean())
+    return {col: m, col + "_err": e, col + "_err_internal": internal, col + "_birge": birge,
+            col + "_err_block": mean_over_seeds(g[col], g[col + "_err_block"])[1],
+            col + "_seed_min": float(g[col].min()), col + "_seed_max": float(g[col].max())}
+
+
+def eta_from_omega(r, g):
+    """A point's eta from its combined <Omega> (eta = torque / |<Omega>|, error propagated):
+    weighting each seed's eta by its own error would favour the seeds with the smaller eta,
+    whose error is the smaller; the block-error columns keep the plain mean's."""
+    om, om_err = r["omega_deg_s"], r["omega_deg_s_err"]
+    torque = float((g["eta"] * g["omega_deg_s"].abs()).mean())
+    if not (math.isfinite(om) and om != 0 and math.isfinite(torque)):
+        return {}
+    eta = torque / abs(om)
+    rel = eta / abs(om)
+    return {"eta": eta, "eta_err": rel * om_err,
+            "eta_err_internal": rel * r["omega_deg_s_err_internal"],
+            "eta_birge": r["omega_deg_s_birge"]}
 
 
 def main():
@@ -77,10 +119,9 @@ def main():
         r = dict(zip(key, k))
         r.update(study=a.study, Gamma=float(g["Gamma"].iloc[0]), Kp=float(g["Kp"].iloc[0]),
                  n_seeds=len(g))
-        for col in [c for c, _, _ in SUMMARY] + ["w_d"]:
-            m, e = mean_over_seeds(g[col], g[col + "_err"])
-            r[col], r[col + "_err"] = m, e
-            r[col + "_seed_min"], r[col + "_seed_max"] = float(g[col].min()), float(g[col].max())
+        for col in [c for c in ERROR_COLUMNS + [SEED_WALL_POWER] if c in runs]:
+            r.update(seed_columns(col, g))
+        r.update(eta_from_omega(r, g))
         for col, _ in PACKING:
             r[col] = float(g[col].mean())
         r["w_d_over_K"] = r["w_d"] / r["K"]

@@ -16,7 +16,9 @@ Modules here import each other relatively (`from .wfio import ...`).
   points         the DEM runs and packings a scale's config asks for
   jobconfig      the vibro job configs the workflow writes (DEM pack/run, two-block, convergence)
   material       grain and contact constants, read from the workflow's configs
-  stats          block standard errors, means over seeds, power-law fits, curve extrema
+  stats          standard errors from the autocorrelation (pymbar), seeds combined with their
+                 errors, block errors, power-law fits, curve extrema (docs/statistics.md)
+  run_errors     a run file's windowed series: time means and their autocorrelation errors
   dem_analysis   eta_min, collapse and power-law analysis of the DEM tables
   twoblock_analysis  mu_min and collapse metrics of the two-block tables
   convergence    the convergence study's arithmetic and tables

@@ -10,6 +10,9 @@ import os
 import numpy as np
 import pandas as pd
 
+from .dem_analysis import eta_min_table, fluid_branch
+from .twoblock_analysis import collapse_exponent_scan
+
 HOLDS, FAILS, INSUFFICIENT = "holds", "fails", "insufficient data"
 
 
@@ -24,13 +27,18 @@ def _groups(df, group):
 def min_location_above(df, c):
     """Every curve's (or min_fraction of the curves') interior minimum lies at x > threshold.
     x_factor rescales x first (e.g. (2 pi)^2: Gamma = A omega^2 / F_P instead of A f^2 / F_P);
-    the grid's own minimum is located, curves whose minimum is on the sweep's edge are skipped."""
+    the grid's own minimum is located, curves whose minimum is on the sweep's edge are skipped,
+    and so are, with dip_below, curves whose smallest y is not below it (a flat curve)."""
     fac = float(c.get("x_factor", 1.0))
-    locs, edge = [], 0
+    dip = c.get("dip_below")
+    locs, edge, flat = [], 0, 0
     for key, g in _groups(df, c.get("group")):
         g = g.sort_values(c["x"])
         if len(g) < 3:
             continue
+        if dip is not None and not float(g[c["y"]].min()) < dip:
+            flat += 1
+            continue  # a curve that does not dip has no minimum, only round-off
         i = int(np.argmin(g[c["y"]].to_numpy()))
         if i in (0, len(g) - 1):
             edge += 1
@@ -38,9 +46,10 @@ def min_location_above(df, c):
         locs.append((key, fac * float(g[c["x"]].iloc[i])))
     name = c.get("x_label", c["x"])
     tol = f"> {c['threshold']}"
+    skipped = (f"; {flat} curve(s) that do not dip below {dip:g} not counted" if flat else "")
     if not locs:
         return INSUFFICIENT, "no curve with an interior minimum", tol, \
-            f"{edge} curve(s), every minimum on the sweep's edge"
+            f"{edge} curve(s), every minimum on the sweep's edge" + skipped
     above = [x > c["threshold"] for _, x in locs]
     frac = float(np.mean(above))
     need = c.get("min_fraction", 1.0)
@@ -49,7 +58,8 @@ def min_location_above(df, c):
     why = (f"{sum(above)} of {len(locs)} located minima beyond {c['threshold']:g} (needed "
            f"{need:.0%}); lowest at {name} = {lo:.3g} ({_key_text(c, lo_key)}), "
            f"{lo / c['threshold']:.2g} x the threshold"
-           + (f"; {edge} curve(s) with the minimum on the edge not counted" if edge else ""))
+           + (f"; {edge} curve(s) with the minimum on the edge not counted" if edge else "")
+           + skipped)
     return (HOLDS if frac >= need else FAILS), text, tol, why
 
 
@@ -151,10 +161,18 @@ def monotonic(df, c):
     direction counts as a violation only when it exceeds n_sigma combined standard errors
     (column y_err), so noise alone cannot fail the claim, but neither can it pass it: a group
     whose total change is within the errors is "not resolved". The claim holds when at least
-    min_fraction of the resolved groups have no violation."""
+    min_fraction of the resolved groups have no violation. x_from keeps the points with
+    x >= x_from only; a table without the column y is "no data" (insufficient)."""
     sign = 1.0 if c.get("direction", "increasing") == "increasing" else -1.0
     ns = float(c.get("n_sigma", 2.0))
+    if c["y"] not in df:
+        msg = f"no data: the table has no column {c['y']}"
+        return INSUFFICIENT, msg, c.get("direction", "increasing"), msg
     err = c.get("y_err")
+    if "x_from" in c:
+        df = df[df[c["x"]] >= c["x_from"]]
+    if err is not None and err not in df:
+        err = None   # a table without the error column: steps judged without errors
     good = bad = unresolved = 0
     worst = []
     biggest = None  # (step against the direction in combined s.e., group, x from, x to)
@@ -258,9 +276,161 @@ def value_in_range(df, c):
     return (HOLDS if lo - ns * err <= val <= hi + ns * err else FAILS), text, tol, why
 
 
+def _fit_text(val, err):
+    return f"{val:.3g} +- {err:.2g}"
+
+
+def _in_range(val, err, lo, hi, ns):
+    """(within lo - ns err <= val <= hi + ns err, distance outside [lo, hi] in s.e.)"""
+    if lo <= val <= hi:
+        return True, 0.0
+    edge = lo if val < lo else hi
+    dist = abs(val - edge) / err if err > 0 else math.inf
+    return dist <= ns, dist
+
+
+def power_law_both_fits(df, c):
+    """The seed's exponent range [lo, hi] against both fits of a power law (eta_K_fit.csv's row
+    `select`: alpha and alpha_err weighted by the points' errors, alpha_unweighted and
+    alpha_unweighted_err with equal weights). One rule, fixed before the seed-window runs
+    (issue 21.3): the claim holds when BOTH fits reach [lo, hi] within n_sigma of their own
+    standard errors, fails when either does not, and is insufficient data when either fit has
+    fewer than min_points points or no finite error (a table without the unweighted columns)."""
+    lo, hi, ns = c["lo"], c["hi"], float(c.get("n_sigma", 2.0))
+    tol = f"[{lo}, {hi}] within {ns:g} s.e., weighted and unweighted"
+    rows = df
+    for k, v in c.get("select", {}).items():
+        rows = rows[rows[k] == v] if k in rows else rows.iloc[0:0]
+    if rows.empty:
+        return INSUFFICIENT, "no such row", tol, f"no fit row with {c.get('select', {})}"
+    r = rows.iloc[0]
+    n = int(r["n_points"]) if "n_points" in r else 0
+    fits = {}
+    for name, v, e in (("weighted", "alpha", "alpha_err"),
+                       ("unweighted", "alpha_unweighted", "alpha_unweighted_err")):
+        val = float(r[v]) if v in r else math.nan
+        err = float(r[e]) if e in r else math.nan
+        fits[name] = (val, err)
+    bad = [k for k, (v, e) in fits.items() if not (np.isfinite(v) and np.isfinite(e))]
+    if bad or n < c.get("min_points", 3):
+        msg = f"fits on {n} points; no finite {', '.join(bad) or 'error'} fit"
+        return INSUFFICIENT, msg, tol, msg + f" (needs {c.get('min_points', 3)} points)"
+    text = (f"alpha = {_fit_text(*fits['weighted'])} weighted, "
+            f"{_fit_text(*fits['unweighted'])} unweighted ({n} points)")
+    parts, ok = [], True
+    for name, (val, err) in fits.items():
+        inside, dist = _in_range(val, err, lo, hi, ns)
+        ok &= inside
+        edge = f"below {lo:g}" if val < lo else f"above {hi:g}"
+        parts.append(f"{name} {val:.3g} " + ("inside" if dist == 0 else
+                     f"{dist:.2g} s.e. {edge}"))
+    (vw, ew), (vu, eu) = fits["weighted"], fits["unweighted"]
+    why = ("; ".join(parts) + f" (allowed {ns:g}); the two fits differ by "
+           f"{(vw - vu) / math.hypot(ew, eu):+.2g} combined s.e.")
+    if "selection" in r and isinstance(r["selection"], str):
+        why += f"; fit over {r['selection']}"
+    return (HOLDS if ok else FAILS), text, tol, why
+
+
+def best_collapse_exponent(df, c):
+    """The exponent n of A^n / F_P that collapses the mu_min(A) curves best
+    (twoblock_analysis.collapse_exponent_scan: the spread of the decreasing branches over a grid
+    of n, the best n with the interval where the spread stays within its own jackknife error).
+    Holds when `expected` lies in that interval."""
+    below = float(c.get("branch_below", 0.99))
+    scan = collapse_exponent_scan(df, level=below)
+    want = float(c["expected"])
+    tol = f"n = {want:g} within the best n's interval"
+    if not math.isfinite(scan["n_best"]):
+        msg = f"{scan['n_curves']} curve(s): no overlap to scan"
+        return INSUFFICIENT, msg, tol, msg
+    text = (f"best n = {scan['n_best']:.3g} (interval {scan['n_lo']:.3g} to {scan['n_hi']:.3g}; "
+            f"spread {scan['spread_min']:.3g} +- {scan['spread_err']:.2g})")
+    ok = scan["n_lo"] <= want <= scan["n_hi"]
+    s_want = scan["spread_at"](want)
+    why = f"at n = {want:g} the spread is {s_want:.3g}"
+    if scan["spread_err"] > 0:
+        why += (f", {(s_want - scan['spread_min']) / scan['spread_err']:.2g} of its errors above "
+                f"the minimum at n = {scan['n_best']:.3g}")
+    why += f"; {scan['n_curves']} curves, their decreasing branches (from mu_min < {below:g})"
+    return (HOLDS if ok else FAILS), text, tol, why
+
+
+def _mean_log_range(df, y, vary, fixed):
+    ranges = []
+    for _, g in df.groupby(fixed):
+        if g[vary].nunique() >= 2 and (g[y] > 0).all():
+            ly = np.log10(g[y].to_numpy(dtype=float))
+            ranges.append(ly.max() - ly.min())
+    return (float(np.mean(ranges)) if ranges else math.nan), len(ranges)
+
+
+def weaker_dependence_than(df, c):
+    """log10 y varies less over `weak` (this table, at fixed `fixed`) than over `strong` (the
+    table `strong_table`, at the same values of `fixed`): ratio of the mean ranges < tolerance.
+    Only the values of `fixed` present in both tables count."""
+    tol = f"ratio < {c['tolerance']}"
+    path = os.path.join(c.get("_results_dir", "."), c["strong_table"])
+    if not os.path.exists(path):
+        msg = f"table {c['strong_table']} not produced"
+        return INSUFFICIENT, msg, tol, msg
+    other = pd.read_csv(path)
+    fixed = c["fixed"]
+    common = set(df[fixed].unique()) & set(other[fixed].unique())
+    weak, nw = _mean_log_range(df[df[fixed].isin(common)], c["y"], c["weak"], fixed)
+    strong, ns = _mean_log_range(other[other[fixed].isin(common)], c["y"], c["strong"], fixed)
+    if not (np.isfinite(weak) and np.isfinite(strong)) or strong == 0:
+        msg = f"no {fixed} with two values of {c['weak']} and of {c['strong']}"
+        return INSUFFICIENT, msg, tol, msg
+    ratio = weak / strong
+    text = (f"log10 {c['y']} ranges {weak:.3g} over {c['weak']}, {strong:.3g} over "
+            f"{c['strong']} ({c['strong_table']}); ratio {ratio:.3g}")
+    why = (f"ratio {ratio:.3g} is {ratio / c['tolerance']:.2g} x the limit {c['tolerance']:g}; "
+           f"means over {nw} and {ns} values of {fixed}")
+    return (HOLDS if ratio < c["tolerance"] else FAILS), text, tol, why
+
+
+def _resolved_decades(g, ns):
+    """Decades between the branch's largest eta and its smallest, each moved ns errors toward
+    the other (what the errors cannot take away); 0 when they overlap."""
+    eta = g["eta"].to_numpy(dtype=float)
+    err = g["eta_err"].to_numpy(dtype=float) if "eta_err" in g else np.zeros_like(eta)
+    err = np.where(np.isfinite(err), err, 0.0)
+    hi = float(np.max(eta - ns * err))
+    lo = float(np.min(eta + ns * err))
+    return math.log10(hi / lo) if hi > lo > 0 else 0.0
+
+
+def branch_span_decades(df, c):
+    """On the branch Gamma >= Gamma_m of each (A, p) curve (dem_analysis.fluid_branch), eta
+    spans at least `decades` decades beyond n_sigma errors; the claim holds when at least
+    min_fraction of the curves with min_points branch points do."""
+    need, ns = float(c["decades"]), float(c.get("n_sigma", 2.0))
+    frac_need = float(c.get("min_fraction", 1.0))
+    tol = f">= {need:g} decades in >= {frac_need:.0%} of the branches"
+    branch = fluid_branch(df, eta_min_table(df))
+    spans = []
+    for (a, p), g in branch.groupby(["A_m", "p_Pa"], sort=True):
+        if len(g) >= c.get("min_points", 3) and (g["eta"] > 0).all():
+            spans.append(((a, p), _resolved_decades(g, ns),
+                          math.log10(g["eta"].max() / g["eta"].min())))
+    if not spans:
+        msg = f"no branch with {c.get('min_points', 3)} points"
+        return INSUFFICIENT, msg, tol, msg
+    wide = [s for s in spans if s[1] >= need]
+    frac = len(wide) / len(spans)
+    text = (f"{len(wide)} of {len(spans)} branches span >= {need:g} decades; resolved spans "
+            + ", ".join(f"{s[1]:.2g} ({s[2]:.2g} raw)" for s in spans))
+    (a, p), res, raw = min(spans, key=lambda s: s[1])
+    why = (f"{frac:.0%} of the branches (needed {frac_need:.0%}); narrowest at A = {a:.3g} m, "
+           f"p = {p:g} Pa: {res:.2g} decades beyond {ns:g} s.e. ({raw:.2g} raw)")
+    return (HOLDS if frac >= frac_need else FAILS), text, tol, why
+
+
 CHECKS = {f.__name__: f for f in (
     min_location_above, smallest_x_value_near, threshold_grows, collapse_spread_below,
-    collapse_better, interior_maximum, monotonic, weaker_dependence, value_in_range)}
+    collapse_better, interior_maximum, monotonic, weaker_dependence, value_in_range,
+    power_law_both_fits, best_collapse_exponent, weaker_dependence_than, branch_span_decades)}
 
 
 def evaluate(claims, results_dir):
@@ -272,7 +442,7 @@ def evaluate(claims, results_dir):
             why = f"the scale produced no {c['table']}"
         else:
             df = pd.read_csv(path)
-            verdict, measured, tol, why = CHECKS[c["check"]](df, c)
+            verdict, measured, tol, why = CHECKS[c["check"]](df, dict(c, _results_dir=results_dir))
         rows.append(dict(claim=c["id"], text=c["text"], measured=measured, tolerance=tol,
                          verdict=verdict, explanation=why))
     return pd.DataFrame(rows)

@@ -3,15 +3,16 @@ convergence_analysis.py; tests/workflow/test_convergence.py): pure functions on 
 study's tables from its runs (study_tables, answers_table).
 
 A run's scalar series (granular temperature K(t), vane angular velocity Omega(t), lid height)
-are sampled every `observe_every` steps from t = 0 (the drive switched on) to t0 + T. Errors are
-block standard errors: 16 contiguous blocks (stats.block_mean_stderr, the estimator vibro
-uses for its /summary), so correlated samples are not counted as independent."""
+are sampled every `observe_every` steps from t = 0 (the drive switched on) to t0 + T. Errors come
+from each window's autocorrelation (stats.autocorrelated_mean, pymbar's statistical
+inefficiency; docs/statistics.md), so correlated samples are not counted as independent; the
+engine's 16-block errors (stats.block_mean_stderr) were 2-6 times too small on these series."""
 import math
 
 import numpy as np
 
 from .runfile import read_observable, read_parameters, read_summary
-from .stats import block_mean_stderr
+from .stats import autocorrelated_mean
 
 # quantity -> (observable series, target key in the section's `targets`, which variants have it)
 QUANTITIES = {
@@ -21,10 +22,16 @@ QUANTITIES = {
 }
 
 
+MIN_WINDOW_SAMPLES = 32   # fewer samples: no error (as the 16-block error needed 2 per block)
+
+
 def window_mean(t, y, lo, hi):
-    """Mean and block standard error of y over lo < t <= hi."""
+    """Mean and standard error (from the autocorrelation) of y over lo < t <= hi; nan error
+    below MIN_WINDOW_SAMPLES samples."""
     sel = (t > lo) & (t <= hi + 1e-12)
-    return block_mean_stderr(y[sel])
+    v = y[sel]
+    m = autocorrelated_mean(v, equilibration=False)
+    return m.mean, (m.stderr if v.size >= MIN_WINDOW_SAMPLES else math.nan)
 
 
 def running_means(t, y, t0, grid):

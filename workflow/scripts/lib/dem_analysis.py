@@ -93,12 +93,20 @@ def fig3_pairs(eta_table, k_table):
 
 
 def fit_row(variable, x, y, y_err, selection):
+    """One row of eta_K_fit.csv: y = c x^alpha fitted weighted by the relative errors of y
+    (alpha, alpha_err, prefactor: what the figures draw) and with equal weights
+    (alpha_unweighted, alpha_unweighted_err, prefactor_unweighted), each error scaled by its
+    own residuals; claims.power_law_both_fits judges the seed's range against both."""
     x = np.asarray(x, dtype=float)
     if len(np.unique(x[np.isfinite(x) & (x > 0)])) < 2:
         # One x value (or none): no slope to fit.
         alpha, err, c, n = np.nan, np.nan, np.nan, int(np.sum(np.isfinite(x) & (x > 0)))
+        alpha_u, err_u, c_u = np.nan, np.nan, np.nan
     else:
         alpha, err, c, n = power_law_fit(x, y, y_err)
+        alpha_u, err_u, c_u, _ = power_law_fit(x, y)
     return {"variable": variable, "alpha": alpha, "alpha_err": err, "prefactor": c,
             "n_points": n, "x_min": float(np.nanmin(x)) if len(x) else np.nan,
-            "x_max": float(np.nanmax(x)) if len(x) else np.nan, "selection": selection}
+            "x_max": float(np.nanmax(x)) if len(x) else np.nan, "selection": selection,
+            "alpha_unweighted": alpha_u, "alpha_unweighted_err": err_u,
+            "prefactor_unweighted": c_u}

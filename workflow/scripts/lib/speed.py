@@ -9,6 +9,7 @@ from pathlib import Path
 import yaml
 
 from .material import grain
+from .run_errors import series_means
 from .runfile import read_observable, read_summary, read_trajectory
 from .wfio import job_cpu_seconds
 
@@ -50,6 +51,24 @@ QUANTITIES = [("K", "K", "K_stderr"), ("Omega", "mean_omega_deg_s", "mean_omega_
               ("lid_z", "lid_z_mean", "lid_z_stderr")]
 
 
+def series_stderrs(path):
+    """The autocorrelation errors of a run's K, <Omega> and lid height over its window
+    (run_errors.series_means; docs/statistics.md) under the /summary error names, the engine's
+    16-block errors moved to `<name>_block`; {} for a run file without series or parameters
+    (the /summary errors are then used as they are)."""
+    try:
+        means = series_means(path)
+        s = summary(path)
+    except KeyError:
+        return {}
+    out = {}
+    for col, (_, _, err) in zip(("K", "omega_deg_s", "lid_z"), QUANTITIES):
+        if math.isfinite(means[col].stderr):
+            out[err + "_block"] = s.get(err, math.nan)
+            out[err] = means[col].stderr
+    return out
+
+
 def summary(path):
     """A run's /summary without its text values."""
     return {k: v for k, v in read_summary(path).items() if not isinstance(v, (bytes, str))}
@@ -76,6 +95,7 @@ def read_runs(items):
     for item in items:
         knob, value, path, bench = item.split(":", 3)
         s = summary(path)
+        s.update(series_stderrs(path))
         s["lid_underside_z"] = float(s["lid_z_mean"]) - lid_underside_offset(path)
         s["lid_underside_stderr"] = s["lid_z_stderr"]
         s["cpu_s"] = job_cpu_seconds(path, bench)

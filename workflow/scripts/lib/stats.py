@@ -1,11 +1,75 @@
 """Statistics and curve analysis shared by the DEM and two-block analyses (pure functions;
 tests/workflow/test_dem_analysis.py and test_twoblock_analysis.py test them).
 
-Block standard errors of correlated series, means over independent seeds, power-law fits in
-log-log, and the extremum of a sampled curve with its parabolic refinement."""
+Standard errors of correlated series from their autocorrelation (pymbar.timeseries; the engine's
+16-block errors are kept for comparison), seeds combined with their in-run errors, power-law fits
+in log-log, and the extremum of a sampled curve with its parabolic refinement. docs/statistics.md
+says how each error is computed."""
 import math
+from collections import namedtuple
 
 import numpy as np
+
+SeriesMean = namedtuple("SeriesMean", "mean stderr g n_eff t_eq")
+SeriesMean.__doc__ = """Mean of a correlated series, its standard error from the statistical
+inefficiency g (stderr = s sqrt(g / N)), the number of effective samples N / g, and the index of
+the first sample after the detected equilibration (0: equilibrated from the start)."""
+
+# Longer series are averaged over consecutive groups of samples down to this many points before
+# g is estimated: pymbar's direct estimator costs one pass per lag and the seed's 33 s windows
+# hold 1.6e5 samples. The mean is the full series'; g is given in original samples.
+MAX_ACF_POINTS = 20000
+EQUILIBRATION_TRIALS = 25   # start points tried by the equilibration detection
+
+
+def _pymbar():
+    """pymbar.timeseries' (statistical inefficiency, equilibration detection, ParameterError),
+    imported on first use so that the rest of this module needs no pymbar. pymbar 3 (Debian 12's
+    python3-pymbar 3.1) names them in camelCase, pymbar 4 in snake_case."""
+    try:
+        import pymbar.timeseries as ts
+    except ImportError as e:
+        raise SystemExit(f"stats: the standard errors need pymbar (Debian: apt-get install "
+                         f"python3-pymbar; docs/statistics.md): {e}")
+    return (getattr(ts, "statistical_inefficiency", None) or ts.statisticalInefficiency,
+            getattr(ts, "detect_equilibration", None) or ts.detectEquilibration,
+            ts.ParameterError)
+
+
+def _coarse(v, max_points):
+    k = max(1, math.ceil(v.size / max_points))
+    m = v.size // k
+    return v[: m * k].reshape(m, k).mean(axis=1), k
+
+
+def autocorrelated_mean(values, max_points=MAX_ACF_POINTS, equilibration=True):
+    """SeriesMean of a stationary-looking series: mean over all samples; g from
+    pymbar.timeseries' statistical inefficiency (the integrated autocorrelation summed up to its
+    first zero crossing), stderr = s sqrt(g / N) with s the sample standard deviation; t_eq from
+    pymbar's equilibration detection (the start that maximises N_eff), reported, not discarded.
+    Fewer than 4 samples: nan error; a constant series: error 0, g = 1."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return SeriesMean(math.nan, math.nan, math.nan, 0.0, 0)
+    mean = float(v.mean())
+    if v.size < 4:
+        return SeriesMean(mean, math.nan, math.nan, float(v.size), 0)
+    if float(v.std()) == 0.0:
+        return SeriesMean(mean, 0.0, 1.0, float(v.size), 0)
+    inefficiency, detect_equilibration, parameter_error = _pymbar()
+    c, k = _coarse(v, max_points)
+    try:
+        g = float(inefficiency(c))
+    except parameter_error:    # a coarse series that came out constant
+        g = 1.0
+    n_eff = c.size / g
+    stderr = float(c.std(ddof=1) * math.sqrt(g / c.size))
+    t_eq = 0
+    if equilibration:
+        t_c = detect_equilibration(c, fast=True, nskip=max(1, c.size // EQUILIBRATION_TRIALS))[0]
+        t_eq = int(t_c) * k
+    return SeriesMean(mean, stderr, g * k, float(n_eff), t_eq)
 
 
 def block_mean_stderr(values, blocks=16):
@@ -33,10 +97,56 @@ def mean_over_seeds(values, errors):
     return float(v.mean()), float(v.std(ddof=1) / math.sqrt(v.size))
 
 
+def combine_seeds(values, errors):
+    """One point from independent runs (seeds) with in-run standard errors: the
+    inverse-variance weighted mean, its internal standard error 1 / sqrt(sum w), and the Birge
+    ratio R = sqrt(sum ((x_i - mean) / e_i)^2 / (n - 1)) (1 when the in-run errors explain the
+    seeds' spread). The returned error is the internal one times max(1, R) (the PDG scale
+    factor), so a spread larger than the in-run errors widens it and a smaller one does not
+    narrow it. Runs without a finite positive error are left out; one run: its own value and
+    error, R nan. Returns (mean, stderr, stderr_internal, R, n)."""
+    v = np.asarray(values, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    ok = np.isfinite(v) & np.isfinite(e) & (e > 0)
+    v, e = v[ok], e[ok]
+    n = int(v.size)
+    if n == 0:
+        return math.nan, math.nan, math.nan, math.nan, 0
+    w = 1.0 / e ** 2
+    mean = float(np.sum(w * v) / np.sum(w))
+    internal = float(1.0 / math.sqrt(np.sum(w)))
+    if n == 1:
+        return mean, internal, internal, math.nan, 1
+    birge = float(math.sqrt(np.sum(((v - mean) / e) ** 2) / (n - 1)))
+    return mean, internal * max(1.0, birge), internal, birge, n
+
+
+def seed_spread_rms(groups):
+    """The check that the in-run errors predict the spread between seeds: over every point
+    (a list of (values, errors) per point, two seeds or more), the rms of the normalised
+    deviations z_i = (x_i - mean_w) / e_i, with n - 1 degrees of freedom per point:
+    sqrt(sum z^2 / sum (n - 1)). 1 when the errors are right; issue 21 asks for 0.6 to 1.6.
+    Returns (rms, degrees of freedom); nan with no point of two seeds."""
+    chi2, dof = 0.0, 0
+    for values, errors in groups:
+        v = np.asarray(values, dtype=float)
+        e = np.asarray(errors, dtype=float)
+        ok = np.isfinite(v) & np.isfinite(e) & (e > 0)
+        v, e = v[ok], e[ok]
+        if v.size < 2:
+            continue
+        w = 1.0 / e ** 2
+        mean = np.sum(w * v) / np.sum(w)
+        chi2 += float(np.sum(((v - mean) / e) ** 2))
+        dof += v.size - 1
+    return (math.sqrt(chi2 / dof) if dof else math.nan), dof
+
+
 def power_law_fit(x, y, y_err=None):
     """Fit y = c x^alpha by least squares in log-log (weighted by the relative errors of y when
-    given). Returns (alpha, alpha_stderr, c, n). The stderr comes from the fit's covariance,
-    scaled by the residuals (it does not trust the given errors' absolute size)."""
+    given; points without a finite positive error are then left out). Returns (alpha,
+    alpha_stderr, c, n). The stderr comes from the fit's covariance, scaled by the residuals (it
+    does not trust the given errors' absolute size)."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)

@@ -1,0 +1,114 @@
+"""Time means of a run file's series over its measuring window, with standard errors from each
+series' autocorrelation (stats.autocorrelated_mean, pymbar.timeseries; docs/statistics.md).
+
+The run is read through runfile.py's public readers only (read_parameters, read_summary,
+read_observable): the window is [t0, t0 + T] with t0 = /parameters time.transient and
+T = time.measure, the samples the engine's /summary averages (t0 <= t <= t0 + T).
+
+  table column    series (/observables/NAME)         scale
+  omega_deg_s     vane_omega                         1
+  K               granular_temperature               1
+  K_container     granular_temperature_container     1
+  Kbar            granular_temperature               1 / Kp (Kp = p pi r^3, /summary Kp)
+  lid_z           lid_z                              1
+  w_d             wall_power                         1 / particles (per grain)
+  wall_power_grains_mean   wall_power_grains (when the run has it; issue 21.1)   1 / particles
+  eta             torque / |<Omega>|, its error by first-order propagation from <Omega>'s
+
+Each column gets `_se_acf` (standard error), `_g` (statistical inefficiency, in samples),
+`_n_eff` (effective samples) and `_t_eq_s` (the detected end of equilibration after t0, s).
+A series the run lacks (no vane, no lid) gives nan.
+"""
+import math
+
+import numpy as np
+
+from .runfile import read_observable, read_parameters, read_summary
+from .stats import SeriesMean, autocorrelated_mean
+
+# (table column, observable, scale: "1", "Kp" or "particles", required by every run)
+SERIES = [("omega_deg_s", "vane_omega", "1"), ("K", "granular_temperature", "1"),
+          ("K_container", "granular_temperature_container", "1"),
+          ("Kbar", "granular_temperature", "Kp"), ("lid_z", "lid_z", "1"),
+          ("w_d", "wall_power", "particles"),
+          ("wall_power_grains_mean", "wall_power_grains", "particles")]
+SUFFIXES = ("_se_acf", "_g", "_n_eff", "_t_eq_s")
+NAN_MEAN = SeriesMean(math.nan, math.nan, math.nan, 0.0, 0)
+
+
+def measuring_window(parameters):
+    """(t0, t1) of a run from its /parameters: time.transient and time.transient +
+    time.measure; nan where the run does not record them."""
+    t0 = float(parameters.get("time.transient", math.nan))
+    return t0, t0 + float(parameters.get("time.measure", math.nan))
+
+
+def window_mask(t, t0, t1):
+    """Samples with t0 <= t <= t1, with a tolerance of 1e-9 of the sample spacing for the
+    round-off of t = step dt (a missing bound is open)."""
+    t = np.asarray(t, dtype=float)
+    eps = 1e-9 * (float(np.median(np.diff(t))) if t.size > 1 else 1.0)
+    lo = t >= t0 - eps if math.isfinite(t0) else np.ones(t.shape, bool)
+    hi = t <= t1 + eps if math.isfinite(t1) else np.ones(t.shape, bool)
+    return lo & hi
+
+
+def _scale(kind, summary):
+    if kind == "Kp":
+        return 1.0 / float(summary.get("Kp", math.nan))
+    if kind == "particles":
+        return 1.0 / float(summary.get("particles", math.nan))
+    return 1.0
+
+
+def series_means(path):
+    """{column: SeriesMean} of a run file over its measuring window (SERIES, plus eta)."""
+    par, summary = read_parameters(path), read_summary(path)
+    t0, t1 = measuring_window(par)
+    out, cache = {}, {}
+    for col, name, kind in SERIES:
+        if name not in cache:
+            got = read_observable(path, name, required=False)
+            cache[name] = None if got is None else autocorrelated_mean(
+                got[1][window_mask(got[0], t0, t1)])
+        m = cache[name]
+        if m is None:
+            out[col] = NAN_MEAN
+            continue
+        s = _scale(kind, summary)
+        out[col] = m._replace(mean=m.mean * s, stderr=m.stderr * abs(s))
+    out["eta"] = eta_mean(float(summary.get("torque_n_m", par.get("scene.torque", math.nan))),
+                          out["omega_deg_s"])
+    out["_dt_sample"] = _sample_spacing(path)
+    return out
+
+
+def eta_mean(torque, omega):
+    """eta = torque / |<Omega>| with the relative error of <Omega> (first-order propagation,
+    as the engine's eta_stderr); g, n_eff and t_eq are <Omega>'s."""
+    if not math.isfinite(omega.mean) or omega.mean == 0:
+        return NAN_MEAN
+    eta = torque / abs(omega.mean)
+    return omega._replace(mean=eta, stderr=eta * omega.stderr / abs(omega.mean))
+
+
+def _sample_spacing(path):
+    got = read_observable(path, "granular_temperature", fields=("time",), required=False)
+    t = got[0] if got is not None else np.array([])
+    return float(np.median(np.diff(t))) if t.size > 1 else math.nan
+
+
+def acf_columns(path):
+    """The table columns of a run: for every quantity `<col>_se_acf`, `<col>_g`, `<col>_n_eff`,
+    `<col>_t_eq_s`, and `<col>_acf_mean` (the mean over the window, which equals the /summary
+    mean for the engine's quantities)."""
+    means = series_means(path)
+    dt = means.pop("_dt_sample")
+    row = {}
+    for col, m in means.items():
+        row[col + "_acf_mean"] = m.mean
+        row[col + "_se_acf"] = m.stderr
+        row[col + "_g"] = m.g
+        row[col + "_n_eff"] = m.n_eff
+        row[col + "_t_eq_s"] = m.t_eq * dt if math.isfinite(m.mean) else math.nan
+    return row
