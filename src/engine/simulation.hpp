@@ -106,6 +106,11 @@ class Simulation {
   int contact_count() const { return pair_contacts_; }
   int wall_contact_count() const { return wall_contacts_; }
   double wall_power() const { return wall_power_; }  // sum F_wall . v_wall now [W]
+  // sum_i F_i^wall . v_i over the free grains now [W]: the power of the wall contacts on the
+  // grains, N times the seed's wall power per grain w_d (docs/model.md, "Wall power"). The
+  // drive's input is wall_power() (F . v_wall); their difference is the power the wall contacts
+  // store and dissipate.
+  double wall_power_on_grains() const;
   const EnergyLedger& ledger() const { return ledger_; }
   double dissipated_energy() const { return ledger_.dissipated(elastic_energy()); }
   std::int64_t neighbor_builds() const { return pairs_.build_count(); }

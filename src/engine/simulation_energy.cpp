@@ -73,4 +73,17 @@ double Simulation::elastic_energy() const {
   return e;
 }
 
+double Simulation::wall_power_on_grains() const {
+  // Only grains of the wall list can touch a wall; each one's wall force is the current one
+  // (set to zero or summed afresh every force pass), so the sum runs over the list, in index
+  // order: the same value for any thread count.
+  double power = 0.0;
+  for (const int g : wall_list_.grains()) {
+    const std::size_t i = static_cast<std::size_t>(g);
+    if (body_of_[i] >= 0) continue;  // a body's members pass their loads to the body
+    power += f_wall_[i].dot(p_.v[i]);
+  }
+  return power;
+}
+
 }  // namespace vibro
