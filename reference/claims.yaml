@@ -188,9 +188,9 @@ claims:
     group: [A_m]
     n_sigma: 2.0
     min_fraction: 1.0
-  # Figure 6's inset: the seed's w_d (Appendix B: the grains' displacement under the wall force,
-  # column wall_power_grains_mean, issue 21.1) decreases at large f: over f >= 400 Hz, no step up
-  # beyond 2 s.e. and a fall beyond 2 s.e. overall. Tables without that column: "no data".
+  # Figure 6's inset: the seed's w_d (Appendix B: the grains' displacement under the wall force;
+  # column w_d, from /observables/wall_power_grains) decreases at large f: over f >= 400 Hz, no
+  # step up beyond 2 s.e. and a fall beyond 2 s.e. overall. Runs without the series: "no data".
   - id: dem_wall_power_decreasing_at_large_f
     text: "w_d decreases at large f (Figure 6 inset; the seed's w_d, no lid, no vane)"
     table: tables/fig6_wall_power.csv
@@ -198,8 +198,8 @@ claims:
     direction: decreasing
     x: f_Hz
     x_from: 400.0
-    y: wall_power_grains_mean
-    y_err: wall_power_grains_mean_err
+    y: w_d
+    y_err: w_d_err
     group: [A_m]
     n_sigma: 2.0
     min_fraction: 1.0

@@ -190,13 +190,17 @@ def test_angular_reading_counts_only_curves_that_dip(tmp_path):
     assert verdict(tmp_path, "twoblock_mu_minimum_beyond_gamma_1_angular") == INSUFFICIENT
 
 
-def wall_power_table(trend_at_large_f, column=True):
+def wall_power_table(trend_at_large_f, recorded=True, column=True):
+    """A Fig. 6 table; `recorded` False: runs without /observables/wall_power_grains (w_d nan),
+    `column` False: a table from before the seed's w_d (no column at all)."""
     f = np.array([30.0, 50.0, 100.0, 200.0, 400.0, 700.0, 1000.0])
     w = np.where(f <= 400, f, 400 * (f / 400) ** trend_at_large_f) * 1e-6
+    if not recorded:
+        w = np.full_like(f, np.nan)
     df = pd.DataFrame(dict(A_m=26e-6, f_Hz=f, Gamma=f, w_d_over_K=f, w_d_over_K_err=0.1))
     if column:
-        df["wall_power_grains_mean"] = w
-        df["wall_power_grains_mean_err"] = 0.01 * w
+        df["w_d"] = w
+        df["w_d_err"] = 0.01 * w
     return df
 
 
@@ -205,10 +209,11 @@ def test_wall_power_inset_decreasing_at_large_f(tmp_path):
     assert verdict(tmp_path, "dem_wall_power_decreasing_at_large_f") == HOLDS
     write(tmp_path, "tables/fig6_wall_power.csv", wall_power_table(+1.0))
     assert verdict(tmp_path, "dem_wall_power_decreasing_at_large_f") == FAILS
-    # Today's tables carry the drive's input only: "no data" until the seed's w_d exists.
-    write(tmp_path, "tables/fig6_wall_power.csv", wall_power_table(-1.0, column=False))
-    r = evaluate([CLAIMS["dem_wall_power_decreasing_at_large_f"]], str(tmp_path)).iloc[0]
-    assert r.verdict == INSUFFICIENT and "no data" in r.measured
+    # Runs that do not record the seed's w_d, and tables from before it: "no data".
+    for table in (wall_power_table(-1.0, recorded=False), wall_power_table(-1.0, column=False)):
+        write(tmp_path, "tables/fig6_wall_power.csv", table)
+        r = evaluate([CLAIMS["dem_wall_power_decreasing_at_large_f"]], str(tmp_path)).iloc[0]
+        assert r.verdict == INSUFFICIENT and "no data" in r.measured
 
 
 def branch_table(decades, err=0.05):

@@ -156,13 +156,13 @@ def test_run_file_series_over_the_window(tmp_path):
     assert m["K"].mean == pytest.approx(k.mean())
     assert m["Kbar"].mean == pytest.approx(k.mean() / 2.3e-6)
     assert m["Kbar"].stderr == pytest.approx(m["K"].stderr / 2.3e-6)
-    assert m["w_d"].mean == pytest.approx(s["wall_power"][sel].mean() / 2000)
+    assert m["w_drive"].mean == pytest.approx(s["wall_power"][sel].mean() / 2000)
     om = m["omega_deg_s"]
     assert om.mean == pytest.approx(s["vane_omega"][sel].mean())
     assert m["eta"].mean == pytest.approx(0.006 / om.mean)
     assert m["eta"].stderr == pytest.approx(m["eta"].mean * om.stderr / om.mean)
     assert m["K_container"].stderr == 0.0
-    assert math.isnan(m["wall_power_grains_mean"].mean)     # not recorded by this run
+    assert math.isnan(m["w_d"].mean)     # the seed's w_d: not recorded by this run
     write_run(tmp_path / "novane.h5", omega=False)
     m = series_means(tmp_path / "novane.h5")
     assert math.isnan(m["omega_deg_s"].mean) and math.isnan(m["eta"].mean)

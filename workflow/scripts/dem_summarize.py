@@ -2,8 +2,10 @@
 
   dem_summarize.py --study NAME --runs-out RUNS.csv --out MEAN.csv VARIANT:A_UM:F:P:SEED:RUN.h5 ...
 
-RUNS.csv: one row per run, the run's /summary values plus the wall power per grain w_d (the
-drive's input F . v_wall per grain, /observables/wall_power) from the /observables series. Every
+RUNS.csv: one row per run, the run's /summary values plus, from the /observables series, the
+seed's wall power per grain w_d (sum F_wall . v_grain / N, /observables/wall_power_grains; nan
+for runs that do not record it) and the drive's input per grain w_drive (F . v_wall / N,
+/observables/wall_power), two different quantities (docs/model.md, "Wall power"). Every
 time mean's standard error `<col>_err` comes from its series' autocorrelation over the window
 [t0, t0 + T] (lib/run_errors.py, pymbar; with `_g`, `_n_eff`, `_t_eq_s`); the engine's 16-block
 error is kept as `<col>_err_block`. docs/statistics.md.
@@ -30,8 +32,7 @@ SUMMARY = [("K", "K", "K_stderr"), ("K_container", "K_container", "K_container_s
 # The packing a run started from (vibro's /summary packing_*; nan for runs of older vibro):
 # solid fraction, bed height (the lid's underside) and lid height at the end of preparation.
 # The time means whose error comes from the series' autocorrelation (lib/run_errors.py).
-ERROR_COLUMNS = [c for c, _, _ in SUMMARY] + ["w_d"]
-SEED_WALL_POWER = "wall_power_grains_mean"   # present only for runs that record it
+ERROR_COLUMNS = [c for c, _, _ in SUMMARY] + ["w_drive", "w_d"]
 PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
            ("packing_bed_height_m", "packing_bed_height_m"), ("packing_lid_z_m", "packing_lid_z_m")]
 
@@ -48,15 +49,14 @@ def read_run(path):
         row[col + "_err_block"] = float(s.get(err, math.nan))
     for col, key in PACKING:
         row[col] = float(s.get(key, math.nan))
-    # The drive's input F . v_wall per grain over the window (not yet the seed's Appendix B
-    # w_d = (N dt)^-1 sum_i F_i^wall . dS_i of the grains: issue 21.1).
+    # The drive's input F . v_wall per grain over the window, and the seed's Appendix B w_d =
+    # (N dt)^-1 sum_i F_i^wall . dS_i of the grains (vibro's /observables/wall_power_grains).
     t, value = read_observable(path, "wall_power")
     sel = t >= (t0 if math.isfinite(t0) else t[0])
-    row["w_d"], row["w_d_err_block"] = block_mean_stderr(value[sel] / row["particles"])
-    if math.isfinite(acf["wall_power_grains_mean_acf_mean"]):
-        # The seed's w_d, from a run that records /observables/wall_power_grains (issue 21.1).
-        row["wall_power_grains_mean"] = acf["wall_power_grains_mean_acf_mean"]
-    for col in [c for c in ERROR_COLUMNS + [SEED_WALL_POWER] if c in row]:
+    row["w_drive"], row["w_drive_err_block"] = block_mean_stderr(value[sel] / row["particles"])
+    row["w_d"] = acf["w_d_acf_mean"]  # nan for a run that does not record it
+    row["w_d_err_block"] = math.nan
+    for col in [c for c in ERROR_COLUMNS if c in row]:
         row[col + "_err"] = acf[col + "_se_acf"]
         for suffix in ("_g", "_n_eff", "_t_eq_s"):
             row[col + suffix] = acf[col + suffix]
@@ -108,6 +108,7 @@ def main():
         rows.append(row)
     runs = pd.DataFrame(rows)
     runs["w_d_over_K"] = runs["w_d"] / runs["K"]
+    runs["w_drive_over_K"] = runs["w_drive"] / runs["K"]
     front = ["study", "variant", "A_um", "A_m", "f_Hz", "p_Pa", "seed", "Gamma"]
     runs = runs[front + [c for c in runs.columns if c not in front]]
     runs = runs.sort_values(["A_m", "p_Pa", "f_Hz", "seed"]).reset_index(drop=True)
@@ -119,14 +120,15 @@ def main():
         r = dict(zip(key, k))
         r.update(study=a.study, Gamma=float(g["Gamma"].iloc[0]), Kp=float(g["Kp"].iloc[0]),
                  n_seeds=len(g))
-        for col in [c for c in ERROR_COLUMNS + [SEED_WALL_POWER] if c in runs]:
+        for col in [c for c in ERROR_COLUMNS if c in runs]:
             r.update(seed_columns(col, g))
         r.update(eta_from_omega(r, g))
         for col, _ in PACKING:
             r[col] = float(g[col].mean())
-        r["w_d_over_K"] = r["w_d"] / r["K"]
-        r["w_d_over_K_err"] = abs(r["w_d_over_K"]) * math.hypot(
-            r["w_d_err"] / r["w_d"] if r["w_d"] else math.nan, r["K_err"] / r["K"])
+        for w in ("w_d", "w_drive"):
+            r[w + "_over_K"] = r[w] / r["K"]
+            r[w + "_over_K_err"] = abs(r[w + "_over_K"]) * math.hypot(
+                r[w + "_err"] / r[w] if r[w] else math.nan, r["K_err"] / r["K"])
         out.append(r)
     mean = pd.DataFrame(out)
     mean = mean[["study"] + key + [c for c in mean.columns if c not in key + ["study"]]]

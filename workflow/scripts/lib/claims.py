@@ -162,11 +162,13 @@ def monotonic(df, c):
     (column y_err), so noise alone cannot fail the claim, but neither can it pass it: a group
     whose total change is within the errors is "not resolved". The claim holds when at least
     min_fraction of the resolved groups have no violation. x_from keeps the points with
-    x >= x_from only; a table without the column y is "no data" (insufficient)."""
+    x >= x_from only; a table without the column y, or with no finite value in it (runs that do
+    not record the quantity), is "no data" (insufficient)."""
     sign = 1.0 if c.get("direction", "increasing") == "increasing" else -1.0
     ns = float(c.get("n_sigma", 2.0))
-    if c["y"] not in df:
-        msg = f"no data: the table has no column {c['y']}"
+    if c["y"] not in df or not df[c["y"]].notna().any():
+        msg = (f"no data: the table has no column {c['y']}" if c["y"] not in df else
+               f"no data: column {c['y']} has no finite value (its runs do not record it)")
         return INSUFFICIENT, msg, c.get("direction", "increasing"), msg
     err = c.get("y_err")
     if "x_from" in c:

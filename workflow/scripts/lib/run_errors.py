@@ -11,8 +11,9 @@ T = time.measure, the samples the engine's /summary averages (t0 <= t <= t0 + T)
   K_container     granular_temperature_container     1
   Kbar            granular_temperature               1 / Kp (Kp = p pi r^3, /summary Kp)
   lid_z           lid_z                              1
-  w_d             wall_power                         1 / particles (per grain)
-  wall_power_grains_mean   wall_power_grains (when the run has it; issue 21.1)   1 / particles
+  w_drive         wall_power (the drive's input F . v_wall)         1 / particles (per grain)
+  w_d             wall_power_grains (the seed's sum F_wall . v_grain; runs of vibro 0.2)
+                                                                    1 / particles (per grain)
   eta             torque / |<Omega>|, its error by first-order propagation from <Omega>'s
 
 Each column gets `_se_acf` (standard error), `_g` (statistical inefficiency, in samples),
@@ -30,8 +31,7 @@ from .stats import SeriesMean, autocorrelated_mean
 SERIES = [("omega_deg_s", "vane_omega", "1"), ("K", "granular_temperature", "1"),
           ("K_container", "granular_temperature_container", "1"),
           ("Kbar", "granular_temperature", "Kp"), ("lid_z", "lid_z", "1"),
-          ("w_d", "wall_power", "particles"),
-          ("wall_power_grains_mean", "wall_power_grains", "particles")]
+          ("w_drive", "wall_power", "particles"), ("w_d", "wall_power_grains", "particles")]
 SUFFIXES = ("_se_acf", "_g", "_n_eff", "_t_eq_s")
 NAN_MEAN = SeriesMean(math.nan, math.nan, math.nan, 0.0, 0)
 
