@@ -9,13 +9,41 @@
 #include <sstream>
 
 #include "apps/commands.hpp"
+#include "apps/output_claim.hpp"
 #include "apps/work_budget.hpp"
 #include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "run/dem_run.hpp"
+#include "scenes/rheometer_packing.hpp"
 
 namespace vibro::apps {
+
+namespace {
+// Every file the run writes, with the names it writes them under first, and every file it
+// reads: checked apart and locked before the run starts (apps/output_claim.hpp).
+std::vector<io::OutputLock> claim_dem_outputs(const config::DemConfig& config,
+                                              const std::string& config_path,
+                                              const run::DemRunOptions& options) {
+  const std::string ckpt = run::checkpoint_path_for(options.out_path);
+  const std::string save = config.rheo.save_packing_path;
+  std::vector<io::NamedFile> outputs = {
+      {options.out_path,
+       "--out",
+       {ckpt, io::partial_path_for(ckpt), run::spool_path_for(options.out_path)}},
+      {options.final_state_csv, "--final-state"}};
+  if (!save.empty()) {
+    const std::string side = scenes::packing_sidecar_path(save);
+    outputs.push_back({save, "scene.save_packing", {side, io::partial_path_for(side)}});
+  }
+  std::vector<io::NamedFile> inputs = {{config_path, "config file"}};
+  if (!config.rheo.packing_path.empty()) {
+    inputs.push_back({config.rheo.packing_path, "packing (scene.packing)"});
+    inputs.push_back({scenes::packing_sidecar_path(config.rheo.packing_path), "packing sidecar"});
+  }
+  return claim_outputs(outputs, inputs);
+}
+}  // namespace
 
 void register_dem_command(CLI::App& root) {
   auto* sub = root.add_subcommand("dem", "Run a DEM simulation and write an H5MD file");
@@ -54,10 +82,7 @@ void register_dem_command(CLI::App& root) {
     io::check_output_is_not_input(options->out_path, "--out", options->final_state_csv,
                                   "--final-state file");
     const config::DemConfig config = config::load_dem_config(*config_path);
-    for (const std::string& input : {config.rheo.packing_path, config.rheo.save_packing_path}) {
-      io::check_output_is_not_input(options->out_path, "--out", input, "packing");
-      io::check_output_is_not_input(options->final_state_csv, "--final-state", input, "packing");
-    }
+    const std::vector<io::OutputLock> locks = claim_dem_outputs(config, *config_path, *options);
     check_work_budget(config, hooks->max_particle_steps);
     options->progress_to_terminal = isatty(STDERR_FILENO) != 0;
     const run::DemRunSummary s = run::run_dem(config, *options);

@@ -4,22 +4,51 @@
 // HDF5 file; it covers the trajectory and the snapshots), and the container's surface.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "apps/commands.hpp"
+#include "apps/output_claim.hpp"
 #include "convert/container_surface.hpp"
 #include "convert/dump_checks.hpp"
 #include "convert/lammps_dump.hpp"
 
 namespace vibro::apps {
 
+namespace {
+struct Options {
+  std::string h5, dump, xdmf, container;
+  int segments = 96;
+  double t_min = -1e300, t_max = 1e300;
+  bool snapshots = false;
+};
+
+// Writes the requested outputs in turn, adding each to `written` once it exists.
+void write_dump_outputs(const Options& o, const std::optional<convert::SurfaceMesh>& mesh,
+                        std::vector<std::string>& written) {
+  if (!o.dump.empty()) {
+    const auto n = convert::write_lammps_dump(
+        o.h5, o.dump, o.t_min, o.t_max,
+        o.snapshots ? convert::DumpSource::kSnapshots : convert::DumpSource::kTrajectory);
+    written.push_back(o.dump);
+    std::cerr << "vibro dump: " << n << (o.snapshots ? " snapshots" : " frames") << " to " << o.dump
+              << "\n";
+  }
+  if (!o.xdmf.empty()) {
+    convert::write_xdmf_sidecar(o.h5, o.xdmf);
+    written.push_back(o.xdmf);
+    std::cerr << "vibro dump: XDMF sidecar " << o.xdmf << "\n";
+  }
+  if (mesh) {
+    convert::write_surface(*mesh, o.container);
+    written.push_back(o.container);
+    std::cerr << "vibro dump: container surface (" << mesh->triangles.size() << " triangles) "
+              << o.container << "\n";
+  }
+}
+}  // namespace
+
 void register_dump_command(CLI::App& root) {
   auto* sub = root.add_subcommand("dump", "Convert a run's trajectory to a LAMMPS dump / XDMF");
-  struct Options {
-    std::string h5, dump, xdmf, container;
-    int segments = 96;
-    double t_min = -1e300, t_max = 1e300;
-    bool snapshots = false;
-  };
   auto o = std::make_shared<Options>();
   sub->add_option("run", o->h5, "H5MD file written by `vibro dem`")->required();
   sub->add_option("--out", o->dump, "LAMMPS text dump to write (OVITO reads it)");
@@ -40,31 +69,24 @@ void register_dump_command(CLI::App& root) {
                                  "give --out FILE.dump, --xdmf FILE.xdmf and/or --container "
                                  "FILE.vtk|FILE.stl");
     }
+    // Every output checked and locked, the container read, before anything is written.
+    const std::vector<io::OutputLock> locks =
+        claim_outputs({{o->dump, "dump --out"}, {o->xdmf, "--xdmf"}, {o->container, "--container"}},
+                      {{o->h5, "run file"}});
     convert::check_dump_request(o->h5, o->dump, o->xdmf, o->t_min, o->t_max,
                                 o->snapshots ? "snapshots" : "grains");
-    if (!o->dump.empty()) {
-      const auto n = convert::write_lammps_dump(
-          o->h5, o->dump, o->t_min, o->t_max,
-          o->snapshots ? convert::DumpSource::kSnapshots : convert::DumpSource::kTrajectory);
-      std::cerr << "vibro dump: " << n << (o->snapshots ? " snapshots" : " frames") << " to "
-                << o->dump << "\n";
-    }
-    if (!o->xdmf.empty()) {
-      try {
-        convert::write_xdmf_sidecar(o->h5, o->xdmf);
-      } catch (...) {
-        // Both outputs or neither: a dump without its requested sidecar is a failed command.
-        if (!o->dump.empty()) std::remove(o->dump.c_str());
-        throw;
-      }
-      std::cerr << "vibro dump: XDMF sidecar " << o->xdmf << "\n";
-    }
+    std::optional<convert::SurfaceMesh> mesh;
     if (!o->container.empty()) {
-      const convert::SurfaceMesh mesh =
-          convert::container_mesh(convert::container_of_run(o->h5), o->segments);
-      convert::write_surface(mesh, o->container);
-      std::cerr << "vibro dump: container surface (" << mesh.triangles.size() << " triangles) "
-                << o->container << "\n";
+      convert::check_surface_path(o->container);
+      mesh = convert::container_mesh(convert::container_of_run(o->h5), o->segments);
+    }
+    // All requested outputs or none: a later failure removes the earlier ones.
+    std::vector<std::string> written;
+    try {
+      write_dump_outputs(*o, mesh, written);
+    } catch (...) {
+      for (const std::string& file : written) std::remove(file.c_str());
+      throw;
     }
   });
 }

@@ -5,16 +5,20 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "apps/commands.hpp"
+#include "apps/output_claim.hpp"
 #include "apps/work_budget.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -163,6 +167,7 @@ void register_twoblock_command(CLI::App& root) {
     const auto config = twoblock::load_twoblock_config(config_path);
     check_work_budget(config, hooks.max_twoblock_periods);
     enum class Format { kStdout, kCsv, kH5 } format = Format::kStdout;
+    std::vector<io::OutputLock> locks;  // held until the file is written
     if (!out_path.empty()) {
       const std::string ext = std::filesystem::path(out_path).extension().string();
       if (ext == ".csv") {
@@ -172,9 +177,9 @@ void register_twoblock_command(CLI::App& root) {
       } else {
         throw InputError("--out '" + out_path + "': expected a file name ending in .csv or .h5");
       }
-      // Before computing: a missing or read-only directory is bad input, found at once.
-      io::check_output_path_writable(out_path);
-      io::check_output_is_not_input(out_path, "--out", config_path, "config file");
+      // Before computing: a missing or read-only directory, a device or FIFO at the name, the
+      // config as the output or another vibro writing it is bad input, found at once.
+      locks = claim_outputs({{out_path, "twoblock --out"}}, {{config_path, "config file"}});
     }
     const bool one_particle = config.kind == twoblock::ModelKind::kOneParticle;
     if (mu_min && one_particle) {
@@ -188,6 +193,13 @@ void register_twoblock_command(CLI::App& root) {
     switch (format) {
       case Format::kStdout:
         twoblock::write_csv(table, std::cout);
+        std::cout.flush();
+        if (!std::cout) {
+          // A full disk or a closed pipe: the table on stdout is truncated, not a result.
+          throw RuntimeFailure("twoblock: writing the CSV table to standard output failed (" +
+                               std::string(std::strerror(errno)) +
+                               "; disk full or the reader closed?): the output is truncated");
+        }
         print_summary(table, std::cerr);
         return;
       case Format::kCsv: {

@@ -85,8 +85,16 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
   r.vane = scene.boolean("vane", true);
   r.torque_n_m = scene.number("torque", r.torque_n_m);
   if (scene.has("packing")) r.packing_path = resolve(scene.text("packing"), base_dir);
-  if (scene.has("save_packing"))
+  if (scene.has("save_packing")) {
+    // A packing that is read is not prepared: there would be nothing new to save, and the
+    // key was silently ignored.
+    if (scene.has("packing")) {
+      scene.fail("save_packing",
+                 "is given together with 'scene.packing' (a packing read from a file is not "
+                 "prepared, so nothing would be saved), expected one of the two");
+    }
     r.save_packing_path = resolve(scene.text("save_packing"), base_dir);
+  }
   r.count = bounded_count(scene, "count", scene.integer("count", r.count));
   r.radius_m = scene.positive("radius", r.radius_m);
   r.density_kg_m3 = scene.positive("density", r.density_kg_m3);

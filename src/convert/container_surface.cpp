@@ -64,12 +64,17 @@ ContainerDimensions container_of_run(const std::string& h5_path) {
           get("scene.container.radius"), get("scene.container.height")};
 }
 
-void write_surface(const SurfaceMesh& mesh, const std::string& path) {
+void check_surface_path(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".vtk" && ext != ".stl") {
     throw InputError("container surface '" + path + "': extension '" + ext +
                      "', expected .vtk (legacy VTK polydata) or .stl (ASCII STL)");
   }
+}
+
+void write_surface(const SurfaceMesh& mesh, const std::string& path) {
+  check_surface_path(path);
+  const std::string ext = std::filesystem::path(path).extension().string();
   io::AtomicOutputFile out(path);
   auto& s = out.stream();
   s << std::setprecision(17);

@@ -35,5 +35,8 @@ ContainerDimensions container_of_run(const std::string& h5_path);
 // Writes `mesh` atomically as legacy VTK polydata (path ending in .vtk, with the part of each
 // triangle as cell data) or ASCII STL (.stl); InputError for any other extension.
 void write_surface(const SurfaceMesh& mesh, const std::string& path);
+// The check write_surface makes of its path's extension, for callers that check every output
+// before writing any: InputError unless `path` ends in .vtk or .stl.
+void check_surface_path(const std::string& path);
 
 }  // namespace vibro::convert

@@ -1,5 +1,7 @@
 #include "io/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -45,9 +47,35 @@ void check_output_path_writable(const std::string& path) {
   if (!file.has_filename() || fs::is_directory(file, ec)) {
     throw InputError(prefix + "is a directory, expected a file name");
   }
+  check_output_is_regular_file(path, "output path");
 }
 
 namespace {
+// What a non-regular file is, for messages.
+std::string file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// A path's normal form for comparison: absolute and with links resolved where the file system
+// allows, else (a working directory deeper than PATH_MAX: getcwd and realpath fail) the
+// lexically normal form of the name as given. Never empty for a non-empty name, so two different
+// names that cannot be resolved are not "the same" (they were: both normalised to "").
+fs::path normal_form(const std::string& name) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(name, ec);
+  if (!ec) {
+    fs::path resolved = fs::weakly_canonical(absolute, ec);
+    if (!ec && !resolved.empty()) return resolved;
+    return absolute.lexically_normal();
+  }
+  return fs::path(name).lexically_normal();
+}
+
 // The same file, or (not yet existing) the same normalised path.
 bool same_path(const std::string& a, const std::string& b) {
   std::error_code ec;
@@ -55,11 +83,62 @@ bool same_path(const std::string& a, const std::string& b) {
     const bool eq = fs::equivalent(a, b, ec);
     if (!ec) return eq;
   }
-  const fs::path na = fs::weakly_canonical(fs::absolute(a, ec), ec);
-  const fs::path nb = fs::weakly_canonical(fs::absolute(b, ec), ec);
-  return na == nb;
+  return normal_form(a) == normal_form(b);
 }
 }  // namespace
+
+void check_output_is_regular_file(const std::string& path, const std::string& what) {
+  if (path.empty()) return;
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0) return;  // a new name
+  struct stat target = link;
+  const bool is_link = S_ISLNK(link.st_mode);
+  if (is_link && ::stat(path.c_str(), &target) != 0) return;  // a dangling link: replaced
+  if (S_ISREG(target.st_mode)) return;
+  throw InputError(what + " '" + path + "' exists and is " +
+                   (is_link ? "a link to " : std::string()) + file_kind(target.st_mode) +
+                   ", expected a regular file or a new name (it would be replaced by a regular "
+                   "file; nothing was written)");
+}
+
+void check_names_apart(const std::vector<NamedFile>& outputs,
+                       const std::vector<NamedFile>& inputs) {
+  auto names = [](const NamedFile& f) {
+    std::vector<std::string> all{f.path};
+    all.insert(all.end(), f.temporaries.begin(), f.temporaries.end());
+    return all;
+  };
+  // "--out 'a'" or "the temporary name 'a.ckpt' of --out 'a'".
+  auto describe = [](const NamedFile& f, const std::string& name, bool object) {
+    const std::string primary = f.what + " '" + f.path + "'";
+    if (name != f.path) return "the temporary name '" + name + "' of " + primary;
+    return object ? "the " + primary : primary;
+  };
+  auto refuse = [&describe](const NamedFile& a, const std::string& a_name, const NamedFile& b,
+                            const std::string& b_name) {
+    // The name as given first: "--final-state 'x.ckpt' is the temporary name 'x.ckpt' of ..."
+    const bool swap = a_name != a.path && b_name == b.path;
+    throw InputError((swap ? describe(b, b_name, false) : describe(a, a_name, false)) + " is " +
+                     (swap ? describe(a, a_name, true) : describe(b, b_name, true)) +
+                     ", expected different files so that nothing is overwritten (nothing was "
+                     "written)");
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const NamedFile& out = outputs[i];
+    if (out.path.empty()) continue;
+    for (const std::string& name : names(out)) {
+      for (const NamedFile& in : inputs) {
+        if (!in.path.empty() && same_path(name, in.path)) refuse(out, name, in, in.path);
+      }
+      for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+        if (outputs[j].path.empty()) continue;
+        for (const std::string& other : names(outputs[j])) {
+          if (same_path(name, other)) refuse(out, name, outputs[j], other);
+        }
+      }
+    }
+  }
+}
 
 void check_output_is_not_input(const std::string& output, const std::string& output_what,
                                const std::string& input, const std::string& input_what) {
@@ -101,6 +180,20 @@ void commit_partial(const std::string& partial_path, const std::string& final_pa
     throw RuntimeFailure("cannot rename '" + partial_path + "' to '" + final_path +
                          "': " + std::strerror(errno));
   }
+}
+
+void claim_partial_file(const std::string& path) {
+  // unlink(2) removes a link itself, never its target; a directory is not ours to remove.
+  if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
+    throw RuntimeFailure("cannot create '" + path + "': the name is taken and cannot be removed (" +
+                         std::strerror(errno) + ")");
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    throw RuntimeFailure("cannot create '" + path + "' exclusively: " + std::strerror(errno) +
+                         (errno == EEXIST ? " (another process made it just now)" : ""));
+  }
+  ::close(fd);
 }
 
 PartialFileGuard::PartialFileGuard(PartialFileGuard&& other) noexcept

@@ -2,9 +2,12 @@
 // Atomic output files (docs/architecture.md, Command line: a failed run leaves no output).
 // Everything is written to `<path>.partial`, which is renamed onto `<path>` only once complete;
 // rename(2) within one directory is atomic, so readers see either no file or the whole file.
+// The partial file is created exclusively and never through a link (claim_partial_file), so a
+// symlink planted at `<path>.partial` cannot redirect the write.
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace vibro::io {
 
@@ -17,6 +20,26 @@ void check_output_path_writable(const std::string& path);
 void check_output_is_not_input(const std::string& output, const std::string& output_what,
                                const std::string& input, const std::string& input_what);
 
+// Throws InputError naming `what` (the option, e.g. "--out") and the path if `path` exists and is
+// not a regular file: a device node (/dev/null), a FIFO, a socket, a directory, or a link to one.
+// Such an output would be replaced by a regular file at the final rename. A link to a regular
+// file is accepted (the rename replaces the link, not its target). Empty paths are ignored.
+void check_output_is_regular_file(const std::string& path, const std::string& what);
+
+// One file a command reads or writes, for check_names_apart: the name, what it is ("--out",
+// "config file", "config key 'scene.save_packing'") and the other names it writes while working
+// (its .partial, a checkpoint, a spool, a lock file).
+struct NamedFile {
+  std::string path;
+  std::string what;
+  std::vector<std::string> temporaries = {};
+};
+
+// Before anything is written: no output (nor any of its temporary names) may be an input, and no
+// two outputs may share a name or a temporary name. InputError naming both and their keys;
+// entries with an empty path are skipped.
+void check_names_apart(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs);
+
 // The temporary name an output is written under until it is complete.
 std::string partial_path_for(const std::string& final_path);
 
@@ -28,11 +51,22 @@ void commit_partial(const std::string& partial_path, const std::string& final_pa
 // Empty (the default): nothing is injected.
 void inject_rename_failure_for(const std::string& file_name);
 
-// Removes a file when destroyed unless release() was called: the cleanup half of an atomic write,
-// so that an exception anywhere between creating the partial file and renaming it removes it.
+// Creates `path` as an empty regular file, exclusively (O_CREAT | O_EXCL | O_NOFOLLOW): whatever
+// is at that name first (a stale partial of a killed run, a planted symlink, a FIFO) is unlinked,
+// never followed or written through. RuntimeFailure naming the path if it cannot be created or
+// if something reappears there between the unlink and the creation. The caller must hold the
+// output's lock (io/output_lock.hpp) where another vibro might write the same name.
+void claim_partial_file(const std::string& path);
+
+// Creates `path` with claim_partial_file and removes it when destroyed unless release() was
+// called: the cleanup half of an atomic write, so that an exception anywhere between creating the
+// partial file and renaming it removes it. A writer then opens the claimed regular file (with
+// truncation; it is empty) by name.
 class PartialFileGuard {
  public:
-  explicit PartialFileGuard(std::string path) : path_(std::move(path)) {}
+  explicit PartialFileGuard(std::string path) : path_(std::move(path)) {
+    claim_partial_file(path_);
+  }
   PartialFileGuard(PartialFileGuard&& other) noexcept;
   PartialFileGuard& operator=(PartialFileGuard&&) = delete;
   PartialFileGuard(const PartialFileGuard&) = delete;
@@ -52,7 +86,7 @@ class PartialFileGuard {
 // Without commit() (an exception, an early return) the destructor removes the partial file.
 class AtomicOutputFile {
  public:
-  // Checks the directory (InputError), then creates `path.partial`, truncating it.
+  // Checks the directory (InputError), then creates `path.partial` (claim_partial_file).
   explicit AtomicOutputFile(const std::string& path);
   AtomicOutputFile(AtomicOutputFile&&) noexcept = default;
   AtomicOutputFile& operator=(AtomicOutputFile&&) = delete;

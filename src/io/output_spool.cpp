@@ -1,5 +1,6 @@
 #include "io/output_spool.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -94,8 +95,24 @@ OutputSpool::~OutputSpool() {
   if (file_) std::fclose(file_);
 }
 
+namespace {
+// The spool as a stdio stream, opened without following a link at its name (a symlink planted
+// at RUN.h5.spool must not redirect the run's output): `flags` are open(2)'s.
+std::FILE* open_spool(const std::string& path, int flags, const char* mode) {
+  const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) return nullptr;
+  std::FILE* f = ::fdopen(fd, mode);
+  if (!f) ::close(fd);
+  return f;
+}
+}  // namespace
+
 OutputSpool OutputSpool::create(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
+  // Whatever is at the name (a stale spool, a link) is unlinked, then the spool made exclusively.
+  if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
+    throw RuntimeFailure("cannot create output spool '" + path + "': " + std::strerror(errno));
+  }
+  std::FILE* f = open_spool(path, O_WRONLY | O_CREAT | O_EXCL | O_TRUNC, "wb");
   if (!f)
     throw RuntimeFailure("cannot create output spool '" + path + "': " + std::strerror(errno));
   return OutputSpool(path, f, 0, kFnvOffset);
@@ -129,12 +146,14 @@ OutputSpool OutputSpool::resume(const std::string& path, std::uint64_t length, s
                        std::to_string(length) + " bytes differs: corrupt or from another run)");
     }
   }
-  if (::truncate(path.c_str(), static_cast<off_t>(length)) != 0) {
-    throw RuntimeFailure("cannot truncate output spool '" + path + "': " + std::strerror(errno));
-  }
-  std::FILE* f = std::fopen(path.c_str(), "ab");
+  std::FILE* f = open_spool(path, O_WRONLY | O_APPEND, "ab");
   if (!f)
     throw RuntimeFailure("cannot reopen output spool '" + path + "': " + std::strerror(errno));
+  if (::ftruncate(::fileno(f), static_cast<off_t>(length)) != 0) {
+    const int err = errno;
+    std::fclose(f);
+    throw RuntimeFailure("cannot truncate output spool '" + path + "': " + std::strerror(err));
+  }
   return OutputSpool(path, f, length, hash);
 }
 

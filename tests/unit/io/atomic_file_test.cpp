@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "unit/scratch_dir_fixture.hpp"
@@ -180,6 +182,98 @@ TEST_F(AtomicFileTest, GuardRemovesUnlessReleased) {
     guard.release();
   }
   EXPECT_TRUE(fs::exists(file));
+}
+
+// Issue 24.2: a symlink planted at the temporary name is replaced, never written through.
+TEST_F(AtomicFileTest, PlantedLinkAtPartialNameIsNotFollowed) {
+  const std::string file = path("out.csv");
+  std::ofstream(path("victim")) << "precious";
+  fs::create_symlink(path("victim"), file + ".partial");
+  AtomicOutputFile out(file);
+  out.stream() << "a,b\n";
+  out.commit();
+  EXPECT_EQ(contents(path("victim")), "precious");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(file)));
+  EXPECT_EQ(contents(file), "a,b\n");
+}
+
+TEST_F(AtomicFileTest, OutputThatIsNotARegularFileIsRefused) {
+  auto refusal_of = [](const std::string& file) {
+    try {
+      check_output_is_regular_file(file, "--out");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal_of("/dev/null").find("--out '/dev/null' exists and is a character device"),
+            std::string::npos);
+  fs::create_symlink("/dev/null", path("link"));
+  EXPECT_NE(refusal_of(path("link")).find("a link to a character device"), std::string::npos);
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+  EXPECT_NE(refusal_of(path("fifo")).find("is a FIFO"), std::string::npos);
+  EXPECT_NE(refusal_of(dir_.string()).find("is a directory"), std::string::npos);
+  EXPECT_NE(refusal(path("fifo")).find("is a FIFO"), std::string::npos);  // the writers' check
+  std::ofstream(path("old.csv")) << "x";
+  fs::create_symlink(path("old.csv"), path("link_to_file"));
+  EXPECT_EQ(refusal_of(path("old.csv")), "");
+  EXPECT_EQ(refusal_of(path("link_to_file")), "");
+  EXPECT_EQ(refusal_of(path("new.csv")), "");
+}
+
+TEST_F(AtomicFileTest, NamesApartFromInputsAndEachOthersTemporaries) {
+  auto refusal_of = [](const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& in) {
+    try {
+      check_names_apart(outputs, in);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const NamedFile out{path("run.h5"), "--out", {path("run.h5.ckpt"), path("run.h5.spool")}};
+  const NamedFile config{path("c.yaml"), "config file"};
+  EXPECT_EQ(refusal_of({out, {path("fs.csv"), "--final-state"}}, {config}), "");
+  EXPECT_NE(refusal_of({out, {path("run.h5.ckpt"), "--final-state"}}, {config})
+                .find("--final-state '" + path("run.h5.ckpt") + "' is the temporary name '" +
+                      path("run.h5.ckpt") + "' of --out '" + path("run.h5") + "'"),
+            std::string::npos);
+  EXPECT_NE(refusal_of({{path("c.yaml"), "scene.save_packing"}}, {config})
+                .find("scene.save_packing '" + path("c.yaml") + "' is the config file"),
+            std::string::npos);
+  EXPECT_NE(refusal_of({out}, {{path("run.h5.spool"), "packing"}})
+                .find("packing '" + path("run.h5.spool") + "' is the temporary name"),
+            std::string::npos);
+}
+
+// A working directory deeper than PATH_MAX: getcwd fails, and two different relative names used
+// to normalise to the same empty path ("output is the config file").
+TEST_F(AtomicFileTest, DeepWorkingDirectoryKeepsNamesApart) {
+  const fs::path here = fs::current_path();
+  const int pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir_.c_str()) != 0) ::_exit(3);
+    const std::string name(200, 'd');
+    for (int i = 0; i < 25; ++i) {
+      if (::mkdir(name.c_str(), 0700) != 0 || ::chdir(name.c_str()) != 0) ::_exit(3);
+    }
+    std::ofstream("c.yaml") << "x";
+    try {
+      check_output_is_not_input("run.h5", "--out", "c.yaml", "config file");
+    } catch (const InputError&) {
+      ::_exit(1);
+    }
+    try {
+      check_output_is_not_input("c.yaml", "--out", "./c.yaml", "config file");
+    } catch (const InputError&) {
+      ::_exit(0);
+    }
+    ::_exit(2);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  fs::current_path(here);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: different names refused, 2: the same one accepted";
 }
 
 }  // namespace
