@@ -32,7 +32,7 @@ DemConfig parse_dem_config(const std::string& yaml_text, const std::string& base
 }
 
 DemConfig load_dem_config(const std::string& path) {
-  const std::string text = io::read_input_text(path, "config file");
+  const std::string text = io::read_input_text(path, "config file", io::kMaxConfigBytes);
   const auto dir = std::filesystem::path(path).parent_path().string();
   return parse_dem_config(text, dir.empty() ? "." : dir);
 }

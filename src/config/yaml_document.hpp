@@ -1,12 +1,17 @@
 #pragma once
-// Parsing one YAML document strictly: the text must hold exactly one YAML document, and no map
-// may repeat a key (yaml-cpp keeps both and a lookup silently takes the first). The file itself
-// is read by io/input_file.hpp. Header-only, shared by vibro_dem and vibro_twoblock.
+// Parsing one YAML document strictly: the text must hold exactly one YAML document, no map may
+// repeat a key (yaml-cpp keeps both and a lookup silently takes the first), and no node may carry
+// an anchor or be an alias (`&a`, `*a`: a 1 KB "billion laughs" document of nested aliases
+// expands to ~10^9 nodes for every walk of the tree). The file itself is read (with a size limit)
+// by io/input_file.hpp. Header-only, shared by vibro_dem and vibro_twoblock.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -19,6 +24,56 @@ inline std::string yaml_where(const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
   if (m.line < 0) return "";
   return " (line " + std::to_string(m.line + 1) + ")";
+}
+
+// A pass over the parser's events, linear in the text (nothing is expanded): throws InputError at
+// the first anchor or alias, naming its line.
+class AnchorRefusal : public YAML::EventHandler {
+ public:
+  explicit AnchorRefusal(std::string what) : what_(std::move(what)) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { check(m, a); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { refuse(m, "an alias ('*name')"); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                const std::string&) override {
+    check(m, a);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                       YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                  YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnMapEnd() override {}
+  void OnAnchor(const YAML::Mark& m, const std::string&) override {
+    refuse(m, "an anchor ('&name')");
+  }
+
+ private:
+  void check(const YAML::Mark& m, YAML::anchor_t a) const {
+    if (a != YAML::NullAnchor) refuse(m, "an anchor ('&name')");
+  }
+  [[noreturn]] void refuse(const YAML::Mark& m, const std::string& thing) const {
+    throw InputError(what_ + ": line " + std::to_string(m.line + 1) + " holds " + thing +
+                     ", expected plain YAML without anchors and aliases (write each value out)");
+  }
+  std::string what_;
+};
+
+inline void reject_anchors_and_aliases(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  AnchorRefusal handler(what);
+  try {
+    while (parser.HandleNextDocument(handler)) {
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(what + " is not valid YAML: " + e.what());
+  }
 }
 
 inline void reject_duplicate_keys(const YAML::Node& n, const std::string& what,
@@ -49,6 +104,7 @@ inline void reject_duplicate_keys(const YAML::Node& n, const std::string& what,
 
 // Parses `text` as exactly one YAML document without repeated keys; InputError naming `what`.
 inline YAML::Node load_one_yaml_document(const std::string& text, const std::string& what) {
+  detail::reject_anchors_and_aliases(text, what);
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

@@ -9,6 +9,7 @@
 #include "bodies/plate_lid.hpp"
 #include "bodies/vertical_slider.hpp"
 #include "core/errors.hpp"
+#include "scenes/insertion_bound.hpp"
 #include "scenes/rheometer_packing.hpp"
 
 namespace vibro::scenes {
@@ -36,6 +37,15 @@ ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
     throw InputError(
         "config key 'scene.container.height' leaves no room to pour the grains "
         "above the funnel");
+  }
+  {
+    const double h = r.container_height_m - r.cone_height_m;
+    std::ostringstream region;
+    region << "above the funnel (radius " << r.container_radius_m << " m, z from "
+           << r.cone_height_m << " to " << r.container_height_m << " m)";
+    check_insertion_fraction("scene.count", r.count, a,
+                             std::numbers::pi * r.container_radius_m * r.container_radius_m * h,
+                             region.str(), "raise scene.container.height or lower scene.count");
   }
   const double cell = 2.0 * a;
   const int nxy = static_cast<int>(2.0 * r.container_radius_m / cell) + 3;

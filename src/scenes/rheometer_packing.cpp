@@ -245,7 +245,8 @@ RheometerPacking read_rheometer_packing(const std::string& csv_path,
                      side + "' is missing, expected a packing written by the rheometer scene");
   }
   const YAML::Node root = config::load_one_yaml_document(
-      io::read_input_text(side, "packing sidecar"), "packing sidecar '" + side + "'");
+      io::read_input_text(side, "packing sidecar", io::kMaxConfigBytes),
+      "packing sidecar '" + side + "'");
   if (!root.IsMap()) {
     throw InputError("packing sidecar '" + side + "': expected a map with geometry and state");
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "scenes/insertion_bound.hpp"
 
 namespace vibro::scenes {
 
@@ -18,6 +19,15 @@ void insert_random(const config::DemConfig& c, ParticleState& p) {
   const double r = b.radius_m;
   const double rmax = b.insert_radius_m - r;
   if (rmax <= 0.0) throw InputError("scene.insert.radius must exceed the grain radius");
+  {
+    const double h = b.insert_zmax_m - b.insert_zmin_m;
+    std::ostringstream region;
+    region << "(radius " << b.insert_radius_m << " m, z from " << b.insert_zmin_m << " to "
+           << b.insert_zmax_m << " m)";
+    check_insertion_fraction("scene.count", b.count, r,
+                             std::numbers::pi * b.insert_radius_m * b.insert_radius_m * h,
+                             region.str(), "enlarge scene.insert or lower scene.count");
+  }
   // Cell hash of accepted grains for the overlap test (cell = one diameter).
   const double cell = 2.0 * r;
   const int nx = static_cast<int>(2.0 * b.insert_radius_m / cell) + 3;

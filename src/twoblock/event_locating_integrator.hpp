@@ -16,6 +16,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
+#include <utility>
+
+#include "core/errors.hpp"
 
 namespace vibro::twoblock {
 
@@ -33,6 +37,13 @@ class EventLocatingIntegrator {
             eps_abs, eps_rel, max_dt, boost::numeric::odeint::runge_kutta_dopri5<State>())),
         max_dt_(max_dt) {}
 
+  // Bounds the work: once steps plus located events exceed `limit`, advance_to throws
+  // InputError(`refusal`). Without a call nothing is limited.
+  void set_step_limit(std::uint64_t limit, std::string refusal) {
+    step_limit_ = limit;
+    refusal_ = std::move(refusal);
+  }
+
   void reset(const State& x, double t) {
     stepper_.initialize(x, t, 0.05 * max_dt_);
     cursor_ = t;
@@ -44,6 +55,7 @@ class EventLocatingIntegrator {
   double advance_to(double t_end) {
     double closed_time = 0.0;
     for (;;) {
+      if (step_count_ + event_count_ > step_limit_) throw InputError(refusal_);
       const double t_hi = std::min(stepper_.current_time(), t_end);
       if (t_hi > cursor_) {
         State x_hi;
@@ -136,6 +148,8 @@ class EventLocatingIntegrator {
   double cursor_ = 0.0;
   std::array<bool, kGaps> closed_{};
   std::uint64_t step_count_ = 0;
+  std::uint64_t step_limit_ = std::numeric_limits<std::uint64_t>::max();
+  std::string refusal_;
   std::uint64_t event_count_ = 0;
   std::uint64_t contact_event_count_ = 0;
 };

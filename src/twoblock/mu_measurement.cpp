@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "twoblock/event_locating_integrator.hpp"
@@ -14,15 +17,26 @@ namespace {
 // equal. It must sit well above the integration error and well below the 1e-4 target on <mu>.
 double orbit_threshold(double tolerance) { return std::max(1e-8, 1e3 * tolerance); }
 
+std::string step_limit_refusal(const TwoBlockParameters& p, std::uint64_t max_steps) {
+  std::ostringstream s;
+  s << "twoblock: the case A = " << p.amplitude << ", F_P = " << p.force_p
+    << ", f = " << p.frequency << " needs more than " << max_steps
+    << " integration steps, expected fewer (refused; the drive frequency is far from the "
+       "springs' natural frequency, or max_transient_time spans too many periods): change the "
+       "sweep or the model for that case";
+  return s.str();
+}
+
 // Drives one integration and records, per drive period, the contact fraction and the
 // dimensionless state at the period's end.
 class PeriodRecorder {
  public:
-  PeriodRecorder(const TwoBlockParameters& p, double tolerance)
+  PeriodRecorder(const TwoBlockParameters& p, double tolerance, std::uint64_t max_steps)
       : period_(p.period()),
         length_(two_block_length_scale(p)),
         velocity_(length_ * p.angular_frequency()),
         integrator_(TwoBlockSystem(p), tolerance * length_, tolerance, period_ / 40.0) {
+    integrator_.set_step_limit(max_steps, step_limit_refusal(p, max_steps));
     integrator_.reset(two_block_rest_state(p), 0.0);
   }
 
@@ -119,7 +133,7 @@ std::string regime_name(const MuResult& r) {
 
 MuResult measure_mu(const TwoBlockParameters& p, const MeasureSettings& s) {
   MuResult out;
-  PeriodRecorder run(p, s.tolerance);
+  PeriodRecorder run(p, s.tolerance, s.max_steps);
   const Window w = run_transient_and_window(run, s);
   out.transient_periods = static_cast<int>(w.first);
   const double mu_window = run.mean_fraction(w.first);
@@ -146,7 +160,7 @@ MuResult measure_mu(const TwoBlockParameters& p, const MeasureSettings& s) {
     // Halving the tolerance: an independent run, same procedure.
     MeasureSettings finer = s;
     finer.tolerance = 0.5 * s.tolerance;
-    PeriodRecorder fine_run(p, finer.tolerance);
+    PeriodRecorder fine_run(p, finer.tolerance, finer.max_steps);
     const Window fw = run_transient_and_window(fine_run, finer);
     out.dmu_tolerance = std::abs(fine_run.mean_fraction(fw.first) - mu_window);
     out.steps += fine_run.steps();

@@ -19,6 +19,10 @@ struct MeasureSettings {
   double convergence_threshold = 1e-4;
   int max_orbit_period = 8;
   bool check_convergence = true;  // run the doubled duration and the halved tolerance
+  // The most integration steps (plus located contact events) one run of one case may take; a
+  // case beyond is refused (InputError naming A, F_P and f) instead of running for hours. The
+  // seed's figures need ~1e5 a run.
+  std::uint64_t max_steps = 20'000'000;
 };
 
 // kContact: the contact stayed closed through the transient's last stretch and the window

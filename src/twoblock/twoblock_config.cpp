@@ -189,6 +189,75 @@ void parse_sweep(const YAML::Node& sweep, const std::string& kind, TwoBlockConfi
       has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
 }
 
+// The drive frequencies the sweep asks for, each with the key and value that gave it: f itself,
+// or f = sqrt(Gamma F_P / A) (Gamma = A f^2 / F_P) for every drive of a Gamma sweep.
+struct AskedFrequency {
+  double f;
+  std::string origin;  // "config key 'sweep.f' is 1e-10" or the Gamma and drive that gave f
+};
+std::vector<AskedFrequency> asked_frequencies(const TwoBlockConfig& c) {
+  std::vector<AskedFrequency> out;
+  for (const double v : c.sweep_values) {
+    if (c.sweep_variable == SweepVariable::kFrequency) {
+      std::ostringstream s;
+      s << "config key 'sweep.f' is " << v;
+      out.push_back({v, s.str()});
+      continue;
+    }
+    for (const double a : c.amplitudes) {
+      for (const double fp : c.forces) {
+        std::ostringstream s;
+        s << "config key 'sweep.Gamma' is " << v << " (at drive.A = " << a << ", drive.F_P = " << fp
+          << ": f = sqrt(Gamma F_P / A) = " << std::sqrt(v * fp / a) << ")";
+        out.push_back({std::sqrt(v * fp / a), s.str()});
+      }
+    }
+  }
+  return out;
+}
+
+// Drive frequencies the integration cannot follow, refused before any case runs: a period or an
+// acceleration that does not fit a double (f = 1e-300 printed a row marked converged), or a
+// period so long against the springs' natural period that every drive period takes ~1e9 steps
+// (f = 1e-10 never ended). The natural frequency uses the stiffest spring at the largest
+// compression (the drive amplitude, or the compression F_P holds): sqrt(beta k c^(beta-1) / m).
+// The bound, 1e4 natural periods per drive period, is ~250 times the seed's figures' ratio.
+void check_drive_frequencies(const TwoBlockConfig& c) {
+  const bool two = c.kind == ModelKind::kTwoBlock;
+  const double beta = two ? c.two_block.beta : c.one_particle.beta;
+  const double k_max = two ? std::max(c.two_block.k1, c.two_block.k2) : c.one_particle.stiffness;
+  const double k_min = two ? std::min(c.two_block.k1, c.two_block.k2) : c.one_particle.stiffness;
+  const double mass = two ? c.two_block.mass : c.one_particle.mass;
+  double compression = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
+  for (const double fp : c.forces)
+    compression = std::max(compression, std::pow(fp / k_min, 1.0 / beta));
+  const double f0 =
+      std::sqrt(beta * k_max * std::pow(compression, beta - 1.0) / mass) / (2.0 * std::numbers::pi);
+  const double a_max = *std::max_element(c.amplitudes.begin(), c.amplitudes.end());
+  for (const AskedFrequency& q : asked_frequencies(c)) {
+    const double omega = 2.0 * std::numbers::pi * q.f;
+    const double period = 1.0 / q.f;
+    std::ostringstream msg;
+    if (!std::isnormal(q.f) || !std::isfinite(period) || !std::isnormal(omega * omega) ||
+        !std::isfinite(a_max * omega * omega)) {
+      msg << q.origin << ": the drive's period 1/f = " << period
+          << " or acceleration A (2 pi f)^2 = " << a_max * omega * omega
+          << ", expected a frequency whose period and drive acceleration are finite, normal "
+             "numbers (nothing was computed)";
+      throw InputError(msg.str());
+    }
+    // (The one-particle model has its own bound on the same ratio, naming model.k1.)
+    if (two && std::isfinite(f0) && f0 > 0.0 && !(f0 / q.f <= 1e4)) {
+      msg << q.origin << ": the drive period 1/f = " << period << " is " << f0 / q.f
+          << " times the springs' natural period 2 pi sqrt(m / (beta k c^(beta-1))) = " << 1.0 / f0
+          << ", expected at most 1e4 (the integration follows every oscillation of the springs: "
+             "a case would need ~"
+          << 40.0 * f0 / q.f << " steps per drive period); raise the frequency";
+      throw InputError(msg.str());
+    }
+  }
+}
+
 // The two-block model's damping bound (see the comment inside).
 void check_two_block_work(const TwoBlockConfig& c) {
   // The same stiffness as in the one-particle model below: the integration time grows about
@@ -286,6 +355,7 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
     parse_one_particle_model(model, drive, sweep, c);
   }
   parse_sweep(sweep, kind, c);
+  check_drive_frequencies(c);
   if (c.kind == ModelKind::kTwoBlock) check_two_block_work(c);
   if (c.kind == ModelKind::kOneParticle) check_one_particle_work(c);
   parse_run_settings(root, c);
@@ -293,8 +363,8 @@ TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
 }
 
 TwoBlockConfig load_twoblock_config(const std::string& path) {
-  const YAML::Node root = config::load_one_yaml_document(io::read_input_text(path, "config file"),
-                                                         "config file '" + path + "'");
+  const YAML::Node root = config::load_one_yaml_document(
+      io::read_input_text(path, "config file", io::kMaxConfigBytes), "config file '" + path + "'");
   return parse_twoblock_config(root);
 }
 

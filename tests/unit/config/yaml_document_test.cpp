@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <string>
 
@@ -105,6 +106,45 @@ TEST_F(ParticlesCsv, OutputMayNotBeAnInput) {
   EXPECT_THROW(io::check_output_is_not_input(path("c"), "--out", path("c.partial"), "input"),
                InputError);
   EXPECT_NO_THROW(io::check_output_is_not_input(path("run.h5"), "--out", config, "config"));
+}
+
+// Issue 24.3: anchors and aliases are refused before any node is built; a 1 KB "billion laughs"
+// document (9^9 leaves) is refused at its first anchor instead of expanding for minutes.
+TEST(InputHardening, AnchorsAndAliasesAreRefusedAtOnce) {
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x]\n";
+  std::string prev = "a";
+  for (const char* n : {"b", "c", "d", "e", "f", "g", "h", "i"}) {
+    bomb += std::string(n) + ": &" + n + " [";
+    for (int k = 0; k < 9; ++k) bomb += (k ? ", *" : "*") + prev;
+    bomb += "]\n";
+    prev = n;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = error_of(bomb + kBase);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(message.find("line 1 holds an anchor"), std::string::npos) << message;
+  EXPECT_LT(seconds, 0.5);
+  const std::string alias = kBase + "seed: *s\n";
+  EXPECT_NE(error_of("x: &s 3\n" + alias).find("anchor"), std::string::npos);
+  try {
+    config::load_one_yaml_document("a: *undefined\n", "config");
+    ADD_FAILURE() << "an alias was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("config"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ParticlesCsv, ConfigFilesAreLimitedTo4MiB) {
+  const std::string config = path("big.yaml");
+  std::ofstream(config) << kBase << std::string(5u << 20, '#');
+  try {
+    config::load_dem_config(config);
+    ADD_FAILURE() << "a 5 MiB config was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected at most 4194304"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "core/errors.hpp"
+
 namespace vibro::twoblock {
 namespace {
 
@@ -50,6 +54,26 @@ TEST(CheckPoint, LowFrequenciesAreIrregularWithAnUncertainty) {
     printf("f = %.2f: mu = %.4f +- %.4f, dmu_duration %.3g, dmu_tolerance %.3g\n", f, r.mu,
            r.mu_error, r.dmu_duration, r.dmu_tolerance);
   }
+}
+
+// Issue 24.3: the work of one case is bounded; beyond the step limit the case is refused, named.
+TEST(CheckPoint, StepLimitRefusesTheCaseNamingIt) {
+  TwoBlockParameters p;
+  p.beta = 1.0;
+  p.amplitude = 0.037;
+  p.force_p = 0.0123;
+  p.frequency = 0.45;
+  MeasureSettings s;
+  s.max_steps = 1000;
+  try {
+    measure_mu(p, s);
+    ADD_FAILURE() << "no refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("A = 0.037, F_P = 0.0123, f = 0.45 needs more than 1000"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(at(0.45).steps, MeasureSettings{}.max_steps);  // the default leaves room
 }
 
 }  // namespace
