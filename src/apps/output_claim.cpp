@@ -1,6 +1,11 @@
 #include "apps/output_claim.hpp"
 
+#include <filesystem>
+#include <string>
+#include <system_error>
 #include <utility>
+
+#include "core/errors.hpp"
 
 namespace vibro::apps {
 
@@ -17,6 +22,18 @@ std::vector<io::OutputLock> claim_outputs(std::vector<io::NamedFile> outputs,
     io::check_output_path_writable(out.path);
   }
   io::check_names_apart(outputs, inputs);
+  // A temporary name is unlinked and recreated when the writing starts; a directory there cannot
+  // be (and is not ours to remove): refused now rather than after the work.
+  for (const io::NamedFile& out : outputs) {
+    for (const std::string& name : out.temporaries) {
+      std::error_code ec;
+      if (std::filesystem::is_directory(std::filesystem::symlink_status(name, ec))) {
+        throw InputError(out.what + " '" + out.path + "': its temporary name '" + name +
+                         "' is a directory, expected no file there (remove it; nothing was "
+                         "written)");
+      }
+    }
+  }
   std::vector<io::OutputLock> locks;
   for (const io::NamedFile& out : outputs) {
     if (!out.path.empty()) locks.emplace_back(out.path, out.what);

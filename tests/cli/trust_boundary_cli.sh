@@ -127,6 +127,10 @@ run xdmf_link_to_device 2 "--xdmf 'null_link.xdmf' exists and is a link to a cha
   -- "$vibro" dump run.h5 --xdmf null_link.xdmf
 run container_fifo 2 "--container 'fifo.vtk' exists and is a FIFO" -- \
   "$vibro" dump run.h5 --container fifo.vtk
+mkdir dd.h5.partial
+run partial_is_directory 2 "--out 'dd.h5': its temporary name 'dd.h5.partial' is a directory" -- \
+  "$vibro" dem two.yaml --out dd.h5
+[ ! -e dd.h5 ] || fail "partial_is_directory: the run was made"
 [ -p fifo.csv ] && [ -p fifo.vtk ] && [ -L null_link.h5 ] && [ -L null_link.xdmf ] ||
   fail "a refused output was replaced"
 
