@@ -7,6 +7,7 @@
 #include "apps/work_budget.hpp"
 #include "config/dem_config.hpp"
 #include "convert/lammps_export.hpp"
+#include "io/output_lock.hpp"
 #include "scenes/scene_builder.hpp"
 
 namespace vibro::apps {
@@ -25,6 +26,10 @@ void register_lammps_export_command(CLI::App& root) {
   add_test_hooks(sub, *hooks, true, false, false);
   sub->callback([o, hooks]() {
     hooks->apply();
+    // One writer per export folder (DIR.partial is removed and rebuilt): DIR.lock beside it.
+    std::string dir = o->dir;
+    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+    const io::OutputLock lock(dir, "--dir");
     const config::DemConfig c = config::load_dem_config(o->config);
     // Refuse unexportable walls and bodies before a (possibly long) scene preparation.
     convert::check_scene_exportable(c);

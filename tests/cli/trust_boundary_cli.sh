@@ -160,6 +160,17 @@ with h5py.File(sys.argv[1], "r") as f:
 EOF
   [ ! -e busy.h5.lock ] || fail "second_writer_$mode: the lock file was left behind"
 done
+# Any holder of the lock (here flock(1)) keeps every command off the output.
+if command -v flock >/dev/null; then
+  flock held.lock sleep 5 &
+  holder=$!
+  for _ in $(seq 100); do [ -e held.lock ] && break; sleep 0.05; done
+  sleep 0.2
+  run lammps_export_second_writer 2 "another vibro is writing held (--dir" held -- \
+    "$vibro" lammps-export two.yaml --dir held
+  kill "$holder" 2>/dev/null
+  wait "$holder" 2>/dev/null
+fi
 : >stale.h5.lock  # a lock file left by a killed run: nobody holds it
 run stale_lock 0 "" -- "$vibro" dem two.yaml --out stale.h5
 [ -f stale.h5 ] || fail "stale_lock: no output"
