@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <numbers>
+#include <sstream>
 
 #include "core/errors.hpp"
 
@@ -35,6 +37,17 @@ RunObservables::RunObservables(const config::DemConfig& config, const scenes::Sc
   n_ = static_cast<double>(grains_.size());
   t_measure_start_s_ = config.kind == config::SceneKind::kRheometer ? config.rheo.transient_s : 0.0;
   sanity_ = sanity_limits(config, p, grains_, sim.time());
+  if (vane_) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const int b = sim.body_of(i);
+      if (b >= 0 && sim.bodies()[static_cast<std::size_t>(b)] == vane_) {
+        vane_tip_radius_m_ =
+            std::max(vane_tip_radius_m_, std::hypot(p.x[i].x(), p.x[i].y()) + p.radius[i]);
+      }
+    }
+  }
+  // A resumed run past t0 was checked by the process that crossed it.
+  lid_load_checked_ = sim.time() >= t_measure_start_s_ - 0.5 * sim.dt();
 }
 
 void RunObservables::sample(ObservableSink& out) {
@@ -43,6 +56,21 @@ void RunObservables::sample(ObservableSink& out) {
   const std::int64_t s = sim.step_count();
   const double t = sim.time();
   check_sanity(sanity_, p, grains_, s, t, lid_ ? std::optional<double>(lid_->z()) : std::nullopt);
+  if (vane_) {
+    check_vane_speed(vane_->angular_velocity(), vane_tip_radius_m_, config_.max_impact_velocity_m_s,
+                     s, t);
+  }
+  const bool in_window = t >= t_measure_start_s_ - 0.5 * sim.dt();
+  if (lid_ && !in_window) {
+    lid_force_sum_ += lid_->contact_force_z();
+    ++lid_force_samples_;
+  }
+  if (lid_ && in_window && !lid_load_checked_) {
+    lid_load_checked_ = true;
+    check_lid_load(
+        lid_force_samples_ > 0 ? lid_force_sum_ / static_cast<double>(lid_force_samples_) : 0.0,
+        -lid_->weight_z(), lid_force_samples_, lid_->z(), lid_->vz(), t_measure_start_s_);
+  }
   double ke_t = 0.0, ke_r = 0.0;
   for (std::size_t i : grains_) {
     ke_t += 0.5 * p.mass[i] * p.v[i].squaredNorm();
@@ -59,7 +87,7 @@ void RunObservables::sample(ObservableSink& out) {
   }
   const double k_inst = ke_t / n_;
   // Half a step of slack so that the sample at t0 counts despite the clock's rounding.
-  if (t >= t_measure_start_s_ - 0.5 * sim.dt()) {
+  if (in_window) {
     averages_[kKLab].add(k_inst);
     averages_[kKContainer].add(ke_c / n_);
     averages_[kWallPower].add(sim.wall_power());
@@ -148,6 +176,37 @@ void RunObservables::restore(const std::vector<std::vector<double>>& samples,
   max_ledger_residual_ = max_ledger_residual;
 }
 
+namespace {
+
+// <Omega>'s window in two halves (time_average.hpp, halves_drift): /summary gets
+// omega_drift_sigma; a drift beyond kDriftWarnSigma is a warning on stderr (the error bar
+// understates the uncertainty), and a vane spinning up (the second half's mean above twice the
+// first's, same sign, the drift significant) ends the run with exit 1: eta = T / <Omega> would be
+// a number without a meaning. Healthy runs: |sigma| < 1 (examples/rheometer_short.yaml, shortened).
+void check_window_drift(const std::vector<double>& omega_deg_s, std::map<std::string, double>& v) {
+  constexpr double kDriftWarnSigma = 5.0;
+  const HalvesDrift d = halves_drift(omega_deg_s);
+  v["omega_drift_sigma"] = d.sigma;
+  if (!(std::abs(d.sigma) > kDriftWarnSigma)) return;
+  std::ostringstream s;
+  s << "the vane's rate drifts over the window: its halves average " << d.first_mean << " and "
+    << d.second_mean << " deg/s, " << d.sigma << " standard errors apart (more than "
+    << kDriftWarnSigma << ")";
+  const bool spin_up =
+      d.first_mean * d.second_mean > 0.0 && std::abs(d.second_mean) > 2.0 * std::abs(d.first_mean);
+  if (spin_up) {
+    throw RuntimeFailure(s.str() +
+                         ": the vane spins up without bound (a torque the bed cannot "
+                         "hold), so <Omega> and eta would be meaningless; lower "
+                         "scene.torque or lengthen time.transient");
+  }
+  std::cerr << "vibro: warning: " << s.str()
+            << ": <Omega> is not steady, its error bar understates the uncertainty "
+               "(omega_drift_sigma in /summary)\n";
+}
+
+}  // namespace
+
 void RunObservables::add_summary(std::map<std::string, double>& v) const {
   const TimeAverage& k_lab = averages_[kKLab];
   v["K"] = k_lab.mean();
@@ -186,6 +245,7 @@ void RunObservables::add_summary(std::map<std::string, double>& v) const {
     // eta = T / |<Omega>| in N m s / deg (the seed's unit); first-order error propagation.
     v["eta"] = r.torque_n_m / std::abs(mean);
     v["eta_stderr"] = v["eta"] * se / std::abs(mean);
+    check_window_drift(averages_[kOmegaDeg].samples(), v);
     v["vane_moment_of_inertia"] = vane_->moment_of_inertia();
     v["vane_final_angle_deg"] = kDegPerRad * vane_->angle();
   }

@@ -68,6 +68,13 @@ class RunObservables {
   // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run.
   double t_measure_start_s_ = 0.0;
   SanityLimits sanity_;
+  // The vane's tip radius (its outermost member's distance from the axis plus its radius) [m].
+  double vane_tip_radius_m_ = 0.0;
+  // The lid's contact force summed over the transient samples this process took, and whether the
+  // window's start was checked (check_lid_load) already.
+  double lid_force_sum_ = 0.0;
+  std::size_t lid_force_samples_ = 0;
+  bool lid_load_checked_ = false;
   std::array<TimeAverage, kAverages> averages_;
   double max_ledger_residual_ = 0.0;
 };

@@ -74,4 +74,36 @@ void check_sanity(const SanityLimits& l, const ParticleState& p,
   }
 }
 
+void check_vane_speed(double omega_rad_s, double tip_radius_m, double max_impact_velocity_m_s,
+                      std::int64_t step, double t_s) {
+  const double tip = std::abs(omega_rad_s) * tip_radius_m;
+  if (!(tip <= max_impact_velocity_m_s)) {
+    std::ostringstream s;
+    s << "the vane's tip speed |Omega| r_tip = " << tip << " m/s (Omega = " << omega_rad_s
+      << " rad/s, r_tip = " << tip_radius_m << " m) at step " << step << " (t = " << t_s
+      << " s) exceeds time.max_impact_velocity = " << max_impact_velocity_m_s
+      << " m/s (the speed dt is checked for): the vane spins up without bound (a torque the bed "
+         "cannot hold), so <Omega> and eta would be meaningless; lower scene.torque";
+    throw RuntimeFailure(s.str());
+  }
+}
+
+void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, double lid_z_m,
+                    double lid_vz_m_s, double t0_s) {
+  if (samples == 0 || !(weight_n > 0.0)) return;
+  const double ratio = mean_force_n / weight_n;
+  if (!(ratio >= kLidLoadMinRatio)) {
+    std::ostringstream s;
+    s << "the lid does not rest on the grains when the measuring window starts (t0 = "
+      << "time.transient = " << t0_s << " s): over the transient the grains carried a mean force "
+      << mean_force_n << " N of its weight " << weight_n << " N (" << ratio
+      << ", expected at least " << kLidLoadMinRatio << "); the lid is at z = " << lid_z_m
+      << " m moving at vz = " << lid_vz_m_s
+      << " m/s, still falling or bouncing, so the window would measure no confined bed: use a "
+         "longer time.transient or scene.prepare.lid_settle_time (or a packing whose lid has "
+         "settled)";
+    throw RuntimeFailure(s.str());
+  }
+}
+
 }  // namespace vibro::observe

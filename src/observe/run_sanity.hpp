@@ -34,6 +34,24 @@ struct SanityLimits {
 SanityLimits sanity_limits(const config::DemConfig& c, const ParticleState& p,
                            const std::vector<std::size_t>& grains, double t_s);
 
+// The vane's tip speed |Omega| r_tip against time.max_impact_velocity, as the walls' peak speed
+// 2 pi f A is checked at parse time (config/parse_sections.cpp): the vane's speed is not known in
+// advance, so it is checked at every observation. A vane past it spins up without bound (a torque
+// the bed cannot hold) and hits grains faster than dt resolves. RuntimeFailure naming both.
+void check_vane_speed(double omega_rad_s, double tip_radius_m, double max_impact_velocity_m_s,
+                      std::int64_t step, double t_s);
+
+// The lid must carry its weight before the window starts: `mean_force_n` is the mean contact force
+// on the lid over the transient [0, t0) (or the part of it this process saw), `weight_n` the lid's
+// weight M |g|. A ratio below kLidLoadMinRatio (a lid still falling onto, or bouncing off, the
+// bed) ends the run with RuntimeFailure naming the lid's z and velocity, the force and the weight.
+// Healthy runs: 0.85 .. 1.05 (examples/rheometer_short.yaml and the smoke scale's runs, transient
+// 0.02 s, every A, f and p of workflow/config/smoke.yaml), so 0.5 leaves a wide margin both ways: a
+// falling lid carries 0.
+constexpr double kLidLoadMinRatio = 0.5;
+void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, double lid_z_m,
+                    double lid_vz_m_s, double t0_s);
+
 // RuntimeFailure naming the grain (or the lid), its value and the limit, if a check fails.
 void check_sanity(const SanityLimits& limits, const ParticleState& p,
                   const std::vector<std::size_t>& grains, std::int64_t step, double t_s,

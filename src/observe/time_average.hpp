@@ -45,4 +45,25 @@ class TimeAverage {
   std::vector<double> samples_;
 };
 
+// The means of a window's two halves and their difference over its standard error,
+//   sigma = (m2 - m1) / sqrt(se1^2 + se2^2)
+// (each half's block standard error): a series in steady state gives |sigma| of order 1, one that
+// drifts (a vane still spinning up, a bed still compacting) far more. NaN with fewer than 8
+// samples.
+struct HalvesDrift {
+  double first_mean = std::nan(""), second_mean = std::nan(""), sigma = std::nan("");
+};
+
+inline HalvesDrift halves_drift(const std::vector<double>& samples) {
+  HalvesDrift d;
+  const std::size_t half = samples.size() / 2;
+  if (half < 4) return d;
+  const TimeAverage a(std::vector<double>(samples.begin(), samples.begin() + half));
+  const TimeAverage b(std::vector<double>(samples.end() - half, samples.end()));
+  d.first_mean = a.mean();
+  d.second_mean = b.mean();
+  d.sigma = (d.second_mean - d.first_mean) / std::hypot(a.standard_error(), b.standard_error());
+  return d;
+}
+
 }  // namespace vibro::observe

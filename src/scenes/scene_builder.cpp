@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <variant>
 
 #include "core/errors.hpp"
 #include "engine/timestep_check.hpp"
@@ -66,6 +68,47 @@ SimulationSetup common_setup(const config::DemConfig& c) {
   return s;
 }
 
+namespace {
+
+// Free fall adds speed too (issue 24.4: grains released 20 m above the floor hit it at 20 m/s,
+// exit 0): sqrt(2 |g| h), h the highest grain's height (its underside) above the lowest floor (a
+// plane or disk facing up against gravity). Grains placed one by one (scene kind particles) may
+// not fall faster than time.max_impact_velocity; a shaken box's random insertion region is
+// checked for impacts at that speed instead (examples/shaken_bed.yaml inserts up to 12 cm high
+// and lands at 1.54 m/s, still resolved with margin). A rheometer's pour is exempt: its grains
+// land on the funnel and on each other, its first impacts are part of the preparation.
+struct FreeFall {
+  double speed_m_s = 0.0, height_m = 0.0, floor_m = 0.0;
+  std::int64_t id = 0;
+};
+
+FreeFall free_fall(const config::DemConfig& c, const ParticleState& grains) {
+  FreeFall f;
+  const double g = c.gravity.norm();
+  if (c.kind == config::SceneKind::kRheometer || !(g > 0.0) || grains.size() == 0) return f;
+  const Vec3 up = -c.gravity / g;
+  double floor = std::numeric_limits<double>::infinity();
+  for (const Wall& w : c.walls) {
+    if (const auto* p = std::get_if<Plane>(&w.shape); p && p->normal.dot(up) > 0.99) {
+      floor = std::min(floor, p->point.dot(up));
+    } else if (const auto* d = std::get_if<Disk>(&w.shape); d && d->normal.dot(up) > 0.99) {
+      floor = std::min(floor, d->center.dot(up));
+    }
+  }
+  if (!std::isfinite(floor)) return f;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double h = grains.x[i].dot(up) - grains.radius[i];
+    if (h > top) top = h, f.id = grains.id[i];
+  }
+  f.floor_m = floor;
+  f.height_m = std::max(0.0, top - floor);
+  f.speed_m_s = std::sqrt(2.0 * g * f.height_m);
+  return f;
+}
+
+}  // namespace
+
 // Checks dt against the shortest contact time among the grains: two equal grains of each
 // (radius, mass) meeting at max_impact_velocity.
 void check_dt(const config::DemConfig& c, const ParticleState& grains) {
@@ -85,19 +128,40 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
       throw InputError(s.str());
     }
   }
+  const FreeFall fall = free_fall(c, grains);
+  if (c.kind == config::SceneKind::kParticles && fall.speed_m_s > c.max_impact_velocity_m_s) {
+    std::ostringstream s;
+    s << "grain " << fall.id << " starts " << fall.height_m
+      << " m above the lowest floor (z = " << fall.floor_m
+      << " m) and falls onto it at sqrt(2 |g| h) = " << fall.speed_m_s
+      << " m/s, expected at most time.max_impact_velocity = " << c.max_impact_velocity_m_s
+      << " m/s (the speed dt is checked for): place the grains lower, or raise "
+         "time.max_impact_velocity (dt is then checked for that speed)";
+    throw InputError(s.str());
+  }
+  const double impact = std::max(c.max_impact_velocity_m_s, fall.speed_m_s);
   double radius = grains.radius[0], mass = grains.mass[0];
   double shortest = 1e300;
   for (std::size_t i = 0; i < grains.size(); ++i) {
-    const double tc = hertz_contact_time(c.material.kn, grains.radius[i] / 2.0,
-                                         grains.mass[i] / 2.0, c.max_impact_velocity_m_s);
+    const double tc =
+        hertz_contact_time(c.material.kn, grains.radius[i] / 2.0, grains.mass[i] / 2.0, impact);
     if (tc < shortest) {
       shortest = tc;
       radius = grains.radius[i];
       mass = grains.mass[i];
     }
   }
-  const TimestepVerdict v = check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0,
-                                           c.max_impact_velocity_m_s, c.drive.frequency_hz);
+  const TimestepVerdict v =
+      check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0, impact, c.drive.frequency_hz);
+  if (!v.error.empty() && impact > c.max_impact_velocity_m_s) {
+    std::ostringstream s;
+    s << "grain " << fall.id << " starts " << fall.height_m
+      << " m above the lowest floor (z = " << fall.floor_m
+      << " m) and falls onto it at sqrt(2 |g| h) = " << fall.speed_m_s
+      << " m/s, above time.max_impact_velocity = " << c.max_impact_velocity_m_s
+      << " m/s: " << v.error << " (or release the grains lower)";
+    throw InputError(s.str());
+  }
   if (!v.error.empty()) throw InputError(v.error);
   for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
 }

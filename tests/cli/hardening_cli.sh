@@ -95,7 +95,7 @@ rheo_scene='scene:
   vane: false
   container: {disk_radius: 0.005, cone_height: 0.004, radius: 0.012, height: 0.04}
   lid: {count: 9}
-  prepare: {settle_time: 0.05, compact: {time: 0.0}, rest_time: 0.01, lid_settle_time: 0.05}'
+  prepare: {settle_time: 0.05, compact: {time: 0.0}, rest_time: 0.01, lid_settle_time: 0.15}'
 printf '%s\n  save_packing: pack.csv\ntime: {dt: 1.0e-5, transient: 0.0002, measure: 0.0002}\n' \
   "$rheo_scene" >rheo_save.yaml
 "$vibro" dem rheo_save.yaml --out rheo_save.h5 2>rheo_save.err ||

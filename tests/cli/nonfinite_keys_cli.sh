@@ -29,7 +29,7 @@ scene:
   container: {disk_radius: 0.005, cone_height: 0.004, radius: 0.012, height: 0.04}
   lid: {model: spheres, count: 9, radius: 0.002, gap: 0.0002}
   prepare: {settle_time: 0.05, compact: {amplitude: 3.0e-4, frequency: 50, time: 0.0},
-            rest_time: 0.01, lid_settle_time: 0.05}
+            rest_time: 0.01, lid_settle_time: 0.15}
   packing: pack.csv
 material: {kn: 6.1e7, kt: 7.0e7, gamma_n: 2.9e7, gamma_t: 2.3e5, mu: 0.5}
 time: {dt: 1.0e-5, transient: 0.0005, measure: 0.0005, max_impact_velocity: 1.0}

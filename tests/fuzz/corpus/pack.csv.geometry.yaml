@@ -20,6 +20,6 @@ geometry:
 prepared_with:
   pressure: 92
 state:
-  lid_z: 0.011860170732336747
-  lid_vz: -0.49049999999995653
+  lid_z: 0.0088383932191682564
+  lid_vz: -0.0056727491629626689
   vane_angle: 0

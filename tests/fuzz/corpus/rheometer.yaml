@@ -10,7 +10,7 @@ scene:
   vane: false
   container: {disk_radius: 0.005, cone_height: 0.004, radius: 0.012, height: 0.04}
   lid: {model: spheres, count: 9}
-  prepare: {settle_time: 0.05, compact: {time: 0.0}, rest_time: 0.01, lid_settle_time: 0.05}
+  prepare: {settle_time: 0.05, compact: {time: 0.0}, rest_time: 0.01, lid_settle_time: 0.15}
   packing: pack.csv
 time: {dt: 1.0e-5, transient: 0.0005, measure: 0.0005}
 output: {every: 50, observe_every: 10}
