@@ -20,6 +20,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Boost 1.74 REQUIRED)
+# SHA-256 of inputs and run files (io/sha256.cpp): Debian's libssl-dev.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 if(VIBRO_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()

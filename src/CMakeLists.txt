@@ -15,7 +15,7 @@ target_link_libraries(vibro_input PUBLIC Eigen3::Eigen yaml-cpp vibro_flags PRIV
 add_library(vibro_dem STATIC ${DEM_SOURCES})
 add_dependencies(vibro_dem vibro_version)
 target_include_directories(vibro_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${VIBRO_GENERATED_DIR})
-target_link_libraries(vibro_dem PUBLIC vibro_input Eigen3::Eigen yaml-cpp hdf5::hdf5 vibro_flags
+target_link_libraries(vibro_dem PUBLIC vibro_input Eigen3::Eigen yaml-cpp hdf5::hdf5 OpenSSL::Crypto vibro_flags
                       PRIVATE vibro_warnings)
 target_include_directories(vibro_dem SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 if(VIBRO_OPENMP)

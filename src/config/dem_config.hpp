@@ -90,6 +90,7 @@ struct RheometerSpec {
 struct DemConfig {
   SceneKind kind = SceneKind::kParticles;
   std::vector<ParticleSpec> particles;
+  std::string particles_path;  // scene.particles_file, resolved (empty: an inline list)
   std::vector<Wall> walls;
   ShakenBoxSpec box;
   RheometerSpec rheo;

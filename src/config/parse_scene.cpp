@@ -189,6 +189,7 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c) {
     if (file) {
       std::filesystem::path p(scene.text("particles_file"));
       if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+      c.particles_path = p.string();
       c.particles = io::read_particles_csv(p.string());
     } else {
       const YAML::Node list = scene.raw("particles");

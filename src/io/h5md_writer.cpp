@@ -292,6 +292,9 @@ struct H5mdWriter::Impl {
     set_string_attribute(g, "hostname", p.hostname, final_path);
     set_string_attribute(g, "start_time_utc", p.start_time_utc, final_path);
     set_int64_attribute(g, "resumed_from_step", p.resumed_from_step, final_path);
+    for (const auto& [name, digest] : p.input_digests) {
+      set_string_attribute(g, name, digest, final_path);
+    }
   }
 };
 

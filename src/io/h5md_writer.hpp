@@ -47,6 +47,9 @@ struct Provenance {
   std::string hostname;
   std::string start_time_utc;
   std::int64_t resumed_from_step = -1;  // the checkpoint's step for a resumed run, else -1
+  // The inputs the run is pinned to, by content: attribute name (config_sha256, packing_sha256,
+  // packing_sidecar_sha256, particles_sha256) -> lower-case hex SHA-256. Only those the run read.
+  std::map<std::string, std::string> input_digests;
 };
 
 class H5mdWriter {

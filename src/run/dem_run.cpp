@@ -18,8 +18,10 @@
 #include "io/h5md_writer.hpp"
 #include "io/output_spool.hpp"
 #include "io/particles_csv.hpp"
+#include "io/sha256.hpp"
 #include "observe/output_units.hpp"
 #include "observe/run_observables.hpp"
+#include "run/input_digests.hpp"
 #include "run/progress_line.hpp"
 #include "run/provenance.hpp"
 #include "run/resume_check.hpp"
@@ -84,6 +86,7 @@ class DemRun {
   std::clock_t start_cpu_ = std::clock();
   std::string start_utc_ = utc_now();
 
+  std::vector<InputDigest> inputs_;  // read before the scene is built
   std::optional<io::CheckpointFile> restored_;
   std::optional<RunState> saved_;
   std::optional<io::OutputSpool> spool_;
@@ -112,11 +115,13 @@ void DemRun::check_options() const {
 
 // A resume is checked completely (checkpoint, run state, spool) before the scene is built.
 void DemRun::read_resume() {
+  inputs_ = input_digests(config_);
   if (options_.resume) {
     if (std::filesystem::exists(ckpt_path_)) {
       restored_ = io::read_checkpoint_file(ckpt_path_);
       saved_ = decode_run_state(restored_->attachment, ckpt_path_);
       require_same_run(*saved_, config_, ckpt_path_);
+      require_same_inputs(saved_->inputs, inputs_, ckpt_path_);
       if (restored_->config_fingerprint != io::fingerprint(config_.yaml_text)) {
         throw InputError("checkpoint '" + ckpt_path_ +
                          "' is corrupt: its fingerprint does not match its own config text");
@@ -178,6 +183,7 @@ void DemRun::start_output() {
     remove_if_present(spool_path_);
     if (spooled_) {
       remove_if_present(options_.out_path);
+      remove_if_present(io::digest_path_for(options_.out_path));
       spool_.emplace(io::OutputSpool::create(spool_path_));
     }
   }
@@ -221,6 +227,7 @@ void DemRun::write_checkpoint() {
   r.max_ledger_residual = observables_->max_ledger_residual();
   r.averages = observables_->accumulator_samples();
   r.git_describe = kGitDescribe;
+  r.inputs = inputs_;
   io::write_checkpoint(ckpt_path_, sim_->save_checkpoint(), io::fingerprint(config_.yaml_text),
                        encode_run_state(r));
 }
@@ -299,22 +306,27 @@ void DemRun::write_file(const DemRunSummary& summary) {
   }
   writer_->write_summary(summary.values, {{"scene", config::scene_kind_name(config_.kind)}},
                          summary_units);
-  writer_->write_provenance(
-      run_provenance(options_.threads, start_, start_utc_, restored_ ? first_step_ : -1));
+  io::Provenance provenance =
+      run_provenance(options_.threads, start_, start_utc_, restored_ ? first_step_ : -1);
+  for (const InputDigest& d : inputs_) provenance.input_digests[d.attribute] = d.sha256;
+  writer_->write_provenance(provenance);
   // Both outputs or neither: the CSV is written completely (its write errors seen) before the
   // HDF5 file is committed, and renamed into place only after it.
   std::optional<io::AtomicOutputFile> final_state;
   if (!options_.final_state_csv.empty()) {
     final_state.emplace(io::stage_particles_csv(options_.final_state_csv, sim_->particles()));
   }
+  // The digest beside the file (io/sha256.hpp): the old one goes first, so that a run killed
+  // between the rename and the new digest leaves a file without a digest, never a wrong one.
+  remove_if_present(io::digest_path_for(options_.out_path));
   writer_->finalize();
-  if (final_state) {
-    try {
-      final_state->commit();
-    } catch (...) {
-      remove_if_present(options_.out_path);
-      throw;
-    }
+  try {
+    io::write_digest_file(options_.out_path);
+    if (final_state) final_state->commit();
+  } catch (...) {
+    remove_if_present(options_.out_path);
+    remove_if_present(io::digest_path_for(options_.out_path));
+    throw;
   }
   if (spooled_) {
     // Only now, with the file in place: a run killed before this point resumes from them.

@@ -86,6 +86,12 @@ std::vector<unsigned char> encode_run_state(const RunState& r) {
   b.pod(static_cast<std::uint64_t>(r.averages.size()));
   for (const auto& a : r.averages) b.doubles(a);
   b.text(r.git_describe);
+  b.pod(static_cast<std::uint64_t>(r.inputs.size()));
+  for (const auto& d : r.inputs) {
+    b.text(d.attribute);
+    b.text(d.path);
+    b.text(d.sha256);
+  }
   return std::move(b.data);
 }
 
@@ -109,6 +115,15 @@ RunState decode_run_state(const std::vector<unsigned char>& data, const std::str
   if (m > 64) b.fail();
   for (std::uint64_t k = 0; k < m; ++k) r.averages.push_back(b.doubles());
   r.git_describe = b.text();
+  const auto inputs = b.pod<std::uint64_t>();
+  if (inputs > 16) b.fail();
+  for (std::uint64_t k = 0; k < inputs; ++k) {
+    InputDigest d;
+    d.attribute = b.text();
+    d.path = b.text();
+    d.sha256 = b.text();
+    r.inputs.push_back(std::move(d));
+  }
   if (!b.done()) b.fail();
   return r;
 }

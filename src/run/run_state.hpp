@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "run/input_digests.hpp"
+
 namespace vibro::run {
 
-constexpr std::uint32_t kRunStateVersion = 1;
+// 2: the inputs' digests (run/input_digests.hpp) follow git_describe.
+constexpr std::uint32_t kRunStateVersion = 2;
 
 // What the DEM run adds to the engine's checkpoint: how to check that a resume continues the
 // same run, where its output stands, and the accumulators of /summary.
@@ -23,6 +26,7 @@ struct RunState {
   std::vector<std::vector<double>>
       averages;  // samples of each observe::TimeAverage, in a fixed order
   std::string git_describe;
+  std::vector<InputDigest> inputs;  // the inputs' SHA-256 when the run started
 };
 
 std::vector<unsigned char> encode_run_state(const RunState& r);
