@@ -14,6 +14,7 @@
 #include "config/dem_config.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/sha256.hpp"
 #include "run/dem_run.hpp"
 #include "scenes/rheometer_packing.hpp"
 
@@ -30,13 +31,17 @@ std::vector<io::OutputLock> claim_dem_outputs(const config::DemConfig& config,
   std::vector<io::NamedFile> outputs = {
       {options.out_path,
        "--out",
-       {ckpt, io::partial_path_for(ckpt), run::spool_path_for(options.out_path)}},
+       {ckpt, io::partial_path_for(ckpt), run::spool_path_for(options.out_path),
+        io::digest_path_for(options.out_path),
+        io::partial_path_for(io::digest_path_for(options.out_path))}},
       {options.final_state_csv, "--final-state"}};
   if (!save.empty()) {
     const std::string side = scenes::packing_sidecar_path(save);
     outputs.push_back({save, "scene.save_packing", {side, io::partial_path_for(side)}});
   }
-  std::vector<io::NamedFile> inputs = {{config_path, "config file"}};
+  std::vector<io::NamedFile> inputs = {
+      {config_path, "config file"},
+      {config.particles_path, "particles file (scene.particles_file)"}};
   if (!config.rheo.packing_path.empty()) {
     inputs.push_back({config.rheo.packing_path, "packing (scene.packing)"});
     inputs.push_back({scenes::packing_sidecar_path(config.rheo.packing_path), "packing sidecar"});

@@ -180,6 +180,22 @@ run final_state_is_checkpoint 2 "the temporary name 'x.h5.ckpt' of --out 'x.h5'"
   "$vibro" dem two.yaml --out x.h5 --checkpoint-every 50 --final-state x.h5.ckpt
 run final_state_is_spool 2 "the temporary name 'x.h5.spool' of --out 'x.h5'" x.h5 -- \
   "$vibro" dem two.yaml --out x.h5 --final-state x.h5.spool
+cat >csvin.yaml <<'EOF'
+scene:
+  kind: particles
+  walls:
+    - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+  particles_file: grains.csv
+time: {dt: 1.0e-5, steps: 50}
+output: {every: 10, observe_every: 10}
+EOF
+printf 'id,x,y,z,vx,vy,vz,wx,wy,wz,radius,density\n1,0,0,0.0021,0,0,0,0,0,0,0.002,8057\n' >grains.csv
+cp grains.csv grains_copy.csv
+run final_state_is_particles_file 2 "--final-state 'grains.csv' is the particles file" x.h5 -- \
+  "$vibro" dem csvin.yaml --out x.h5 --final-state grains.csv
+cmp -s grains.csv grains_copy.csv || fail "final_state_is_particles_file: the input was changed"
+run final_state_is_digest 2 "the temporary name 'x.h5.sha256' of --out 'x.h5'" x.h5 -- \
+  "$vibro" dem two.yaml --out x.h5 --final-state x.h5.sha256
 rheo_scene='scene:
   kind: rheometer
   count: 30
