@@ -61,9 +61,9 @@ def check_digest(path):
     actual = h.hexdigest()
     if actual != recorded:
         raise RunFileDigestError(
-            f"run file {path} does not match its digest file {dpath} (sha256 {recorded or 'missing'}"
-            f" recorded, {actual} now): it was changed or damaged after vibro wrote it; rerun it "
-            f"(remove both files)")
+            f"run file {path} does not match its digest file {dpath} (sha256 "
+            f"{recorded or 'missing'} recorded, {actual} now): it was changed or damaged after "
+            f"vibro wrote it; rerun it (remove both files)")
     _verified[path] = key
 
 
