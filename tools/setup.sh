@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake git pkg-config libeigen3-dev libhdf5-dev libyaml-cpp-dev
   libcli11-dev libboost-dev libssl-dev libgtest-dev googletest lammps snakemake python3-pandas
   python3-h5py python3-matplotlib python3-pil python3-scipy python3-pytest python3-yaml python3-jsonschema
+  python3-pymbar python3-statsmodels flake8 clang-format clang-tidy
   texlive-latex-base texlive-latex-recommended texlive-fonts-recommended lmodern)
 # TeX Live (~130 MB) is for results/<scale>/report/report.pdf (workflow rule `paper`).
 [ -n "${VIBRO_EXTRA_PACKAGES:-}" ] && packages+=(${VIBRO_EXTRA_PACKAGES})

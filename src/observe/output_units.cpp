@@ -20,6 +20,7 @@ const std::map<std::string, std::string>& observable_units() {
       {"granular_temperature", "J"},
       {"granular_temperature_container", "J"},
       {"wall_power", "W"},
+      {"wall_power_grains", "W"},
       {"wall_displacement", "m"},
       {"contact_count", "1"},
       {"wall_contact_count", "1"},

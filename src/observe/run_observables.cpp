@@ -104,6 +104,8 @@ void RunObservables::sample(ObservableSink& out) {
   out.observable("granular_temperature", s, t, k_inst);
   out.observable("granular_temperature_container", s, t, ke_c / n_);
   out.observable("wall_power", s, t, sim.wall_power());
+  // The seed's wall power (its w_d times N): the wall contacts' power on the grains.
+  out.observable("wall_power_grains", s, t, sim.wall_power_on_grains());
   out.observable("wall_displacement", s, t, sim.wall_shift());
   out.observable("contact_count", s, t, sim.contact_count());
   out.observable("wall_contact_count", s, t, sim.wall_contact_count());
