@@ -92,6 +92,7 @@ std::string summary_unit(const std::string& key) {
       {"packing_pour_shake_frequency_hz", "Hz"},
       {"packing_pour_shake_duration_s", "s"},
       {"packing_pour_shake_taper_s", "s"},
+      {"packing_prepared_pressure_pa", "Pa"},
   };
   return lookup(units, key);
 }

@@ -66,6 +66,7 @@ class DemRun {
 
  private:
   void check_options() const;
+  void warn_packing_pressure() const;
   void read_resume();
   void build();
   void start_output();
@@ -113,6 +114,20 @@ void DemRun::check_options() const {
   }
 }
 
+// A packing prepared under another lid pressure was compacted and settled for another load: the
+// run is valid, but not the workflow's protocol (one packing per seed and pressure).
+void DemRun::warn_packing_pressure() const {
+  const auto it = scene_.packing_record.find("packing_prepared_pressure_pa");
+  if (it == scene_.packing_record.end() || !std::isfinite(it->second)) return;
+  const double p = config_.rheo.pressure_pa;
+  if (std::abs(it->second - p) <= 1e-9 * std::max(std::abs(p), 1.0)) return;
+  std::cerr << "vibro dem: warning: the packing '" << config_.rheo.packing_path
+            << "' was prepared under a lid pressure of " << it->second
+            << " Pa, this run's scene.pressure is " << p
+            << " Pa: its bed was compacted and settled for another load (prepare a packing at "
+               "this pressure for the workflow's protocol)\n";
+}
+
 // A resume is checked completely (checkpoint, run state, spool) before the scene is built.
 void DemRun::read_resume() {
   inputs_ = input_digests(config_);
@@ -157,6 +172,7 @@ void DemRun::build() {
       options_.threads);
   if (terminal) std::cerr << "\r";
   sim_ = scene_.sim.get();
+  warn_packing_pressure();
   sim_->set_adaptive_threads(options_.adaptive_threads);
   if (restored_) sim_->restore_checkpoint(restored_->state);
   prepare_s_ = std::chrono::duration<double>(Clock::now() - start_).count();

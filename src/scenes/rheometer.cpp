@@ -367,6 +367,7 @@ std::map<std::string, double> rheometer_packing_summary(const config::DemConfig&
                                  r.lid_model == config::LidModel::kPlate);
     pk.metrics_recorded = true;
     pk.preparation = preparation_of(r);
+    pk.prepared_pressure_pa = r.pressure_pa;
   }
   const PackingMetrics& m = pk.metrics;
   const PreparationRecord& p = pk.preparation;
@@ -379,7 +380,8 @@ std::map<std::string, double> rheometer_packing_summary(const config::DemConfig&
           {"packing_pour_shake_amplitude_m", p.pour_shake_amplitude_m},
           {"packing_pour_shake_frequency_hz", p.pour_shake_frequency_hz},
           {"packing_pour_shake_duration_s", p.pour_shake_duration_s},
-          {"packing_pour_shake_taper_s", p.pour_shake_taper_s}};
+          {"packing_pour_shake_taper_s", p.pour_shake_taper_s},
+          {"packing_prepared_pressure_pa", pk.prepared_pressure_pa}};
 }
 
 std::shared_ptr<AxisRotor> find_vane(const Simulation& sim) {

@@ -218,7 +218,7 @@ void read_packing_record(const std::string& side, const YAML::Node& root,
   }
   const YAML::Node prep = root["prepared_with"];
   // Only a record (the lid pressure of the preparation), but a sidecar holds finite numbers.
-  if (prep && prep["pressure"]) number(prep, "pressure");
+  if (prep && prep["pressure"]) out.prepared_pressure_pa = number(prep, "pressure");
   if (prep && prep["pour_shake"]) {
     PreparationRecord& pr = out.preparation;
     pr.known = true;

@@ -7,6 +7,7 @@
 // is refused with InputError naming the first differing key. A sidecar written before the
 // record existed still loads: its metrics are computed on load from the grains and the lid,
 // and its preparation is unknown.
+#include <limits>
 #include <string>
 
 #include "config/dem_config.hpp"
@@ -23,6 +24,8 @@ struct RheometerPacking {
   PackingMetrics metrics;
   bool metrics_recorded = false;  // read from the sidecar (true) or computed on load (false)
   PreparationRecord preparation;
+  // The lid pressure the packing was prepared under [Pa] (NaN: not recorded).
+  double prepared_pressure_pa = std::numeric_limits<double>::quiet_NaN();
 };
 
 std::string packing_sidecar_path(const std::string& csv_path);

@@ -100,5 +100,17 @@ rc=$?
 grep -q "pack.csv.geometry.yaml' has changed since (packing_sidecar_sha256" side.err ||
   fail "sidecar refusal does not name the file: $(cat side.err)"
 
+# A packing prepared at another pressure (92 Pa, the default) is used with a warning naming both
+# pressures (issue 25.7); at its own pressure there is none.
+cp pack.orig pack.csv
+sidecar=$(grep -v '^# edited' pack.csv.geometry.yaml)
+printf '%s\n' "$sidecar" >pack.csv.geometry.yaml
+"$vibro" dem from.yaml --out same_p.h5 2>same_p.err || fail "run at the packing's pressure: $(cat same_p.err)"
+grep -q "prepared under a lid pressure" same_p.err && fail "warning at the packing's own pressure"
+sed 's/  packing: pack.csv/  packing: pack.csv\n  pressure: 308/' from.yaml >from308.yaml
+"$vibro" dem from308.yaml --out p308.h5 2>p308.err || fail "run at 308 Pa: $(cat p308.err)"
+grep -q "was prepared under a lid pressure of 92 Pa, this run's scene.pressure is 308 Pa" p308.err ||
+  fail "no pressure warning: $(cat p308.err)"
+
 [ "$failures" -eq 0 ] && echo "input_digests_cli: all checks passed"
 exit $((failures > 0))
