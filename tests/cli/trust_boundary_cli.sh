@@ -7,38 +7,12 @@
 # Usage: bash tests/cli/trust_boundary_cli.sh PATH_TO_VIBRO
 set -u
 vibro=$(realpath "${1:?usage: trust_boundary_cli.sh PATH_TO_VIBRO}")
+here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
-
-# run NAME EXPECTED_RC FRAGMENT OUTPUT... -- COMMAND...: the exit code, a message on stderr
-# containing FRAGMENT (when non-zero), and none of the OUTPUT files (nor .partial) left behind.
-run() {
-  local name=$1 want=$2 fragment=$3
-  shift 3
-  local outputs=()
-  while [ "$1" != "--" ]; do outputs+=("$1"); shift; done
-  shift
-  timeout -k 5 60 "$@" >"$name.stdout" 2>"$name.stderr"
-  local rc=$?
-  if [ "$rc" -ne "$want" ]; then
-    fail "$name: exit code $rc, expected $want: $(head -c 400 "$name.stderr")"
-    return
-  fi
-  if [ "$want" -ne 0 ]; then
-    grep -qF -- "$fragment" "$name.stderr" ||
-      fail "$name: message lacks '$fragment': $(head -c 400 "$name.stderr")"
-    for o in "${outputs[@]}"; do
-      [ ! -e "$o" ] || fail "$name: output $o left behind"
-      [ ! -e "$o.partial" ] || fail "$name: $o.partial left behind"
-    done
-  fi
-}
+# fail and run: tests/cli/lib/expect_run.sh.
+source "$here/lib/expect_run.sh"
 # victim_intact NAME OUTPUT: the planted link's target is unchanged, OUTPUT is a regular file.
 victim_intact() {
   [ "$(cat victim)" = "precious" ] || fail "$1: the symlink's target was written"
