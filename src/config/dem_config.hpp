@@ -72,6 +72,12 @@ struct RheometerSpec {
   // pour_shake_taper the amplitude steps down linearly to zero, one step a period), settle
   // (walls at rest), compact by strong shaking, rest, lid drop and settle.
   // pour_shake_duration = 0 and pour_shake_taper = 0 skip the shaken pour.
+  // Insertion before the pour (scene.prepare.insertion): false (kind: random, the default) is
+  // random sequential insertion above the funnel; true (kind: lattice) puts the grains on the
+  // nodes of a simple cubic lattice of spacing lattice_spacing_m above the funnel, lowest layer
+  // first and each layer from the axis outwards (what LAMMPS `lattice sc` + `create_atoms` give).
+  bool lattice_insertion = false;
+  double lattice_spacing_m = 0.0042;
   double pour_shake_amplitude_m = 0.0;
   double pour_shake_frequency_hz = 50.0;
   double pour_shake_duration_s = 0.0;

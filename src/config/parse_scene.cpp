@@ -146,6 +146,17 @@ void parse_rheometer(YamlMap& scene, const std::string& base_dir, RheometerSpec&
 
   YamlMap prep = scene.map("prepare");
   r.settle_time_s = prep.non_negative("settle_time", r.settle_time_s);
+  YamlMap insertion = prep.map("insertion");
+  r.lattice_insertion = insertion.choice("kind", {"random", "lattice"}, "random") == "lattice";
+  if (!r.lattice_insertion && insertion.has("spacing")) {
+    insertion.fail("spacing", "applies to kind: lattice only; remove it or set kind: lattice");
+  }
+  r.lattice_spacing_m = insertion.positive("spacing", 2.1 * r.radius_m);
+  if (r.lattice_insertion && !(r.lattice_spacing_m >= 2.0 * r.radius_m)) {
+    insertion.fail("spacing", "is below the grain diameter (" + std::to_string(2.0 * r.radius_m) +
+                                  " m): neighbouring nodes would overlap");
+  }
+  insertion.finish();
   YamlMap pour = prep.map("pour_shake");
   r.pour_shake_amplitude_m = pour.non_negative("amplitude", r.pour_shake_amplitude_m);
   r.pour_shake_frequency_hz = pour.positive("frequency", r.pour_shake_frequency_hz);

@@ -95,6 +95,63 @@ ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
   return p;
 }
 
+// The grains on the nodes of a simple cubic lattice of spacing s (scene.prepare.insertion:
+// {kind: lattice}; LAMMPS `lattice sc` + `create_atoms`): nodes (i s, j s, z_lo + k s) with
+// z_lo = cone_height + r, within R - r of the axis and below height - r, none within r + r_vane
+// of a vane member. They are filled lowest layer first, each layer from the axis outwards (by
+// i^2 + j^2, then by angle), so a partly filled top layer is a centred disc. No randomness: every
+// seed gives the same bed.
+ParticleState lattice_positions(const config::RheometerSpec& r, const std::vector<Vec3>& obstacles,
+                                double obstacle_radius) {
+  const double a = r.radius_m, s = r.lattice_spacing_m;
+  const double rho_max = r.container_radius_m - a;
+  const double z_lo = r.cone_height_m + a, z_hi = r.container_height_m - a;
+  const int n_xy = static_cast<int>(std::floor(rho_max / s));
+  const int n_z = z_hi >= z_lo ? static_cast<int>(std::floor((z_hi - z_lo) / s)) + 1 : 0;
+  struct Node {
+    int k;
+    long long rho_sq;
+    double angle;
+    Vec3 q;
+  };
+  std::vector<Node> nodes;
+  const double min_obstacle_sq = (a + obstacle_radius) * (a + obstacle_radius);
+  for (int k = 0; k < n_z; ++k) {
+    for (int j = -n_xy; j <= n_xy; ++j) {
+      for (int i = -n_xy; i <= n_xy; ++i) {
+        const Vec3 q(i * s, j * s, z_lo + k * s);
+        if (std::hypot(q.x(), q.y()) > rho_max) continue;
+        const bool blocked = std::any_of(obstacles.begin(), obstacles.end(), [&](const Vec3& o) {
+          return (o - q).squaredNorm() < min_obstacle_sq;
+        });
+        if (blocked) continue;
+        nodes.push_back({k, static_cast<long long>(i) * i + static_cast<long long>(j) * j,
+                         std::atan2(static_cast<double>(j), static_cast<double>(i)), q});
+      }
+    }
+  }
+  if (static_cast<std::int64_t>(nodes.size()) < r.count) {
+    std::ostringstream msg;
+    msg << "config key 'scene.prepare.insertion.spacing' is " << s << " m: the simple cubic "
+        << "lattice above the funnel (z from " << z_lo << " to " << z_hi << " m, within " << rho_max
+        << " m of the axis, outside the vane) has " << nodes.size()
+        << " nodes for scene.count = " << r.count << "; lower the spacing or raise "
+        << "scene.container.height";
+    throw InputError(msg.str());
+  }
+  std::stable_sort(nodes.begin(), nodes.end(), [](const Node& x, const Node& y) {
+    if (x.k != y.k) return x.k < y.k;
+    if (x.rho_sq != y.rho_sq) return x.rho_sq < y.rho_sq;
+    return x.angle < y.angle;
+  });
+  ParticleState p;
+  const double m = sphere_mass(a, r.density_kg_m3);
+  for (std::int64_t n = 0; n < r.count; ++n) {
+    p.add(n + 1, nodes[static_cast<std::size_t>(n)].q, Vec3::Zero(), Vec3::Zero(), a, m);
+  }
+  return p;
+}
+
 // The bodies of one phase, appended after the grains in the particle arrays.
 struct Bodies {
   std::shared_ptr<AxisRotor> vane;
@@ -254,7 +311,9 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
     add_vane(r, vane_probe, 0.0);
     obstacles = vane_probe.x;
   }
-  ParticleState grains = pour_positions(r, c.seed, obstacles, r.vane_radius_m);
+  ParticleState grains = r.lattice_insertion
+                             ? lattice_positions(r, obstacles, r.vane_radius_m)
+                             : pour_positions(r, c.seed, obstacles, r.vane_radius_m);
   check_dt(c, grains);
   sort_spatially(grains, 2.0 * r.radius_m);
 

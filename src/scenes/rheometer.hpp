@@ -9,8 +9,9 @@
 //   VerticalSlider, bodies/vertical_slider.hpp) or a flat frictional plate (plate, a PlateLid,
 //   bodies/plate_lid.hpp: an analytic plane facing down).
 // Preparation (without scene.packing): grains inserted at random above the funnel (outside the
-// vane), poured while the container shakes (scene.prepare.pour_shake; the seed's "high-amplitude
-// shaking during the pouring"), settled with the walls at rest, compacted by strong shaking
+// vane; or on a simple cubic lattice, scene.prepare.insertion), poured while the container
+// shakes (scene.prepare.pour_shake; the seed's "high-amplitude shaking during the pouring"),
+// settled with the walls at rest, compacted by strong shaking
 // (scene.prepare.compact), rested, the lid placed just above the highest grain and settled.
 // Each shaking lasts a whole number of periods, so the walls end where they started. The packing
 // can be saved (scene.save_packing) and reused (scene.packing).

@@ -65,8 +65,12 @@ void write_rheometer_packing(const std::string& csv_path, const config::Rheomete
   const PreparationRecord& pr = packing.preparation;
   s << "prepared_with:\n  pressure: " << spec.pressure_pa << "\n";
   if (pr.known) {
-    s << "  settle_time: " << pr.settle_time_s
-      << "\n  pour_shake: {amplitude: " << pr.pour_shake_amplitude_m
+    s << "  settle_time: " << pr.settle_time_s << "\n";
+    // Written only for a lattice-born bed, so a default packing's sidecar is unchanged.
+    if (std::isfinite(pr.lattice_spacing_m)) {
+      s << "  insertion: {kind: lattice, spacing: " << pr.lattice_spacing_m << "}\n";
+    }
+    s << "  pour_shake: {amplitude: " << pr.pour_shake_amplitude_m
       << ", frequency: " << pr.pour_shake_frequency_hz << ", duration: " << pr.pour_shake_duration_s
       << ", taper: " << pr.pour_shake_taper_s
       << "}\n  compact: {amplitude: " << pr.compact_amplitude_m
@@ -232,6 +236,7 @@ void read_packing_record(const std::string& side, const YAML::Node& root,
     pr.compact_time_s = number(prep["compact"], "time");
     pr.rest_time_s = number(prep, "rest_time");
     pr.lid_settle_time_s = number(prep, "lid_settle_time");
+    if (prep["insertion"]) pr.lattice_spacing_m = number(prep["insertion"], "spacing");
   }
 }
 

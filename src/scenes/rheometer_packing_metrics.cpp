@@ -18,6 +18,7 @@ PreparationRecord preparation_of(const config::RheometerSpec& r) {
   p.compact_time_s = r.compact_time_s;
   p.rest_time_s = r.rest_time_s;
   p.lid_settle_time_s = r.lid_settle_time_s;
+  if (r.lattice_insertion) p.lattice_spacing_m = r.lattice_spacing_m;
   return p;
 }
 

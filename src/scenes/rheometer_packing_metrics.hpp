@@ -38,6 +38,9 @@ struct PreparationRecord {
   double compact_time_s = PackingMetrics::kUnknown;
   double rest_time_s = PackingMetrics::kUnknown;
   double lid_settle_time_s = PackingMetrics::kUnknown;
+  // scene.prepare.insertion: {kind: lattice, spacing}: the lattice spacing [m]; NaN for the
+  // default random insertion (whose sidecars carry no insertion line).
+  double lattice_spacing_m = PackingMetrics::kUnknown;
 };
 
 PreparationRecord preparation_of(const config::RheometerSpec& r);
