@@ -61,7 +61,7 @@ def main():
                                     color=colors[prep], alpha=alpha, lw=0)
             ax.axvline(t0, color="k", ls="--", lw=0.7)
             ax.axvspan(q0, q0 + qT, color="0.85", zorder=0)
-            ax.set_title(rf"A = {a:g} $\mu$m, f = {f:g} Hz", fontsize=9)
+            ax.set_title(rf"A = {a:g} {figlib.UM}, f = {f:g} Hz", fontsize=9)
             ax.set_ylabel(label, fontsize=8)
             if i == len(points) - 1:
                 ax.set_xlabel("t [s]")

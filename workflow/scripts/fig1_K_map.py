@@ -35,7 +35,7 @@ def main():
     ax0.set_xticks(range(len(freqs)), [f"{f:g}" for f in freqs], rotation=45)
     ax0.set_yticks(range(len(amps)), [f"{a:g}" for a in amps])
     ax0.set_xlabel("f [Hz]")
-    ax0.set_ylabel(r"A [$\mu$m]")
+    ax0.set_ylabel(f"A [{figlib.UM}]")
     fig.colorbar(m, ax=ax0, label=r"$\log_{10} K$ [J]")
     ax0.set_title("(a) K(A, f), no vane")
 
@@ -43,7 +43,7 @@ def main():
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("f_Hz")
         ax1.errorbar(g["f_Hz"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4,
-                     capsize=2, label=rf"A = {a:g} $\mu$m")
+                     capsize=2, label=f"A = {a:g} {figlib.UM}")
         f1 = float((g["f_Hz"] / np.sqrt(g["Gamma"])).iloc[0])  # Gamma grows as f^2: Gamma(f1) = 1
         if freqs[0] <= f1 <= freqs[-1]:
             ax1.axvline(f1, color=c, ls=":", lw=0.8)
@@ -65,6 +65,10 @@ def main():
     ax1.set_ylabel("K [J]")
     ax1.set_title(r"(b) K(f); dotted: $\Gamma = 1$")
     ax1.legend(fontsize=7)
+    # A grid of one decade or less (the smoke scale's 50, 150, 400 Hz) gets the grid's own
+    # frequencies as labels, not matplotlib's overlapping 2x10^2, 3x10^2, 4x10^2.
+    figlib.log_ticks(ax1, "x", values=freqs)
+    figlib.log_ticks(ax1, "y")
     p_text = ", ".join(f"{v:g}" for v in sorted(df["p_Pa"].unique()))
     fig.text(0.99, 0.005, f"p = {p_text} Pa, scale {args.scale}", fontsize=8, ha="right",
              va="bottom")

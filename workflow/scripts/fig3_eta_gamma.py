@@ -13,6 +13,7 @@ at the path given by --experiment (config experiment.fig3a); the panel then plot
 """
 from pathlib import Path
 
+import matplotlib.lines
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -21,6 +22,22 @@ from lib import figlib
 from lib.dem_analysis import fig3_pairs
 from lib.errorbar_marks import draw_fit, mark_clipped
 from lib import seed_window_marks as swm
+
+
+def draw_experiment(ax, exp):
+    """Panel (a): the user-supplied measured series, eta against Gamma."""
+    e = pd.read_csv(exp)
+    missing = {"Gamma", "eta"} - set(e.columns)
+    if missing:
+        raise SystemExit(f"fig3: experimental file {exp} lacks column(s) {sorted(missing)}; "
+                         "expected Gamma, eta and optionally eta_err")
+    ax.errorbar(e["Gamma"], e["eta"], yerr=figlib.bars(e["eta_err"]) if "eta_err" in e else None,
+                fmt="ks", ms=4, capsize=2)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_title("(a) experiment (user-supplied data)")
+    ax.set_xlabel(r"$\Gamma$")
+    ax.set_ylabel(r"$\eta$ [N m s/deg]")
 
 
 def spread_bars(g, col):
@@ -46,36 +63,26 @@ def main():
     figlib.use_style()
     eta = pd.read_csv(args.eta)
     kk = pd.read_csv(args.K)
-    fig, axes = plt.subplots(2, 2, figsize=(9.0, 7.4))
-    fig.subplots_adjust(left=0.1, right=0.97, bottom=0.08, top=0.93, wspace=0.3, hspace=0.36)
-    (ax_a, ax_b), (ax_c, ax_d) = axes
     inputs = [args.eta, args.K]
-
     exp = Path(args.experiment)
     if exp.is_file():
-        e = pd.read_csv(exp)
-        missing = {"Gamma", "eta"} - set(e.columns)
-        if missing:
-            raise SystemExit(f"fig3: experimental file {exp} lacks column(s) {sorted(missing)}; "
-                             "expected Gamma, eta and optionally eta_err")
-        ax_a.errorbar(e["Gamma"], e["eta"],
-                      yerr=figlib.bars(e["eta_err"]) if "eta_err" in e else None, fmt="ks", ms=4,
-                      capsize=2)
-        ax_a.set_xscale("log")
-        ax_a.set_yscale("log")
+        # Four panels: (a) the measured series, (b)-(d) the simulation.
+        fig, axes = plt.subplots(2, 2, figsize=(9.0, 7.4))
+        fig.subplots_adjust(left=0.1, right=0.97, bottom=0.08, top=0.93, wspace=0.3,
+                            hspace=0.36)
+        (ax_a, ax_b), (ax_c, ax_d) = axes
+        draw_experiment(ax_a, exp)
         inputs.append(str(exp))
-        ax_a.set_title("(a) experiment (user-supplied data)")
     else:
-        where = args.experiment.replace("/", "/\n", 1)
-        ax_a.text(0.5, 0.5, "Experimental data (Gnoli et al. 2018)\nnot available offline.\n\n"
-                  f"Add it as\n{where}\n(columns Gamma, eta[, eta_err])\n"
-                  "and rerun the workflow.", ha="center", va="center", fontsize=8,
-                  transform=ax_a.transAxes, bbox=dict(fc="0.95", ec="0.6"))
-        ax_a.set_xticks([])
-        ax_a.set_yticks([])
-        ax_a.set_title("(a) experiment")
-    ax_a.set_xlabel(r"$\Gamma$")
-    ax_a.set_ylabel(r"$\eta$ [N m s/deg]")
+        # No measured series: the three simulation panels in a row, lettered (b)-(d) as in the
+        # seed's Figure 3 (and the report, the claims and the docs), and one line saying where
+        # (a) went, instead of a quarter of the figure left empty.
+        fig, (ax_b, ax_c, ax_d) = plt.subplots(1, 3, figsize=(12.0, 4.3))
+        fig.subplots_adjust(left=0.065, right=0.985, bottom=0.14, top=0.84, wspace=0.3)
+        fig.text(0.01, 0.985, "(a), the seed's measured $\\eta(\\Gamma)$ (Gnoli et al. 2018), is "
+                 "not drawn: those data are not available offline.\n"
+                 f"To draw it, add {args.experiment} (columns Gamma, eta[, eta_err]) and rerun "
+                 "the workflow.", fontsize=8, ha="left", va="top", color="0.25", linespacing=1.3)
 
     amps = sorted(set(eta["A_um"]) | set(kk["A_um"]))
     colors = dict(zip(amps, plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))))
@@ -84,20 +91,20 @@ def main():
         g = g.sort_values("Gamma")
         bars = spread_bars(g, "eta")
         ax_b.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(bars), fmt="o-", ms=4,
-                      capsize=2, color=colors[a], label=rf"A = {a:g} $\mu$m")
+                      capsize=2, color=colors[a], label=rf"A = {a:g} {figlib.UM}")
         drawn[ax_b].append((g["Gamma"], g["eta"], bars, colors[a]))
     pairs = fig3_pairs(eta, kk)
     for a, g in pairs.groupby(pairs["A_m"] * 1e6):
         a = min(amps, key=lambda v: abs(v - a))
         ax_d.errorbar(g["K"], g["eta"], xerr=figlib.bars(g["K_err"]),
                       yerr=figlib.bars(g["eta_err"]), fmt="o", ms=4, capsize=2, color=colors[a],
-                      label=rf"A = {a:g} $\mu$m")
+                      label=rf"A = {a:g} {figlib.UM}")
         drawn[ax_d].append((g["K"], g["eta"], g["eta_err"], colors[a]))
     for a, g in kk.groupby("A_um"):
         g = g.sort_values("Gamma")
         bars = spread_bars(g, "K")
         ax_c.errorbar(g["Gamma"], g["K"], yerr=figlib.bars(bars), fmt="o-", ms=4, capsize=2,
-                      color=colors[a], label=rf"A = {a:g} $\mu$m")
+                      color=colors[a], label=rf"A = {a:g} {figlib.UM}")
         drawn[ax_c].append((g["Gamma"], g["K"], bars, colors[a]))
     ns = int(eta["n_seeds"].max())
     ax_b.set_title(f"(b) vane runs, mean of {ns} seed(s)")
@@ -136,7 +143,15 @@ def main():
     for ax in (ax_b, ax_c, ax_d):
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.legend(fontsize=7.5)
+    ax_b.legend(fontsize=7.5)
+    ax_c.legend(fontsize=7.5)
+    # (d) lists its lines only (the guides and the fit): its markers are (b)'s and (c)'s, whose
+    # legends name them; eta falls as K grows, so the upper right corner is free for it (the
+    # lower left one holds the note of lower bars that run off the axis).
+    lines = [(h, lab) for h, lab in zip(*ax_d.get_legend_handles_labels())
+             if isinstance(h, matplotlib.lines.Line2D)]
+    ax_d.legend([h for h, _ in lines], [lab for _, lab in lines], fontsize=7.5,
+                loc="upper right", title="markers as in (b)", title_fontsize=7.5)
     for ax in (ax_b, ax_c):
         ax.set_xlabel(r"$\Gamma = (2\pi f)^2 A / g$")
     ax_b.set_ylabel(r"$\eta$ [N m s/deg]")

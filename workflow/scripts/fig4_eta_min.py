@@ -37,7 +37,7 @@ def main():
     for a, pp in [(amps[0], ps[-1]), (amps[-1], ps[0])]:
         g = df[(df["A_um"] == a) & (df["p_Pa"] == pp)].sort_values("Gamma")
         line = ax_a.errorbar(g["Gamma"], g["eta"], yerr=figlib.bars(g["eta_err"]), fmt="o-",
-                             ms=4, capsize=2, label=rf"A = {a:g} $\mu$m, p = {pp:g} Pa")
+                             ms=4, capsize=2, label=rf"A = {a:g} {figlib.UM}, p = {pp:g} Pa")
         drawn_a.append((g["Gamma"], g["eta"], g["eta_err"], line[0].get_color()))
         m = mins[(np.isclose(mins["A_m"], a * 1e-6)) & (mins["p_Pa"] == pp)]
         if not m.empty:
@@ -67,7 +67,7 @@ def main():
                       yerr=figlib.bars(g["eta_err"]), fmt=marks[a], color=pcol[pp], ms=4,
                       capsize=1.5)
     for a in amps:
-        ax_c.plot([], [], marks[a], color="0.4", label=rf"A = {a:g} $\mu$m")
+        ax_c.plot([], [], marks[a], color="0.4", label=rf"A = {a:g} {figlib.UM}")
     for pp in ps:
         for ax in (ax_c, ax_d):
             ax.plot([], [], "s", color=pcol[pp], label=f"p = {pp:g} Pa")

@@ -21,7 +21,7 @@ def main():
     for c, a in zip(colors, amps):
         g = df[df["A_um"] == a].sort_values("p_Pa")
         ax.errorbar(g["p_Pa"], g["K"], yerr=figlib.bars(g["K_err"]), fmt="o-", color=c, ms=4,
-                    capsize=2, label=rf"A = {a:g} $\mu$m")
+                    capsize=2, label=rf"A = {a:g} {figlib.UM}")
     ps = np.array(sorted(df["p_Pa"].unique()))
     kp = df.drop_duplicates("p_Pa").sort_values("p_Pa")["Kp"]
     ax.plot(ps, kp, "k--", lw=0.8, label=r"$K_p = p \pi r^3$")
@@ -32,6 +32,8 @@ def main():
     f_text = ", ".join(f"{v:g}" for v in sorted(df["f_Hz"].unique()))
     ax.set_title(f"K vs p at f = {f_text} Hz, no vane (scale {args.scale})")
     ax.legend()
+    # Two or three pressures span less than a decade: label them, not 3x10^1, 4x10^1, 6x10^1.
+    figlib.log_ticks(ax, "x", values=ps)
     figlib.finish(fig, args, [args.table])
 
 

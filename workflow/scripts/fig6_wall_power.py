@@ -27,11 +27,11 @@ def main():
         if seed:
             ax.errorbar(g["Gamma"], g["w_d_over_K"], yerr=figlib.bars(g["w_d_over_K_err"]),
                         fmt="o-", ms=4, capsize=2, color=color,
-                        label=rf"$w_d/K$, A = {a:g} $\mu$m")
+                        label=rf"$w_d/K$, A = {a:g} {figlib.UM}")
         if drive:
             ax.errorbar(g["Gamma"], g["w_drive_over_K"], yerr=figlib.bars(g["w_drive_over_K_err"]),
                         fmt="o--", ms=4, mfc="none", capsize=2, color=color,
-                        label=rf"drive input $F\cdot v_{{wall}}/NK$, A = {a:g} $\mu$m")
+                        label=rf"drive input $F\cdot v_{{wall}}/NK$, A = {a:g} {figlib.UM}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"$\Gamma = (2\pi f)^2 A / g$")

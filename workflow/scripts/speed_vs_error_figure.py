@@ -6,7 +6,6 @@ itself, or a bit-identical result) cannot sit on a log axis: they are drawn as o
 the panel's bottom edge and the legend says so."""
 
 import matplotlib.pyplot as plt
-import matplotlib.ticker as mticker
 import matplotlib.transforms as mtransforms
 import numpy as np
 import pandas as pd
@@ -14,17 +13,14 @@ import pandas as pd
 from lib import figlib
 
 
-def cost_axis(ax, xs):
-    """Log cost axis with labelled ticks even when the costs span less than a decade (the
-    rheometer panels: a factor of 2 to 4), where a log axis has no labelled major tick."""
+def cost_limits(ax, xs, right=1.35):
+    """Log cost axis spanning the costs, with room on the right for the last point's label;
+    figlib.log_ticks labels it once the layout is final (a factor of 2 to 4 at the rheometer
+    panels, where a plain log axis has no labelled tick, or labels that overlap)."""
     ax.set_xscale("log")
     xs = np.asarray([x for x in xs if x > 0], float)
-    if xs.size and xs.max() / xs.min() < 10:
-        ax.xaxis.set_major_locator(mticker.LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)))
-        ax.xaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
-    ax.xaxis.set_minor_formatter(mticker.NullFormatter())
     if xs.size:
-        ax.set_xlim(xs.min() / 1.25, xs.max() * 1.35)
+        ax.set_xlim(xs.min() / 1.25, xs.max() * right)
 
 
 def main():
@@ -40,6 +36,7 @@ def main():
               ("impact", ("dt",), "(d) two-grain impact, dt")]
     fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.8), sharey=True)
     fig.subplots_adjust(left=0.06, right=0.99, bottom=0.16, top=0.88, wspace=0.08)
+    notes = {}  # the value labels of each panel
     for ax, (study, knob, title) in zip(axes, panels):
         sel = df[df["knob"].isin(knob) & (df["study"].str.startswith(study))]
         # A two-grain impact costs milliseconds, below the process start-up: its cost axis is
@@ -67,21 +64,16 @@ def main():
             for x, y, v in zip(g[xcol], err, g["value"]):
                 labelled[x] = (max(labelled.get(x, (0.0, v))[0], y), v)
         ax.set_yscale("log")
+        notes[ax] = []
         for x, (y, v) in labelled.items():
             text = f"{v:g}" if not isinstance(v, str) else v
             if y > 0:
-                ax.annotate(text, (x, y), fontsize=6.5, textcoords="offset points",
-                            xytext=(3, 4))
+                notes[ax].append(ax.annotate(text, (x, y), fontsize=6.5,
+                                             textcoords="offset points", xytext=(3, 4)))
             else:
-                ax.annotate(text, (x, 0.02), xycoords=edge, fontsize=6.5,
-                            textcoords="offset points", xytext=(5, 2))
-        if study == "impact":
-            ax.set_xscale("log")
-            xs = sel[xcol].to_numpy(float)
-            if xs.size:  # room on the right for the last point's label
-                ax.set_xlim(xs.min() / 1.3, xs.max() * 1.8)
-        else:
-            cost_axis(ax, sel[xcol])
+                notes[ax].append(ax.annotate(text, (x, 0.02), xycoords=edge, fontsize=6.5,
+                                             textcoords="offset points", xytext=(5, 2)))
+        cost_limits(ax, sel[xcol], right=1.8 if study == "impact" else 1.35)
         if len(sel) and not (sel["error"] > 0).any():
             ax.text(0.5, 0.5, "every setting gives exactly\nthe reference's result (error 0)",
                     transform=ax.transAxes, ha="center", va="center", fontsize=8, color="0.3")
@@ -89,6 +81,11 @@ def main():
         ax.set_xlabel("cost: steps" if study == "impact" else "cost: CPU time of the run [s]")
         ax.legend(fontsize=6.5, loc="upper right" if study == "impact" else "best")
     axes[0].set_ylabel("relative error against the reference")
+    # With the layout final: tick labels that cannot overlap, and value labels of settings whose
+    # costs are nearly equal (the skins: the same steps, the same cost) stacked, not overprinted.
+    for ax in axes:
+        figlib.log_ticks(ax, "x")
+        figlib.declutter(notes.get(ax, []))
     fig.text(0.99, 0.005, f"scale {args.scale}; labels: the knob's value; open triangles on "
              "the bottom edge: exactly zero error (the reference itself or identical bits)",
              fontsize=8, ha="right", va="bottom")
