@@ -3,23 +3,8 @@
 # run each from t = 0 to t0 + T; the running means of K, <Omega> and the lid height with block
 # standard errors, and the answers (agreement time of the preparations, T for a target error,
 # the compared window's bias) computed from the series by convergence_analysis.py.
-CONV = config.get("convergence", {})
-CONV_DIR = f"{RES}/convergence"
-
-
-def conv_points():
-    return [dict(A=dem_num(a * 1e6), f=dem_num(f)) for a, f in CONV.get("points", [])]
-
-
-def conv_run_file(prep, variant, pt, ext="h5"):
-    return f"{CONV_DIR}/runs/{prep}/{variant}/A{pt['A']}um_f{pt['f']}Hz.{ext}"
-
-
-def conv_runs():
-    return [(prep, v, pt) for prep in CONV.get("preparations", {})
-            for v in CONV.get("variants", ["vane", "novane"]) for pt in conv_points()]
-
-
+# CONV (config convergence), CONV_DIR and the helpers (conv_points, conv_run_file, conv_runs)
+# are in rules/common.smk. The section goes to the scripts as one shell word of JSON.
 CONV_SECTION = json_arg(CONV)
 CONV_LIB = (["workflow/scripts/make_convergence_config.py"]
             + lib_modules("workflow/scripts/make_convergence_config.py"))
@@ -38,11 +23,16 @@ rule conv_pack_config:
     wildcard_constraints:
         ckind="vane|novane",
         prep="[A-Za-z0-9]+",
+    log:
+        f"{RES}/logs/convergence/pack_config_{{prep}}_{{ckind}}.log",
     params:
+        py=unrecorded(PY),
+        section=unrecorded(CONV_SECTION),
         packing=lambda w: f"{CONV_DIR}/packings/{w.prep}_{w.ckind}.csv",
     shell:
-        "{PY:q} workflow/scripts/make_convergence_config.py pack {input.base:q} --section {CONV_SECTION}"
-        " --prep {wildcards.prep:q} --kind {wildcards.ckind:q} --packing {params.packing:q} --out {output:q}"
+        "{params.py:q} workflow/scripts/make_convergence_config.py pack {input.base:q}"
+        " --section {params.section} --prep {wildcards.prep:q} --kind {wildcards.ckind:q}"
+        " --packing {params.packing:q} --out {output:q} 2> {log:q}"
 
 
 rule conv_pack:
@@ -82,10 +72,16 @@ rule conv_run_config:
     wildcard_constraints:
         cvariant="vane|novane",
         prep="[A-Za-z0-9]+",
+    log:
+        f"{RES}/logs/convergence/config_{{prep}}_{{cvariant}}_A{{A}}um_f{{f}}Hz.log",
+    params:
+        py=unrecorded(PY),
+        section=unrecorded(CONV_SECTION),
     shell:
-        "{PY:q} workflow/scripts/make_convergence_config.py run {input.base:q} --section {CONV_SECTION}"
-        " --prep {wildcards.prep:q} --variant {wildcards.cvariant:q} --amplitude-um {wildcards.A:q}"
-        " --frequency {wildcards.f:q} --packing {input.packing:q} --out {output:q}"
+        "{params.py:q} workflow/scripts/make_convergence_config.py run {input.base:q}"
+        " --section {params.section} --prep {wildcards.prep:q} --variant {wildcards.cvariant:q}"
+        " --amplitude-um {wildcards.A:q} --frequency {wildcards.f:q} --packing {input.packing:q}"
+        " --out {output:q} 2> {log:q}"
 
 
 rule conv_run:
@@ -130,12 +126,16 @@ rule conv_analysis:
         series=f"{CONV_DIR}/running_means.csv",
         table=f"{CONV_DIR}/table.csv",
         answers=f"{CONV_DIR}/answers.csv",
+    log:
+        f"{RES}/logs/convergence/analysis.log",
     params:
+        py=unrecorded(PY),
+        section=unrecorded(CONV_SECTION),
         runs=words(f"{p}:{v}:{pt['A']}:{pt['f']}:{conv_run_file(p, v, pt)}"
                       for p, v, pt in conv_runs()),
     shell:
-        "{PY:q} {input.script:q} --section {CONV_SECTION} --series-out {output.series:q}"
-        " --table-out {output.table:q} --answers-out {output.answers:q} {params.runs}"
+        "{params.py:q} {input.script:q} --section {params.section} --series-out {output.series:q}"
+        " --table-out {output.table:q} --answers-out {output.answers:q} {params.runs} 2> {log:q}"
 
 
 rule conv_figure:
@@ -146,10 +146,14 @@ rule conv_figure:
         lib=lib_modules("workflow/scripts/convergence_figure.py"),
     output:
         **figure_files("convergence"),
+    log:
+        f"{RES}/logs/figures/convergence.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("convergence", "conv_figure", CONV),
     shell:
-        "{PY:q} {input.script:q} --series {input.series:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --series {input.series:q} --table {input.table:q}"
+        " {params.args} 2> {log:q}"
 
 
 rule conv_report_figure:
@@ -163,10 +167,14 @@ rule conv_report_figure:
         lib=lib_modules("workflow/scripts/convergence_figure.py"),
     output:
         **figure_files("convergence_seed"),
+    log:
+        f"{RES}/logs/figures/convergence_seed.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("convergence_seed", "conv_report_figure", {"source": REPORT_CONVERGENCE}),
     shell:
-        "{PY:q} {input.script:q} --series {input.series:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --series {input.series:q} --table {input.table:q}"
+        " {params.args} 2> {log:q}"
 
 
 rule convergence:

@@ -4,20 +4,8 @@
 # The references themselves are not inputs (that would tie this report to the LAMMPS reruns of
 # rules/lammps.smk); their content digest is a parameter instead, so regenerated references
 # rerun the binaries. The binaries are ancient() inputs with their digest as a parameter
-# (see file_digest in common.smk).
-import hashlib
-from pathlib import Path
-
+# (see file_digest and tree_digest in common.smk).
 CROSSCHECK_TESTS = config["crosscheck"]["tests"]
-
-
-def reference_digest(root="reference/lammps"):
-    h = hashlib.sha256()
-    for p in sorted(Path(root).rglob("*")):
-        if p.is_file():
-            h.update(str(p).encode())
-            h.update(hashlib.sha256(p.read_bytes()).digest())
-    return h.hexdigest()
 
 
 localrules: crosscheck_table, crosscheck_figure, crosscheck_report
@@ -32,8 +20,11 @@ rule crosscheck_test:
     output:
         json=f"{RES}/crosscheck/{{kind}}.json",
         stdout=f"{RES}/crosscheck/{{kind}}.txt",
+    log:
+        f"{RES}/logs/crosscheck/{{kind}}.log",
     params:
-        references=reference_digest(),
+        py=unrecorded(PY),
+        references=tree_digest("reference/lammps"),
         binary_sha256=lambda w: file_digest(CROSSCHECK_TESTS[w.kind]),
     wildcard_constraints:
         kind="|".join(sorted(CROSSCHECK_TESTS)),
@@ -42,7 +33,8 @@ rule crosscheck_test:
         runtime=10,
         mem_mb=1000,
     shell:
-        "{PY:q} {input.script:q} {input.binary:q} --json {output.json:q} --stdout {output.stdout:q}"
+        "{params.py:q} {input.script:q} {input.binary:q} --json {output.json:q}"
+        " --stdout {output.stdout:q} 2> {log:q}"
 
 
 rule crosscheck_table:
@@ -53,11 +45,14 @@ rule crosscheck_table:
         lib=lib_modules("workflow/scripts/crosscheck_table.py"),
     output:
         f"{RES}/crosscheck/table.csv",
+    log:
+        f"{RES}/logs/crosscheck/table.log",
     params:
+        py=unrecorded(PY),
         runs=words(f"{k}:{RES}/crosscheck/{k}.txt:{RES}/crosscheck/{k}.json"
                       for k in sorted(CROSSCHECK_TESTS)),
     shell:
-        "{PY:q} {input.script:q} --out {output:q} {params.runs}"
+        "{params.py:q} {input.script:q} --out {output:q} {params.runs} 2> {log:q}"
 
 
 rule crosscheck_figure:
@@ -67,10 +62,13 @@ rule crosscheck_figure:
         lib=lib_modules("workflow/scripts/crosscheck_figure.py"),
     output:
         **figure_files("crosscheck_lammps"),
+    log:
+        f"{RES}/logs/figures/crosscheck_lammps.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("crosscheck_lammps", "crosscheck_figure", config["crosscheck"]),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} {params.args} 2> {log:q}"
 
 
 rule crosscheck_report:

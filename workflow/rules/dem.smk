@@ -2,99 +2,8 @@
 # One packing per (kind, p, seed), kind = grains poured around the vane or without it; one run
 # per (variant, p, seed, A, f); one tidy table per study (config dem.studies). File names carry
 # A in micrometres, f in Hz and p in Pa, so a run shared by two studies is made once.
-DEM = config["dem"]
-
-# The runs and packings of the config (workflow/scripts/lib/points.py, also used by scale_cost.py).
-from lib.points import (PACKING_KINDS, all_points, dem_num, packing_kind as _packing_kind,
-                        packings, study_points)
-# What the scale adds to every job config (also applied by `make_dem_config.py --scale`).
-from lib.jobconfig import scale_lid, scale_pack_overrides, scale_run_overrides
-
-# The scale's lid (config dem.lid): `plate` with dem.time.dt = 2.5e-5 s is the fast mode
-# (docs/rheometer.md, "Fast mode"): lidded variants run under the plate, from plate packings.
-DEM_LID = scale_lid(DEM)
-
-
-def dem_packing_kind(variant):
-    return _packing_kind(variant, DEM_LID)
-
-
-def dem_study_points(name):
-    """The runs of one study: dicts with variant, A (um text), f, p, seed."""
-    return study_points(DEM, name)
-
-
-def dem_snapshot_packing():
-    """The packing the snapshot point's runs start from (its first seed's)."""
-    pt = dem_snapshot_point()
-    return f"{RES}/dem/packings/{dem_packing_kind(pt['variant'])}_p{pt['p']}_s1.csv"
-
-
-def dem_snapshot_point():
-    s = DEM["snapshot"]
-    return dict(variant=s["variant"], A=dem_num(s["amplitude_m"] * 1e6), f=dem_num(s["frequency_Hz"]),
-                p=dem_num(s["pressure_Pa"]), seed=1)
-
-
-def dem_run_file(pt, ext="h5"):
-    return f"{RES}/dem/runs/{pt['variant']}/p{pt['p']}_s{pt['seed']}/A{pt['A']}um_f{pt['f']}Hz.{ext}"
-
-
-def set_args(overrides):
-    """make_dem_config.py --set arguments for a mapping of dotted vibro keys to values."""
-    return " ".join(f"--set {shlex.quote(k)}={json_arg(v)}" for k, v in overrides.items())
-
-
-def dem_runtime_min(steps_per_s=2000.0):
-    """SLURM runtime request: the run's steps at a conservative 2000 steps/s, plus the load."""
-    steps = (DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"]
-    return int(10 + 2 * steps / steps_per_s / 60)
-
-
-# Threads per DEM job (config dem.threads): a number, or `auto`: chosen from a measurement on the
-# machine that runs the workflow (rule dem_thread_choice, scripts/thread_choice.py): the scale's
-# snapshot run timed with 1 .. dem.max_threads threads, at most cores // jobs threads per job of
-# the sweep (separate jobs fill the cores better than threads), all cores for a job that runs
-# alone (the viewing run). Packings use one thread under `auto` (the timing needs a packing).
-DEM_THREAD_CHOICE = f"{RES}/dem/thread_choice.json"
-
-
-def dem_threads_auto():
-    return DEM["threads"] == "auto"
-
-
-def dem_thread_choice_input(wildcards=None):
-    return [DEM_THREAD_CHOICE] if dem_threads_auto() else []
-
-
-def _chosen_threads(key):
-    with open(checkpoints.dem_thread_choice.get().output[0]) as f:
-        return int(json.load(f)[key])
-
-
-def dem_threads(wildcards=None):
-    """Threads of one job of the sweep."""
-    return _chosen_threads("threads") if dem_threads_auto() else int(DEM["threads"])
-
-
-def dem_threads_alone(wildcards=None):
-    """Threads of a job that runs by itself (the viewing run)."""
-    return _chosen_threads("threads_alone") if dem_threads_auto() else int(DEM["threads"])
-
-
-def dem_cores():
-    """Cores a DEM job may use: the workflow's --cores, at most this machine's (under --slurm,
-    where --cores may be unset or a count of jobs, this machine's)."""
-    machine = os.cpu_count() or 1
-    try:
-        given = workflow.cores
-    except WorkflowError:  # no --cores (SLURM)
-        given = None
-    return max(1, min(int(given), machine)) if given else machine
-
-
-def dem_pack_threads(wildcards=None):
-    return 1 if dem_threads_auto() else int(DEM["threads"])
+# The helpers (dem_run_file, dem_threads, ...), DEM (config dem) and DEM_LID are in
+# rules/common.smk.
 
 
 wildcard_constraints:
@@ -116,16 +25,19 @@ rule dem_pack_config:
         lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/dem/packings/{{kind}}_p{{p}}_s{{seed}}.yaml",
+    log:
+        f"{RES}/logs/dem/pack_config_{{kind}}_p{{p}}_s{{seed}}.log",
     params:
+        py=unrecorded(PY),
         vane=lambda w: int(PACKING_KINDS[w.kind][0]),
         lid=lambda w: PACKING_KINDS[w.kind][1],
         packing=lambda w: f"{RES}/dem/packings/{w.kind}_p{w.p}_s{w.seed}.csv",
         # The scale's preparation of the bed (config dem.pack_overrides; reference/convergence).
         overrides=set_args(scale_pack_overrides(DEM)),
     shell:
-        "{PY:q} {input.script:q} pack {input.base:q} --pressure {wildcards.p:q} --seed {wildcards.seed:q}"
-        " --vane {params.vane:q} --lid {params.lid:q} --packing {params.packing:q} {params.overrides}"
-        " --out {output:q}"
+        "{params.py:q} {input.script:q} pack {input.base:q} --pressure {wildcards.p:q}"
+        " --seed {wildcards.seed:q} --vane {params.vane:q} --lid {params.lid:q}"
+        " --packing {params.packing:q} {params.overrides} --out {output:q} 2> {log:q}"
 
 
 rule dem_pack:
@@ -162,17 +74,21 @@ rule dem_run_config:
         lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/dem/runs/{{variant}}/p{{p}}_s{{seed}}/A{{A}}um_f{{f}}Hz.yaml",
+    log:
+        f"{RES}/logs/dem/config_{{variant}}_p{{p}}_s{{seed}}_A{{A}}um_f{{f}}Hz.log",
     params:
+        py=unrecorded(PY),
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
         overrides=set_args(scale_run_overrides(DEM)),
         # dem.lid = plate: the plate replaces the glued lid of the variants that have one.
         lid=DEM_LID,
     shell:
-        "{PY:q} {input.script:q} run {input.base:q} --variant {wildcards.variant:q} --lid {params.lid:q}"
-        " --amplitude-um {wildcards.A:q} --frequency {wildcards.f:q} --pressure {wildcards.p:q}"
-        " --seed {wildcards.seed:q} --packing {input.packing:q} --transient {params.t0:q}"
-        " --measure {params.T:q} {params.overrides} --out {output:q}"
+        "{params.py:q} {input.script:q} run {input.base:q} --variant {wildcards.variant:q}"
+        " --lid {params.lid:q} --amplitude-um {wildcards.A:q} --frequency {wildcards.f:q}"
+        " --pressure {wildcards.p:q} --seed {wildcards.seed:q} --packing {input.packing:q}"
+        " --transient {params.t0:q} --measure {params.T:q} {params.overrides} --out {output:q}"
+        " 2> {log:q}"
 
 
 rule dem_run:
@@ -222,6 +138,7 @@ checkpoint dem_thread_choice:
     log:
         f"{RES}/logs/dem/thread_choice.log",
     params:
+        py=unrecorded(PY),
         vibro_sha256=file_digest(VIBRO),
         jobs=len(all_points(DEM)),
         steps=DEM.get("thread_probe", {}).get("steps", 2000),
@@ -234,9 +151,9 @@ checkpoint dem_thread_choice:
         mem_mb=1000,
         choice_cores=dem_cores(),
     shell:
-        "{PY:q} {input.script:q} --vibro {input.vibro:q} --config {input.config:q} --max-threads {threads}"
-        " --jobs {params.jobs:q} --cores {resources.choice_cores} --steps {params.steps:q}"
-        " --rounds {params.rounds:q} --out {output:q} 2> {log:q}"
+        "{params.py:q} {input.script:q} --vibro {input.vibro:q} --config {input.config:q}"
+        " --max-threads {threads} --jobs {params.jobs:q} --cores {resources.choice_cores}"
+        " --steps {params.steps:q} --rounds {params.rounds:q} --out {output:q} 2> {log:q}"
 
 
 rule dem_summarize:
@@ -248,15 +165,18 @@ rule dem_summarize:
     output:
         runs=f"{RES}/tables/{{study}}_runs.csv",
         mean=f"{RES}/tables/{{study}}.csv",
+    log:
+        f"{RES}/logs/dem/summarize_{{study}}.log",
     wildcard_constraints:
         study="|".join(sorted(DEM["studies"])),
     params:
+        py=unrecorded(PY),
         points=lambda w: words(
             f"{pt['variant']}:{pt['A']}:{pt['f']}:{pt['p']}:{pt['seed']}:{dem_run_file(pt)}"
             for pt in dem_study_points(w.study)),
     shell:
-        "{PY:q} {input.script:q} --study {wildcards.study:q} --runs-out {output.runs:q}"
-        " --out {output.mean:q} {params.points}"
+        "{params.py:q} {input.script:q} --study {wildcards.study:q} --runs-out {output.runs:q}"
+        " --out {output.mean:q} {params.points} 2> {log:q}"
 
 
 rule dem_cost:
@@ -266,19 +186,22 @@ rule dem_cost:
         packs=[f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)],
         configs=[f"workflow/config/{s}.yaml" for s in ("smoke", "quick", "paper")],
         # The fast mode's cost against the default mode's: the speed study's pair of runs
-        # (rules/speed.smk, defined after this file: hence the functions).
-        modes=lambda w: fast_mode_runs(),
+        # (rules/speed.smk).
+        modes=fast_mode_runs(),
         script="workflow/scripts/scale_cost.py",
         lib=lib_modules("workflow/scripts/scale_cost.py"),
     output:
         f"{RES}/cost/scales.csv",
+    log:
+        f"{RES}/logs/dem/cost.log",
     params:
+        py=unrecorded(PY),
+        scale=unrecorded(SCALE),
         runs=words(f"{pt['variant']}:{dem_run_file(pt)}" for pt in all_points(DEM)),
         packs=words(f"{RES}/dem/packings/{k}_p{p}_s{s}.benchmark.tsv" for k, p, s in packings(DEM)),
         steps=int(round((DEM["time"]["transient"] + DEM["time"]["measure"]) / DEM["time"]["dt"])),
-        modes=lambda w: (f"--mode-runs {words(fast_mode_runs())}"
-                         if fast_mode_runs() else ""),
+        modes=f"--mode-runs {words(fast_mode_runs())}" if fast_mode_runs() else "",
     shell:
-        "{PY:q} {input.script:q} --steps-per-run {params.steps:q} --runs {params.runs}"
-        " --packs {params.packs} --configs {input.configs:q} --measured-scale {SCALE:q}"
-        " {params.modes} --out {output:q}"
+        "{params.py:q} {input.script:q} --steps-per-run {params.steps:q} --runs {params.runs}"
+        " --packs {params.packs} --configs {input.configs:q} --measured-scale {params.scale:q}"
+        " {params.modes} --out {output:q} 2> {log:q}"

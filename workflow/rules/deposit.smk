@@ -12,7 +12,8 @@
 #   top level .zenodo.json, CITATION.cff, LICENSE, parameters.yaml, claims.yaml, README.txt
 # Files named here are inputs (a change reruns the deposit). The DEPOSIT_GLOBS are collected
 # when the job runs: their files are made by rules upstream of the figures and the report,
-# which are inputs, so they exist by then.
+# which are inputs, so they exist by then. The rule's own log is results/<scale>/deposit.log,
+# outside the logs/ folder the deposit copies, so the deposit never holds a log still written.
 import os
 
 import yaml
@@ -60,13 +61,13 @@ Cite as described in CITATION.cff; license in LICENSE.
 """
 
 
-def deposit_args():
-    files = [f"{dest}={src}" for dest, srcs in DEPOSIT_FILES.items() for src in srcs]
-    globs = [f"{dest}={pattern}" for dest, pattern in DEPOSIT_GLOBS]
-    texts = [f"README.txt={DEPOSIT_README}",
-             "config/config_resolved.yaml=" + yaml.safe_dump(dict(config), sort_keys=True)]
-    quote = lambda items: " ".join(shlex.quote(i) for i in items)  # noqa: E731
-    return f"--file {quote(files)} --glob {quote(globs)} --text {quote(texts)}"
+# deposit.py's arguments: every file, every glob and the two texts, each item one shell word.
+_DEPOSIT_FILE_ITEMS = [f"{dest}={src}" for dest, srcs in DEPOSIT_FILES.items() for src in srcs]
+_DEPOSIT_GLOB_ITEMS = [f"{dest}={pattern}" for dest, pattern in DEPOSIT_GLOBS]
+_DEPOSIT_TEXTS = [f"README.txt={DEPOSIT_README}",
+                  f"config/config_resolved.yaml={yaml.safe_dump(dict(config), sort_keys=True)}"]
+DEPOSIT_ARGS = (f"--file {words(_DEPOSIT_FILE_ITEMS)} --glob {words(_DEPOSIT_GLOB_ITEMS)}"
+                f" --text {words(_DEPOSIT_TEXTS)}")
 
 
 localrules: deposit
@@ -83,8 +84,12 @@ rule deposit:
         # .snakemake_timestamp, a file the manifest cannot list); deposit.py replaces the
         # whole folder atomically.
         f"{RES}/deposit/MANIFEST.sha256",
+    log:
+        f"{RES}/deposit.log",
     params:
-        args=deposit_args(),
+        py=unrecorded(PY),
+        deposit=unrecorded(f"{RES}/deposit"),
+        args=DEPOSIT_ARGS,
     shell:
-        "{PY:q} {input.script:q} --out {RES:q}/deposit {params.args} && "
-        "{PY:q} {input.script:q} --check {RES:q}/deposit"
+        "{params.py:q} {input.script:q} --out {params.deposit:q} {params.args} 2> {log:q} && "
+        "{params.py:q} {input.script:q} --check {params.deposit:q} 2>> {log:q}"

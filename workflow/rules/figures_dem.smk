@@ -23,10 +23,14 @@ rule dem_eta_analysis:
         eta_min=f"{TAB}/fig4_eta_min.csv",
         collapse=f"{TAB}/fig4_collapse.csv",
         fit=f"{TAB}/eta_K_fit.csv",
+    log:
+        f"{RES}/logs/dem/eta_analysis.log",
+    params:
+        py=unrecorded(PY),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} --eta-min {output.eta_min:q}"
+        "{params.py:q} {input.script:q} --table {input.table:q} --eta-min {output.eta_min:q}"
         " --collapse {output.collapse:q} --fit {output.fit:q}"
-        " --fig3-eta {input.fig3_eta:q} --fig3-K {input.fig3_K:q}"
+        " --fig3-eta {input.fig3_eta:q} --fig3-K {input.fig3_K:q} 2> {log:q}"
 
 
 rule fig1_K_map:
@@ -37,11 +41,15 @@ rule fig1_K_map:
         lib=lib_modules("workflow/scripts/fig1_K_map.py"),
     output:
         **figure_files("fig1_K_map"),
+    log:
+        f"{RES}/logs/figures/fig1_K_map.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig1_K_map", "fig1_K_map", DEM["studies"]["fig1_K_map"]),
         seed_window=SEED_WINDOW_ARG,
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} {params.seed_window} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} {params.seed_window} {params.args}"
+        " 2> {log:q}"
 
 
 rule fig2_apparatus:
@@ -51,10 +59,13 @@ rule fig2_apparatus:
         lib=lib_modules("workflow/scripts/fig2_apparatus.py"),
     output:
         **figure_files("fig2_apparatus"),
+    log:
+        f"{RES}/logs/figures/fig2_apparatus.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig2_apparatus", "fig2_apparatus", DEM["snapshot"]),
     shell:
-        "{PY:q} {input.script:q} --run {input.run:q} {params.args}"
+        "{params.py:q} {input.script:q} --run {input.run:q} {params.args} 2> {log:q}"
 
 
 rule fig3_eta_gamma:
@@ -70,15 +81,17 @@ rule fig3_eta_gamma:
         lib=lib_modules("workflow/scripts/fig3_eta_gamma.py"),
     output:
         **figure_files("fig3_eta_gamma"),
+    log:
+        f"{RES}/logs/figures/fig3_eta_gamma.log",
     params:
+        py=unrecorded(PY),
         experiment=config["experiment"]["fig3a"],
         seed_window=SEED_WINDOW_ARG,
         args=figure_args("fig3_eta_gamma", "fig3_eta_gamma",
                          {k: DEM["studies"][k] for k in ("fig3_eta_gamma", "fig3_K_gamma")}),
     shell:
-        "{PY:q} {input.script:q} --eta {input.eta:q} --K {input.K:q} --fit {input.fit:q}"
-        " --experiment {params.experiment:q} {params.seed_window}"
-        " {params.args}"
+        "{params.py:q} {input.script:q} --eta {input.eta:q} --K {input.K:q} --fit {input.fit:q}"
+        " --experiment {params.experiment:q} {params.seed_window} {params.args} 2> {log:q}"
 
 
 rule fig4_eta_min:
@@ -91,11 +104,14 @@ rule fig4_eta_min:
         lib=lib_modules("workflow/scripts/fig4_eta_min.py"),
     output:
         **figure_files("fig4_eta_min"),
+    log:
+        f"{RES}/logs/figures/fig4_eta_min.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig4_eta_min", "fig4_eta_min", DEM["studies"]["fig4_eta_pressure"]),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} --eta-min {input.eta_min:q}"
-        " --collapse {input.collapse:q} --fit {input.fit:q} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} --eta-min {input.eta_min:q}"
+        " --collapse {input.collapse:q} --fit {input.fit:q} {params.args} 2> {log:q}"
 
 
 rule fig5_K_pressure:
@@ -105,10 +121,13 @@ rule fig5_K_pressure:
         lib=lib_modules("workflow/scripts/fig5_K_pressure.py"),
     output:
         **figure_files("fig5_K_pressure"),
+    log:
+        f"{RES}/logs/figures/fig5_K_pressure.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig5_K_pressure", "fig5_K_pressure", DEM["studies"]["fig5_K_pressure"]),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} {params.args} 2> {log:q}"
 
 
 rule fig6_wall_power:
@@ -118,10 +137,13 @@ rule fig6_wall_power:
         lib=lib_modules("workflow/scripts/fig6_wall_power.py"),
     output:
         **figure_files("fig6_wall_power"),
+    log:
+        f"{RES}/logs/figures/fig6_wall_power.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig6_wall_power", "fig6_wall_power", DEM["studies"]["fig6_wall_power"]),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} {params.args} 2> {log:q}"
 
 
 rule dem_figures:

@@ -1,9 +1,7 @@
 # LAMMPS cross-check references (reference/lammps/<case>/).
 # `snakemake -s workflow/Snakefile -c1 crosscheck` reruns every case with the installed
-# `lmp` (Debian LAMMPS 29Sep2021, one process) and rewrites the reference folders.
-import shlex
-import sys
-
+# `lmp` (Debian LAMMPS 29Sep2021, one process) and rewrites the reference folders; the runner's
+# messages go to results/<scale>/logs/lammps/.
 LAMMPS_SMALL = ["head_on_slow", "head_on_mid", "head_on_fast", "oblique_sliding",
                 "oblique_sticking", "wall_plane_static", "wall_plane_moving",
                 "wall_cylinder_static", "wall_cylinder_moving", "wall_cone_static",
@@ -27,13 +25,18 @@ rule lammps_small_case:
         summary="reference/lammps/{case}/summary.yaml",
         csv="reference/lammps/{case}/trajectory.csv",
         config="reference/lammps/vibro_configs/{case}.yaml",
+    log:
+        f"{RES}/logs/lammps/{{case}}.log",
     wildcard_constraints:
         case="|".join(LAMMPS_SMALL),
+    params:
+        py=unrecorded(PY),
+        lmp=unrecorded(LAMMPS_BIN),
     resources:
         runtime=5,
     shell:
-        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py {{wildcards.case:q}}"
-        f" --lmp {shlex.quote(LAMMPS_BIN)}"
+        "{params.py:q} workflow/scripts/lammps_run.py {wildcards.case:q} --lmp {params.lmp:q}"
+        " 2> {log:q}"
 
 
 rule lammps_shaken_bed:
@@ -48,11 +51,16 @@ rule lammps_shaken_bed:
         "reference/lammps/shaken_bed_500/initial_state.csv",
         "reference/lammps/shaken_bed_500/statistics.csv",
         "reference/lammps/vibro_configs/shaken_bed_500.yaml",
+    log:
+        f"{RES}/logs/lammps/shaken_bed_500.log",
+    params:
+        py=unrecorded(PY),
+        lmp=unrecorded(LAMMPS_BIN),
     resources:
         runtime=15,
     shell:
-        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py shaken_bed_500"
-        f" --lmp {shlex.quote(LAMMPS_BIN)}"
+        "{params.py:q} workflow/scripts/lammps_run.py shaken_bed_500 --lmp {params.lmp:q}"
+        " 2> {log:q}"
 
 
 rule lammps_energy:
@@ -65,11 +73,16 @@ rule lammps_energy:
         "reference/lammps/energy_shaken_bed/summary.yaml",
         "reference/lammps/energy_shaken_bed/energy.csv",
         "reference/lammps/vibro_configs/energy_shaken_bed.yaml",
+    log:
+        f"{RES}/logs/lammps/energy_shaken_bed.log",
+    params:
+        py=unrecorded(PY),
+        lmp=unrecorded(LAMMPS_BIN),
     resources:
         runtime=5,
     shell:
-        f"{shlex.quote(sys.executable)} workflow/scripts/lammps_run.py energy_shaken_bed"
-        f" --lmp {shlex.quote(LAMMPS_BIN)}"
+        "{params.py:q} workflow/scripts/lammps_run.py energy_shaken_bed --lmp {params.lmp:q}"
+        " 2> {log:q}"
 
 
 rule crosscheck:

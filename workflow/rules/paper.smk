@@ -29,7 +29,7 @@ REPORT_FIGURES = [
      "$A$ (grid in Table~\\ref{tab:grids}), at the lid pressure of the study."),
     ("fig3_eta_gamma", True,
      "Effective viscosity $\\eta = T/|\\langle\\Omega\\rangle|$ against $\\Gamma = A(2\\pi f)^2/g$. "
-     + FIG3A_NOTE + " (b) $\\eta$ of the vane runs, one series per amplitude (mean over seeds; "
+     f"{FIG3A_NOTE} (b) $\\eta$ of the vane runs, one series per amplitude (mean over seeds; "
      "bars: the seeds' range, or the run's standard error for one seed); (c) $K$ of the runs "
      "without vane against $\\Gamma$; (d) $\\eta$ against the $K$ of the same vane runs, with "
      "the guides $K^{-2}$ and $K^{-1.5}$."),
@@ -90,13 +90,11 @@ REPORT_RUN_TABLES = ([f"{RES}/tables/{s}_runs.csv" for s in sorted(config["dem"]
                      if config["dem"]["enabled"] else [])
 REPORT_CONVERGENCE_USED = (REPORT_CONVERGENCE_FILES if config["dem"]["enabled"]
                            and REPORT_HAS_CONVERGENCE else {})
-
-
-def report_figures_json():
-    figs = [dict(name=n, active=n in REPORT_ACTIVE, caption=c, pdf=f"{FIG}/{n}.pdf",
-                 sidecar=f"{FIG}/{n}.json", width=REPORT_FIGURE_WIDTH.get(n, 0.85))
-            for n, _, c in REPORT_FIGURES]
-    return json_arg(figs)
+# Every figure of the list, for report_inputs.py (one shell word of JSON).
+REPORT_FIGURES_JSON = json_arg([dict(name=n, active=n in REPORT_ACTIVE, caption=c,
+                                     pdf=f"{FIG}/{n}.pdf", sidecar=f"{FIG}/{n}.json",
+                                     width=REPORT_FIGURE_WIDTH.get(n, 0.85))
+                                for n, _, c in REPORT_FIGURES])
 
 
 localrules: report_inputs, paper
@@ -118,8 +116,12 @@ rule report_inputs:
         lib=lib_modules("workflow/scripts/report_inputs.py"),
     output:
         REPORT_GENERATED,
+    log:
+        f"{RES}/logs/paper/report_inputs.log",
     params:
-        figures=report_figures_json(),
+        py=unrecorded(PY),
+        report=unrecorded(REPORT),
+        figures=REPORT_FIGURES_JSON,
         section=json_arg({"scale": SCALE, "dem": config["dem"], "report": config.get("report", {}),
                           "experiment": config.get("experiment", {})}),
         speed=f"--speed {shlex.quote(SPEED_CSV)}" if SPEED_TABLE else "",
@@ -131,10 +133,11 @@ rule report_inputs:
                      f" --convergence-answers {words(REPORT_CONVERGENCE_USED['answers'])}"
                      if REPORT_CONVERGENCE_USED else ""),
     shell:
-        "{PY:q} {input.script:q} --outdir {REPORT:q}/generated --tex-dir {REPORT:q} --claims {input.claims:q}"
-        " --crosscheck {input.crosscheck:q} {params.speed} {params.cost} --parameters {input.parameters:q}"
+        "{params.py:q} {input.script:q} --outdir {params.report:q}/generated"
+        " --tex-dir {params.report:q} --claims {input.claims:q} --crosscheck {input.crosscheck:q}"
+        " {params.speed} {params.cost} --parameters {input.parameters:q}"
         " --figures {params.figures} --section {params.section} {params.packings}"
-        " {params.convergence} --twoblock {params.twoblock}"
+        " {params.convergence} --twoblock {params.twoblock} 2> {log:q}"
 
 
 rule paper:
@@ -150,5 +153,9 @@ rule paper:
         f"{REPORT}/report.pdf",
     log:
         f"{RES}/logs/paper/report.log",
+    params:
+        py=unrecorded(PY),
+        workdir=unrecorded(REPORT),
     shell:
-        "{PY:q} {input.script:q} {input.tex:q} --workdir {REPORT:q} --out {output:q} --log {log:q}"
+        "{params.py:q} {input.script:q} {input.tex:q} --workdir {params.workdir:q} --out {output:q}"
+        " --log {log:q}"

@@ -10,12 +10,9 @@ PUBLISH_TABLES = (
        + [f"{RES}/tables/{t}.csv" for t in ("fig4_eta_min", "fig4_collapse", "eta_K_fit")]
        + [SPEED_CSV, f"{RES}/cost/scales.csv"] if DEM_ENABLED else []))
 PUBLISH_FIGURES = [f"{FIG}/{n}.{ext}" for n in REPORT_ACTIVE for ext in ("png", "pdf", "json")]
-
-
-def publish_args():
-    pairs = [f"{os.path.basename(f)}={f}" for f in PUBLISH_FIGURES]
-    pairs += [f"data/{os.path.relpath(t, RES)}={t}" for t in PUBLISH_TABLES]
-    return " ".join(shlex.quote(p) for p in pairs)
+# publish.py's --file items (NAME=SOURCE under figures/), each one shell word.
+PUBLISH_FILES = words([f"{os.path.basename(f)}={f}" for f in PUBLISH_FIGURES]
+                      + [f"data/{os.path.relpath(t, RES)}={t}" for t in PUBLISH_TABLES])
 
 
 localrules: publish
@@ -29,7 +26,12 @@ rule publish:
         tables=PUBLISH_TABLES if SCALE == "quick" else [],
         script="workflow/scripts/publish.py",
         lib=lib_modules("workflow/scripts/publish.py"),
+    log:
+        f"{RES}/logs/publish.log",
     params:
-        files=publish_args(),
+        py=unrecorded(PY),
+        scale=unrecorded(SCALE),
+        files=PUBLISH_FILES,
     shell:
-        "{PY:q} {input.script:q} --scale {SCALE:q} --to figures --file {params.files}"
+        "{params.py:q} {input.script:q} --scale {params.scale:q} --to figures --file {params.files}"
+        " 2> {log:q}"

@@ -3,47 +3,8 @@
 # fast mode (speed.fast: the plate lid and a larger dt together) against the default mode, and
 # two-grain impacts at several time steps; errors against the finest/full setting, cost = the
 # job's CPU time (benchmark files). Config section `speed`.
-import yaml
-
-SPEED = config["speed"]
-
-
-def speed_cases():
-    """(knob, value text) of every scene run. References: the first (finest) dt for the dt
-    runs, the production dt's run for the skin runs, the first lid model for the lid runs, the
-    production setting (the default mode) for the fast mode's run."""
-    return ([("dt", f"{v:g}") for v in SPEED["dt_s"]] + [("skin", f"{v:g}") for v in SPEED["skin_m"]]
-            + [("lid", v) for v in SPEED["lid"]] + ([("mode", "fast")] if "fast" in SPEED else []))
-
-
-# A case changes one knob; the others keep the production setting (the workflow's dt, the base
-# config's skin, the glued lid). Runs are named by their whole setting, so cases that come to
-# the same setting (the production dt, the production skin, the glued lid) share one run.
-SPEED_BASE_SKIN = float(yaml.safe_load(open(DEM["base"]))["neighbor"]["skin"])
-
-
-def speed_run_file(knob, value, ext="h5"):
-    if knob == "mode":  # the fast mode: its shortcuts together (config speed.fast)
-        dt, skin, lid = float(SPEED["fast"]["dt_s"]), SPEED_BASE_SKIN, SPEED["fast"]["lid"]
-        return f"{RES}/speed/runs/dt{dt:g}_skin{skin:g}_{lid}.{ext}"
-    dt = float(value) if knob == "dt" else float(DEM["time"]["dt"])
-    skin = float(value) if knob == "skin" else SPEED_BASE_SKIN
-    lid = value if knob == "lid" else "spheres"
-    return f"{RES}/speed/runs/dt{dt:g}_skin{skin:g}_{lid}.{ext}"
-
-
-def fast_mode_runs():
-    """Result files of the default mode's and the fast mode's speed runs (same point, same
-    simulated window; their /summary holds the CPU time), or none without speed.fast."""
-    if "fast" not in SPEED:
-        return []
-    return [speed_run_file("dt", f"{float(DEM['time']['dt']):g}"), speed_run_file("mode", "fast")]
-
-
-def speed_packing(lid):
-    """The first seed's packing at the point's p, settled under the run's lid model."""
-    kind = "plate" if lid == "plate" else "vane"
-    return f"{RES}/dem/packings/{kind}_p{dem_num(SPEED['point']['pressure_Pa'])}_s1.csv"
+# SPEED (config speed) and the helpers (speed_cases, speed_run_file, speed_packing,
+# fast_mode_runs) are in rules/common.smk.
 
 
 localrules: speed_run_config, speed_table, speed_vs_error_figure
@@ -63,7 +24,10 @@ rule speed_run_config:
         lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{RES}/speed/runs/dt{{dt}}_skin{{skin}}_{{lid}}.yaml",
+    log:
+        f"{RES}/logs/speed/config_dt{{dt}}_skin{{skin}}_{{lid}}.log",
     params:
+        py=unrecorded(PY),
         variant=lambda w: "plate" if w.lid == "plate" else "vane",
         overrides=lambda w: (f"--set time.dt={json_arg(float(w.dt))}"
                              f" --set neighbor.skin={json_arg(float(w.skin))}"),
@@ -73,9 +37,10 @@ rule speed_run_config:
         t0=SPEED["time"]["transient"],
         T=SPEED["time"]["measure"],
     shell:
-        "{PY:q} {input.script:q} run {input.base:q} --variant {params.variant:q} --amplitude-um {params.A:q}"
-        " --frequency {params.f:q} --pressure {params.p:q} --seed 1 --packing {input.packing:q}"
-        " --transient {params.t0:q} --measure {params.T:q} {params.overrides} --out {output:q}"
+        "{params.py:q} {input.script:q} run {input.base:q} --variant {params.variant:q}"
+        " --amplitude-um {params.A:q} --frequency {params.f:q} --pressure {params.p:q} --seed 1"
+        " --packing {input.packing:q} --transient {params.t0:q} --measure {params.T:q}"
+        " {params.overrides} --out {output:q} 2> {log:q}"
 
 
 rule speed_run:
@@ -109,14 +74,17 @@ rule speed_impact:
         lib=lib_modules("workflow/scripts/speed_impact.py"),
     output:
         f"{RES}/speed/impact.csv",
+    log:
+        f"{RES}/logs/speed/impact.log",
     params:
+        py=unrecorded(PY),
         speeds=" ".join(f"{v:g}" for v in SPEED["impact_speeds_m_s"]),
         dts=" ".join(f"{v:g}" for v in SPEED["dt_s"]),
         vibro_sha256=file_digest(VIBRO),
     threads: 1
     shell:
-        "{PY:q} {input.script:q} --vibro {input.vibro:q} --material {input.base:q} --speeds {params.speeds}"
-        " --dts {params.dts} --out {output:q}"
+        "{params.py:q} {input.script:q} --vibro {input.vibro:q} --material {input.base:q}"
+        " --speeds {params.speeds} --dts {params.dts} --out {output:q} 2> {log:q}"
 
 
 rule speed_table:
@@ -127,13 +95,16 @@ rule speed_table:
         lib=lib_modules("workflow/scripts/speed_table.py"),
     output:
         f"{RES}/speed/speed_vs_error.csv",
+    log:
+        f"{RES}/logs/speed/table.log",
     params:
+        py=unrecorded(PY),
         runs=words(f"{k}:{v}:{speed_run_file(k, v)}:{speed_run_file(k, v, 'benchmark.tsv')}"
                       for k, v in speed_cases()),
         dt=f"{DEM['time']['dt']:g}",
     shell:
-        "{PY:q} {input.script:q} --impact {input.impact:q} --production-dt {params.dt:q} --out {output:q}"
-        " {params.runs}"
+        "{params.py:q} {input.script:q} --impact {input.impact:q} --production-dt {params.dt:q}"
+        " --out {output:q} {params.runs} 2> {log:q}"
 
 
 rule speed_vs_error_figure:
@@ -143,7 +114,10 @@ rule speed_vs_error_figure:
         lib=lib_modules("workflow/scripts/speed_vs_error_figure.py"),
     output:
         **figure_files("speed_vs_error"),
+    log:
+        f"{RES}/logs/figures/speed_vs_error.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("speed_vs_error", "speed_vs_error_figure", SPEED),
     shell:
-        "{PY:q} {input.script:q} --table {input.table:q} {params.args}"
+        "{params.py:q} {input.script:q} --table {input.table:q} {params.args} 2> {log:q}"

@@ -20,10 +20,14 @@ rule twoblock_config:
         lib=lib_modules("workflow/scripts/make_twoblock_config.py"),
     output:
         f"{RES}/twoblock/{{job}}.yaml",
+    log:
+        f"{RES}/logs/twoblock/config_{{job}}.log",
     params:
+        py=unrecorded(PY),
         override=lambda w: json_arg(TWOBLOCK[w.job].get("override", {})),
     shell:
-        "{PY:q} {input.script:q} {input.base:q} --override {params.override} --out {output:q}"
+        "{params.py:q} {input.script:q} {input.base:q} --override {params.override}"
+        " --out {output:q} 2> {log:q}"
 
 
 rule twoblock_run:
@@ -56,8 +60,13 @@ rule twoblock_collapse:
         lib=lib_modules("workflow/scripts/twoblock_collapse.py"),
     output:
         f"{RES}/twoblock/fig8_collapse.csv",
+    log:
+        f"{RES}/logs/twoblock/fig8_collapse.log",
+    params:
+        py=unrecorded(PY),
     shell:
-        "{PY:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q} --out {output:q}"
+        "{params.py:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q}"
+        " --out {output:q} 2> {log:q}"
 
 
 rule fig7_twoblock_mu:
@@ -68,10 +77,14 @@ rule fig7_twoblock_mu:
         lib=lib_modules("workflow/scripts/fig7_twoblock_mu.py"),
     output:
         **figure_files("fig7_twoblock_mu"),
+    log:
+        f"{RES}/logs/figures/fig7_twoblock_mu.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig7_twoblock_mu", "fig7_twoblock_mu", TWOBLOCK["fig7"]),
     shell:
-        "{PY:q} {input.script:q} --data {input.data:q} --config {input.config:q} {params.args}"
+        "{params.py:q} {input.script:q} --data {input.data:q} --config {input.config:q}"
+        " {params.args} 2> {log:q}"
 
 
 rule fig8_twoblock_mumin:
@@ -84,12 +97,15 @@ rule fig8_twoblock_mumin:
         lib=lib_modules("workflow/scripts/fig8_twoblock_mumin.py"),
     output:
         **figure_files("fig8_twoblock_mumin"),
+    log:
+        f"{RES}/logs/figures/fig8_twoblock_mumin.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig8_twoblock_mumin", "fig8_twoblock_mumin",
                          {k: TWOBLOCK[k] for k in ("fig8_hertz", "fig8_hooke")}),
     shell:
-        "{PY:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q}"
-        " --collapse {input.collapse:q} --configs {input.configs:q} {params.args}"
+        "{params.py:q} {input.script:q} --hertz {input.hertz:q} --hooke {input.hooke:q}"
+        " --collapse {input.collapse:q} --configs {input.configs:q} {params.args} 2> {log:q}"
 
 
 rule fig9_twoblock_schematic:
@@ -100,10 +116,13 @@ rule fig9_twoblock_schematic:
         lib=lib_modules("workflow/scripts/fig9_twoblock_schematic.py"),
     output:
         **figure_files("fig9_twoblock_schematic"),
+    log:
+        f"{RES}/logs/figures/fig9_twoblock_schematic.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig9_twoblock_schematic", "fig9_twoblock_schematic", TWOBLOCK["fig7"]),
     shell:
-        "{PY:q} {input.script:q} --config {input.config:q} {params.args}"
+        "{params.py:q} {input.script:q} --config {input.config:q} {params.args} 2> {log:q}"
 
 
 rule one_particle_energy_figure:
@@ -114,11 +133,15 @@ rule one_particle_energy_figure:
         lib=lib_modules("workflow/scripts/one_particle_energy.py"),
     output:
         **figure_files("one_particle_energy"),
+    log:
+        f"{RES}/logs/figures/one_particle_energy.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("one_particle_energy", "one_particle_energy_figure",
                          TWOBLOCK["one_particle_energy"]),
     shell:
-        "{PY:q} {input.script:q} --data {input.data:q} --config {input.config:q} {params.args}"
+        "{params.py:q} {input.script:q} --data {input.data:q} --config {input.config:q}"
+        " {params.args} 2> {log:q}"
 
 
 rule twoblock_figures:

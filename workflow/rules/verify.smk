@@ -27,8 +27,13 @@ rule claims:
         lib=lib_modules("workflow/scripts/verify_claims.py"),
     output:
         f"{RES}/verify/claims.csv",
+    log:
+        f"{RES}/logs/verify/claims.log",
+    params:
+        py=unrecorded(PY),
+        results=unrecorded(RES),
     shell:
-        "{PY:q} {input.script:q} {input.claims:q} {RES:q} {output:q}"
+        "{params.py:q} {input.script:q} {input.claims:q} {params.results:q} {output:q} 2> {log:q}"
 
 
 rule verify:
@@ -39,11 +44,17 @@ rule verify:
         lib=lib_modules("workflow/scripts/verify_existing.py"),
         # --config verify_runs=true arrives as the text "true".
         full=f"{RES}/verify/claims.csv" if str(config.get("verify_runs")).lower() == "true" else [],
+    # The verdicts go to the terminal (stdout), the script's messages to the log.
+    log:
+        f"{RES}/logs/verify/verify.log",
     params:
+        py=unrecorded(PY),
+        results=unrecorded(RES),
         out=f"{RES}/verify/claims_existing.csv",
         hint=("make the missing tables with `snakemake -s workflow/Snakefile -c2 verify --configfile "
               f"{(list(workflow.overwrite_configfiles) or ['workflow/config/quick.yaml'])[0]} "
               "--config verify_runs=true` (DEM runs included; its plan prints the cost first)"),
     # No output file: the target always reevaluates what exists now.
     shell:
-        "{PY:q} {input.script:q} {input.claims:q} {RES:q} {params.out:q} --hint {params.hint:q}"
+        "{params.py:q} {input.script:q} {input.claims:q} {params.results:q} {params.out:q}"
+        " --hint {params.hint:q} 2> {log:q}"

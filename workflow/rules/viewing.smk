@@ -4,13 +4,9 @@
 # README) and a GIF movie beside Figure 2. Target: `viewing`.
 VIEW = f"{RES}/viewing"
 VIEW_FRAMES = 40
-
-
-def viewing_every():
-    """Trajectory interval [steps] that gives VIEW_FRAMES frames after the first one."""
-    t = DEM["time"]
-    steps = round((t["transient"] + t["measure"]) / t["dt"])
-    return max(1, steps // VIEW_FRAMES)
+# The trajectory interval [steps] that gives VIEW_FRAMES frames after the first one.
+VIEW_EVERY = max(1, round((DEM["time"]["transient"] + DEM["time"]["measure"])
+                          / DEM["time"]["dt"]) // VIEW_FRAMES)
 
 
 localrules: viewing_run_config, viewing_bundle, fig2_movie, viewing
@@ -24,17 +20,19 @@ rule viewing_run_config:
         lib=lib_modules("workflow/scripts/make_dem_config.py"),
     output:
         f"{VIEW}/run.yaml",
+    log:
+        f"{RES}/logs/viewing_run_config.log",
     params:
+        py=unrecorded(PY),
         pt=dem_snapshot_point(),
         t0=DEM["time"]["transient"],
         T=DEM["time"]["measure"],
-        overrides=" ".join(f"--set {shlex.quote(k)}={json_arg(v)}" for k, v in
-                           {**scale_run_overrides(DEM), "output.every": viewing_every()}.items()),
+        overrides=set_args({**scale_run_overrides(DEM), "output.every": VIEW_EVERY}),
     shell:
-        "{PY:q} {input.script:q} run {input.base:q} --variant {params.pt[variant]:q}"
+        "{params.py:q} {input.script:q} run {input.base:q} --variant {params.pt[variant]:q}"
         " --amplitude-um {params.pt[A]:q} --frequency {params.pt[f]:q} --pressure {params.pt[p]:q}"
         " --seed {params.pt[seed]:q} --packing {input.packing:q} --transient {params.t0:q}"
-        " --measure {params.T:q} {params.overrides} --out {output:q}"
+        " --measure {params.T:q} {params.overrides} --out {output:q} 2> {log:q}"
 
 
 rule viewing_run:
@@ -71,10 +69,18 @@ rule viewing_bundle:
         vtk=f"{VIEW}/container.vtk",
         stl=f"{VIEW}/container.stl",
         readme=f"{VIEW}/README.txt",
+    log:
+        f"{RES}/logs/viewing_bundle.log",
+    params:
+        py=unrecorded(PY),
+        bundle=unrecorded(VIEW),
+        scale=unrecorded(SCALE),
     shell:
         "{input.vibro:q} dump {input.run:q} --out {output.dump:q} --xdmf {output.xdmf:q}"
-        " --container {output.vtk:q} && {input.vibro:q} dump {input.run:q} --container {output.stl:q} &&"
-        " {PY:q} {input.script:q} --bundle {VIEW:q} --scale {SCALE:q}"
+        " --container {output.vtk:q} 2> {log:q} &&"
+        " {input.vibro:q} dump {input.run:q} --container {output.stl:q} 2>> {log:q} &&"
+        " {params.py:q} {input.script:q} --bundle {params.bundle:q} --scale {params.scale:q}"
+        " 2>> {log:q}"
 
 
 rule fig2_movie:
@@ -87,10 +93,13 @@ rule fig2_movie:
         gif=f"{FIG}/fig2_movie.gif",
         png=f"{FIG}/fig2_movie.png",
         sidecar=f"{FIG}/fig2_movie.json",
+    log:
+        f"{RES}/logs/figures/fig2_movie.log",
     params:
+        py=unrecorded(PY),
         args=figure_args("fig2_movie", "fig2_movie", DEM["snapshot"]),
     shell:
-        "{PY:q} {input.script:q} --run {input.run:q} {params.args}"
+        "{params.py:q} {input.script:q} --run {input.run:q} {params.args} 2> {log:q}"
 
 
 rule viewing:
