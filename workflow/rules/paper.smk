@@ -16,9 +16,9 @@ FIG3A_TEX = FIG3A.replace("_", "\\_")
 FIG3A_NOTE = (
     f"Panel (a) shows the measured series read from \\texttt{{{FIG3A_TEX}}}."
     if os.path.exists(FIG3A) else
-    "Panel (a) is meant for the measured series of the seed's experiment; those data are not "
-    "available offline, so the panel is left empty with a note (config key "
-    "\\texttt{experiment.fig3a} names the file that would fill it).")
+    "Panel (a) of the seed's figure, the measured series of its experiment, is left out: those "
+    "data are not available offline (config key \\texttt{experiment.fig3a} names the file that "
+    "would add it); the panels keep the seed's letters.")
 
 REPORT_FIGURES = [
     ("fig2_apparatus", True,
@@ -77,7 +77,8 @@ REPORT_FIGURES = [
      "vibro against LAMMPS: deviation of each case and quantity relative to its tolerance "
      "(Table~\\ref{tab:crosscheck}); failures would be drawn in red."),
 ]
-REPORT_FIGURE_WIDTH = {"fig9_twoblock_schematic": 0.45, "fig2_apparatus": 0.6}  # else 0.85
+REPORT_FIGURE_WIDTH = {"fig9_twoblock_schematic": 0.45, "fig2_apparatus": 0.6,
+                       "fig3_eta_gamma": 1.0}  # else 0.85 (Fig. 3: three panels in a row)
 REPORT_AVAILABLE = {"convergence_seed": REPORT_HAS_CONVERGENCE}
 REPORT_ACTIVE = [name for name, dem, _ in REPORT_FIGURES
                  if (config["dem"]["enabled"] or not dem) and REPORT_AVAILABLE.get(name, True)]
