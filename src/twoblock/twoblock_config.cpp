@@ -3,190 +3,113 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <set>
 #include <sstream>
 
-#include "config/yaml_document.hpp"
+#include "config/yaml_access.hpp"
 #include "core/errors.hpp"
 
+// Every check of a key (unknown keys, types, ranges, required keys) is config::YamlMap's
+// (config/yaml_access.hpp), the same as the DEM parser's; reading the file (size limit, one
+// document, no anchors, aliases or repeated keys) is config::load_config_file's. What is left
+// here is the two-block format (which keys, their defaults and bounds) and the checks of the
+// physics between keys (drive frequencies, damping, stiffness).
 namespace vibro::twoblock {
 namespace {
 
-std::string show(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "(nothing)";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  YAML::Emitter e;
-  e << YAML::Flow << n;
-  return e.c_str();
-}
+using config::YamlMap;
 
-[[noreturn]] void fail(const std::string& key, const YAML::Node& value, const std::string& want) {
-  throw InputError("config key '" + key + "': got " + show(value) + ", expected " + want);
-}
-
-void reject_unknown(const YAML::Node& map, const std::string& where,
-                    const std::set<std::string>& allowed) {
-  for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
-    if (allowed.count(key) == 0) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw InputError("config key '" + where + key + "': unknown key (allowed here: " + list +
-                       ")");
-    }
+// A value list (drive.A, drive.F_P, sweep.f, sweep.Gamma, model.gamma0): a number, a list of
+// numbers or a range {min, max, n, log}; every value > 0. A range gives n values from min to max,
+// evenly spaced (or in log when log is true).
+std::vector<double> value_list(YamlMap& parent, const std::string& key) {
+  const std::string want = "a positive number, a list of them or {min, max, n, log}";
+  if (!parent.has(key)) parent.fail_missing(key, want);
+  const YAML::Node n = parent.raw(key);
+  if (n.IsScalar()) return {parent.positive(key)};
+  if (n.IsSequence()) return parent.positive_numbers(key);
+  if (!n.IsMap()) parent.fail(key, "is " + config::describe(n) + ", expected " + want);
+  YamlMap range = parent.map(key);
+  range.will_read({"min", "max", "n", "log"});
+  const double lo = range.positive("min");
+  const double hi = range.positive("max");
+  const auto count = static_cast<int>(range.integer_in("n", 1, 1000000));
+  const bool log_spacing = range.boolean("log", false);
+  range.finish();
+  if (hi < lo) {
+    std::ostringstream s;
+    s << "is " << hi << ", expected a number >= " << range.key_path("min") << " (" << lo << ")";
+    range.fail("max", s.str());
   }
-}
-
-YAML::Node require_map(const YAML::Node& parent, const std::string& key, const std::string& path) {
-  const YAML::Node n = parent[key];
-  if (!n.IsDefined())
-    throw InputError("config key '" + path + "': missing (a mapping is required)");
-  if (!n.IsMap()) fail(path, n, "a mapping");
-  return n;
-}
-
-double as_number(const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) fail(key, n, "a number");
-  try {
-    const double v = n.as<double>();
-    if (!std::isfinite(v)) fail(key, n, "a finite number");
-    return v;
-  } catch (const YAML::BadConversion&) {
-    fail(key, n, "a number");
-  }
-}
-
-enum class Bound { kPositive, kNonNegative };
-
-double checked(double v, const YAML::Node& n, const std::string& key, Bound b) {
-  if (b == Bound::kPositive && !(v > 0.0)) fail(key, n, "a number > 0");
-  if (b == Bound::kNonNegative && !(v >= 0.0)) fail(key, n, "a number >= 0");
-  return v;
-}
-
-double number(const YAML::Node& map, const std::string& key, const std::string& path, Bound b,
-              double fallback, bool required) {
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) {
-    if (required) throw InputError("config key '" + path + "': missing (a number is required)");
-    return fallback;
-  }
-  return checked(as_number(n, path), n, path, b);
-}
-
-int integer(const YAML::Node& map, const std::string& key, int fallback, int minimum) {
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) return fallback;
-  const double v = as_number(n, key);
-  if (v != std::floor(v) || v < minimum || v > 1e8) {
-    fail(key, n, "an integer >= " + std::to_string(minimum));
-  }
-  return static_cast<int>(v);
-}
-
-// A value list: a number, a list of numbers, or {min, max, n, log}. All entries must be > 0.
-std::vector<double> value_list(const YAML::Node& map, const std::string& key,
-                               const std::string& path) {
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) throw InputError("config key '" + path + "': missing");
+  if (count == 1 && hi != lo) range.fail("n", "is 1, expected an integer >= 2 when min != max");
   std::vector<double> out;
-  if (n.IsScalar()) {
-    out.push_back(checked(as_number(n, path), n, path, Bound::kPositive));
-  } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const std::string item = path + "[" + std::to_string(i) + "]";
-      out.push_back(checked(as_number(n[i], item), n[i], item, Bound::kPositive));
-    }
-    if (out.empty()) fail(path, n, "a non-empty list of numbers > 0");
-  } else if (n.IsMap()) {
-    reject_unknown(n, path + ".", {"min", "max", "n", "log"});
-    const double lo = number(n, "min", path + ".min", Bound::kPositive, 0.0, true);
-    const double hi = number(n, "max", path + ".max", Bound::kPositive, 0.0, true);
-    if (!n["n"].IsDefined()) throw InputError("config key '" + path + ".n': missing");
-    const double count_value = as_number(n["n"], path + ".n");
-    if (count_value != std::floor(count_value) || count_value < 1 || count_value > 1e6) {
-      fail(path + ".n", n["n"], "an integer >= 1");
-    }
-    const auto count = static_cast<int>(count_value);
-    if (hi < lo) fail(path + ".max", n["max"], "a number >= " + path + ".min");
-    if (count == 1 && hi != lo) fail(path + ".n", n["n"], "an integer >= 2 when min != max");
-    bool log_spacing = false;
-    if (n["log"].IsDefined()) {
-      try {
-        log_spacing = n["log"].as<bool>();
-      } catch (const YAML::BadConversion&) {
-        fail(path + ".log", n["log"], "true or false");
-      }
-    }
-    for (int i = 0; i < count; ++i) {
-      const double u = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
-      out.push_back(log_spacing ? lo * std::pow(hi / lo, u) : lo + (hi - lo) * u);
-    }
-  } else {
-    fail(path, n, "a number, a list of numbers or {min, max, n, log}");
+  for (int i = 0; i < count; ++i) {
+    const double u = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
+    out.push_back(log_spacing ? lo * std::pow(hi / lo, u) : lo + (hi - lo) * u);
   }
   return out;
 }
 
-double beta_value(const YAML::Node& model) {
-  const YAML::Node n = model["beta"];
-  if (!n.IsDefined()) throw InputError("config key 'model.beta': missing (1 or 1.5 is required)");
-  const double b = as_number(n, "model.beta");
-  if (b != 1.0 && b != 1.5) fail("model.beta", n, "1 (Hooke) or 1.5 (Hertz)");
+// model.beta: 1 (Hooke) or 1.5 (Hertz), required.
+double beta_value(YamlMap& model) {
+  const std::string want = "1 (Hooke) or 1.5 (Hertz)";
+  if (!model.has("beta")) model.fail_missing("beta", want);
+  const double b = model.number("beta");
+  if (b != 1.0 && b != 1.5) {
+    model.fail("beta", "is " + config::describe(model.raw("beta")) + ", expected " + want);
+  }
   return b;
 }
 
 // model, drive and sweep of the two-block model (ModelKind::kTwoBlock).
-void parse_two_block_model(const YAML::Node& model, const YAML::Node& drive,
-                           const YAML::Node& sweep, TwoBlockConfig& c) {
+void parse_two_block_model(YamlMap& model, YamlMap& drive, YamlMap& sweep, TwoBlockConfig& c) {
   c.kind = ModelKind::kTwoBlock;
-  reject_unknown(model, "model.", {"kind", "beta", "spring", "k1", "k2", "gamma", "l0", "mass"});
+  // Optional keys first: a required key found missing then names only keys nobody reads.
   auto& m = c.two_block;
+  m.law = model.choice("spring", {"compression", "length"}, "compression") == "length"
+              ? SpringLaw::kLength
+              : SpringLaw::kCompression;
+  m.k1 = model.positive("k1", 1.0);
+  m.k2 = model.positive("k2", 1.0);
+  m.gamma = model.positive("gamma", 5.0);
+  m.l0 = model.positive("l0", 1.0);
+  m.mass = model.positive("mass", 1.0);
   m.beta = beta_value(model);
-  if (model["spring"].IsDefined()) {
-    const YAML::Node n = model["spring"];
-    if (!n.IsScalar() || (n.Scalar() != "compression" && n.Scalar() != "length")) {
-      fail("model.spring", n, "compression (F = k c^beta) or length (F = k (l0^beta - d^beta))");
-    }
-    m.law = n.Scalar() == "length" ? SpringLaw::kLength : SpringLaw::kCompression;
+  model.finish();
+  drive.will_read({"A", "F_P"});
+  c.amplitudes = value_list(drive, "A");
+  c.forces = value_list(drive, "F_P");
+  drive.finish();
+  // sweep: exactly one of f or Gamma.
+  const std::string want = "exactly one of sweep.f or sweep.Gamma";
+  const bool has_f = sweep.has("f");
+  const bool has_gamma = sweep.has("Gamma");
+  if (!has_f && !has_gamma) sweep.fail_missing("f", want);
+  if (has_f && has_gamma) {
+    sweep.fail("Gamma",
+               "is " + config::describe(sweep.raw("Gamma")) + " beside sweep.f, expected " + want);
   }
-  m.k1 = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
-  m.k2 = number(model, "k2", "model.k2", Bound::kPositive, 1.0, false);
-  m.gamma = number(model, "gamma", "model.gamma", Bound::kPositive, 5.0, false);
-  m.l0 = number(model, "l0", "model.l0", Bound::kPositive, 1.0, false);
-  m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
-  reject_unknown(drive, "drive.", {"A", "F_P"});
-  c.amplitudes = value_list(drive, "A", "drive.A");
-  c.forces = value_list(drive, "F_P", "drive.F_P");
-  reject_unknown(sweep, "sweep.", {"f", "Gamma"});
+  c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
+  c.sweep_values = value_list(sweep, has_f ? "f" : "Gamma");
+  sweep.finish();
 }
 
 // model, drive and sweep of the one-particle model (ModelKind::kOneParticle).
-void parse_one_particle_model(const YAML::Node& model, const YAML::Node& drive,
-                              const YAML::Node& sweep, TwoBlockConfig& c) {
+void parse_one_particle_model(YamlMap& model, YamlMap& drive, YamlMap& sweep, TwoBlockConfig& c) {
   c.kind = ModelKind::kOneParticle;
-  reject_unknown(model, "model.", {"kind", "beta", "k1", "gamma0", "alpha", "mass"});
   auto& m = c.one_particle;
+  m.stiffness = model.positive("k1", 1.0);
+  m.alpha = model.non_negative("alpha", 0.67);
+  m.mass = model.positive("mass", 1.0);
+  model.will_read({"beta", "gamma0"});
   m.beta = beta_value(model);
-  m.stiffness = number(model, "k1", "model.k1", Bound::kPositive, 1.0, false);
-  m.alpha = number(model, "alpha", "model.alpha", Bound::kNonNegative, 0.67, false);
-  m.mass = number(model, "mass", "model.mass", Bound::kPositive, 1.0, false);
-  c.gamma0_values = value_list(model, "gamma0", "model.gamma0");
-  reject_unknown(drive, "drive.", {"A"});
-  c.amplitudes = value_list(drive, "A", "drive.A");
-  reject_unknown(sweep, "sweep.", {"f"});
-}
-
-// sweep: exactly one of f or Gamma (the one-particle model takes f only).
-void parse_sweep(const YAML::Node& sweep, const std::string& kind, TwoBlockConfig& c) {
-  const bool has_f = sweep["f"].IsDefined();
-  const bool has_gamma = sweep["Gamma"].IsDefined();
-  if (has_f == has_gamma) {
-    fail("sweep", sweep, kind == "two_block" ? "exactly one of 'f' or 'Gamma'" : "the key 'f'");
-  }
-  c.sweep_variable = has_f ? SweepVariable::kFrequency : SweepVariable::kReducedAcceleration;
-  c.sweep_values =
-      has_f ? value_list(sweep, "f", "sweep.f") : value_list(sweep, "Gamma", "sweep.Gamma");
+  c.gamma0_values = value_list(model, "gamma0");
+  model.finish();
+  c.amplitudes = value_list(drive, "A");
+  drive.finish();
+  // sweep: f only (a Gamma sweep needs the two-block model's F_P).
+  c.sweep_variable = SweepVariable::kFrequency;
+  c.sweep_values = value_list(sweep, "f");
+  sweep.finish();
 }
 
 // The drive frequencies the sweep asks for, each with the key and value that gave it: f itself,
@@ -312,18 +235,18 @@ void check_one_particle_work(const TwoBlockConfig& c) {
 }
 
 // The integration and measurement settings at the top level.
-void parse_run_settings(const YAML::Node& root, TwoBlockConfig& c) {
+void parse_run_settings(YamlMap& top, TwoBlockConfig& c) {
+  constexpr std::int64_t kMaxPeriods = 100000000;  // 1e8
   auto& s = c.measure;
-  s.transient_periods = integer(root, "transient_periods", s.transient_periods, 1);
-  s.measure_periods = integer(root, "measure_periods", s.measure_periods, 2);
-  s.irregular_periods = integer(root, "irregular_periods", s.irregular_periods, 2);
-  s.max_orbit_period = integer(root, "max_orbit_period", s.max_orbit_period, 1);
-  s.max_transient_time = number(root, "max_transient_time", "max_transient_time",
-                                Bound::kNonNegative, s.max_transient_time, false);
-  s.tolerance = number(root, "tolerance", "tolerance", Bound::kPositive, s.tolerance, false);
-  if (s.tolerance > 1e-4 || s.tolerance < 1e-14) {
-    fail("tolerance", root["tolerance"], "a number in [1e-14, 1e-4]");
-  }
+  const auto periods = [&](const std::string& key, int fallback, int minimum) {
+    return static_cast<int>(top.integer_in(key, minimum, kMaxPeriods, fallback));
+  };
+  s.transient_periods = periods("transient_periods", s.transient_periods, 1);
+  s.measure_periods = periods("measure_periods", s.measure_periods, 2);
+  s.irregular_periods = periods("irregular_periods", s.irregular_periods, 2);
+  s.max_orbit_period = periods("max_orbit_period", s.max_orbit_period, 1);
+  s.max_transient_time = top.non_negative("max_transient_time", s.max_transient_time);
+  s.tolerance = top.number_in("tolerance", 1e-14, 1e-4, s.tolerance);
   c.energy.transient_periods = s.transient_periods;
   c.energy.measure_periods = s.measure_periods;
   c.energy.tolerance = s.tolerance;
@@ -332,40 +255,27 @@ void parse_run_settings(const YAML::Node& root, TwoBlockConfig& c) {
 }  // namespace
 
 TwoBlockConfig parse_twoblock_config(const YAML::Node& root) {
-  if (!root.IsMap()) throw InputError("config: expected a YAML mapping at the top level");
+  YamlMap top(root, "");
   TwoBlockConfig c;
-  reject_unknown(root, "",
-                 {"model", "drive", "sweep", "transient_periods", "measure_periods", "tolerance",
-                  "max_transient_time", "irregular_periods", "max_orbit_period"});
-  const YAML::Node model = require_map(root, "model", "model");
-  std::string kind = "two_block";
-  if (model["kind"].IsDefined()) {
-    if (!model["kind"].IsScalar()) fail("model.kind", model["kind"], "two_block or one_particle");
-    kind = model["kind"].Scalar();
-    if (kind != "two_block" && kind != "one_particle") {
-      fail("model.kind", model["kind"], "two_block or one_particle");
-    }
-  }
-  const YAML::Node drive = require_map(root, "drive", "drive");
-  const YAML::Node sweep = require_map(root, "sweep", "sweep");
-
-  if (kind == "two_block") {
+  parse_run_settings(top, c);  // the optional keys first (see parse_two_block_model)
+  top.will_read({"model", "drive", "sweep"});
+  YamlMap model = top.required_map("model");
+  YamlMap drive = top.required_map("drive");
+  YamlMap sweep = top.required_map("sweep");
+  if (model.choice("kind", {"two_block", "one_particle"}, "two_block") == "two_block") {
     parse_two_block_model(model, drive, sweep, c);
   } else {
     parse_one_particle_model(model, drive, sweep, c);
   }
-  parse_sweep(sweep, kind, c);
   check_drive_frequencies(c);
   if (c.kind == ModelKind::kTwoBlock) check_two_block_work(c);
   if (c.kind == ModelKind::kOneParticle) check_one_particle_work(c);
-  parse_run_settings(root, c);
+  top.finish();
   return c;
 }
 
 TwoBlockConfig load_twoblock_config(const std::string& path) {
-  const YAML::Node root = config::load_one_yaml_document(
-      io::read_input_text(path, "config file", io::kMaxConfigBytes), "config file '" + path + "'");
-  return parse_twoblock_config(root);
+  return parse_twoblock_config(config::load_config_file(path));
 }
 
 }  // namespace vibro::twoblock
