@@ -138,23 +138,17 @@ double Simulation::max_displacement_sq(std::size_t i_begin, std::size_t i_end,
                                   x_at_build_[i_begin].data(), max_sq);
 }
 
-LedgerArrays Simulation::ledger_arrays() const {
-  auto d = [](const std::vector<Vec3>& a) { return a.data()->data(); };
-  return LedgerArrays{d(p_.v),
-                      d(v_prev_),
-                      d(p_.omega),
-                      d(w_prev_),
-                      d(f_pair_),
-                      d(f_pair_prev_),
-                      d(t_pair_),
-                      d(t_pair_prev_),
-                      d(f_wall_),
-                      d(f_wall_prev_),
-                      d(t_wall_),
-                      d(t_wall_prev_),
-                      p_.mass.data(),
-                      members_.empty() ? nullptr : body_of_.data(),
-                      {gravity_.x(), gravity_.y(), gravity_.z()}};
+LedgerKickArrays Simulation::ledger_kick_arrays() {
+  auto c = [](const std::vector<Vec3>& a) { return a.data()->data(); };
+  auto m = [](std::vector<Vec3>& a) { return a.data()->data(); };
+  return LedgerKickArrays{m(p_.v),          m(p_.omega),
+                          m(p_.f),          m(p_.torque),
+                          c(v_prev_),       c(w_prev_),
+                          c(f_pair_),       c(f_pair_prev_),
+                          c(t_pair_),       c(t_pair_prev_),
+                          c(f_wall_),       c(f_wall_prev_),
+                          c(t_wall_),       c(t_wall_prev_),
+                          gravity3_.data(), ledger_free3_.empty() ? nullptr : ledger_free3_.data()};
 }
 
 void Simulation::step() {
@@ -171,11 +165,11 @@ void Simulation::step() {
   if (!kick_drift(0, kick_count_, max_speed_sq)) check_finite();
   for (const auto& b : bodies_) b->initial_integrate(p_, dt_, time());
   update_lists(max_speed_sq);
-  compute_forces(/*update_history=*/true);
+  compute_forces(/*update_history=*/true, /*sum_free=*/false);
   for (const auto& b : bodies_) b->final_integrate(p_, dt_, time());
-  double works[3] = {0.0, 0.0, 0.0};
-  if (!kick_ledger(0, kick_count_, works)) check_finite();
-  if (track_energy_) add_ledger_works(works);
+  LedgerLanes lanes;
+  if (!kick_ledger(0, kick_count_, lanes)) check_finite();
+  if (track_energy_) add_ledger_works(lanes);
 }
 
 void Simulation::run(std::int64_t n) {

@@ -18,6 +18,7 @@
 #include "contact/material.hpp"
 #include "engine/detail/force_part_kernels.hpp"
 #include "engine/detail/kick_kernels.hpp"
+#include "engine/detail/ledger_kick_kernel.hpp"
 #include "engine/detail/thread_team.hpp"
 #include "geometry/wall.hpp"
 #include "motion/drive.hpp"
@@ -147,7 +148,10 @@ class Simulation {
   void build_lists();
   void prune_pairs();
   bool needs_rebuild(double max_displacement_sq) const;
-  void compute_forces(bool update_history);
+  // With the ledger on, the parts are summed into p_.f and p_.torque here only for the
+  // particles the bodies read before the second kick (their members), unless `sum_free`
+  // (setup): the ledger's kick sums the free grains' parts itself.
+  void compute_forces(bool update_history, bool sum_free = true);
   void pair_forces(bool update_history);
   void pair_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                   OverlapStats& stats);
@@ -188,16 +192,19 @@ class Simulation {
   // With the ledger off (one thread) the force pass accumulates straight into p_.f and
   // p_.torque, and gravity is added by the next kick (here at setup).
   void add_gravity(std::size_t i_begin, std::size_t i_end);
-  // Second half kick, with the ledger's works of [i_begin, i_end) added to `works` (pair,
-  // wall, gravity) when the ledger is on; false if a velocity became non-finite.
-  bool kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]);
+  // Second half kick, with the ledger's products of [i_begin, i_end) added to `lanes` when the
+  // ledger is on; false if a velocity became non-finite.
+  bool kick_ledger(std::size_t i_begin, std::size_t i_end, LedgerLanes& lanes);
   // Second half kick (gravity first when forces are formed in place); false if non-finite.
   bool half_kick(std::size_t i_begin, std::size_t i_end);
-  // The arrays the ledger's terms are formed from.
-  LedgerArrays ledger_arrays() const;
-  // The same kick, with each grain's ledger terms stored (threads; summed in grain order later).
+  // The arrays of the ledger's kick (detail/ledger_kick_kernel.hpp).
+  LedgerKickArrays ledger_kick_arrays();
+  // The same kick, with the ledger's products stored (threads; summed in lanes later, as the
+  // serial kick sums them).
   bool kick_ledger_terms(std::size_t i_begin, std::size_t i_end);
-  void add_ledger_works(const double works[3]);
+  // Adds a step's works to the ledger: the lanes' totals (pair, wall, gravity), the walls' and
+  // the bodies' works.
+  void add_ledger_works(const LedgerLanes& lanes);
   void save_body_ledger_state();
   void begin_ledger_step();  // the ledger's previous-step parts, before a step
   void check_finite() const;
@@ -295,7 +302,8 @@ class Simulation {
   // than from particle arrays it has just written), or -1.
   std::vector<std::vector<int>> halo_body_;
   std::vector<std::vector<double>> halo_state_;  // per range: 9 doubles a slot
-  std::vector<double> ledger_terms_;  // per grain x 3 (pair, wall, gravity), threaded ledger
+  std::vector<double> ledger_products_;          // per component x 3 (pair, wall, gravity), threads
+  std::vector<double> ledger_free3_;             // per component: 1 free, 0 member; empty: all free
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
   std::vector<double> kick_v3_, kick_w3_, gravity3_;
   bool kick_uniform_ = false;

@@ -42,14 +42,17 @@ std::string where(std::int64_t step, double t) {
 
 }  // namespace
 
-void Simulation::compute_forces(bool update_history) {
+void Simulation::compute_forces(bool update_history, bool sum_free) {
   // Pair and wall parts are kept apart when the ledger needs them, and summed in one fixed
   // order, (pair + wall) + gravity; without the ledger the same sums are formed in place (the
   // wall part is one per-grain sum added to the pair part) and the kick adds gravity, so a
   // run's bits do not depend on whether the ledger is on.
   pair_forces(update_history);
   wall_forces(update_history);
-  if (!direct_forces()) sum_forces(0, p_.size());
+  if (direct_forces()) return;
+  // Members at the end: the ledger's kick forms the free grains' sums [0, kick_count_).
+  const bool members_last = kick_count_ + members_.size() == p_.size();
+  sum_forces(sum_free || !members_last ? 0 : kick_count_, p_.size());
 }
 
 void Simulation::add_gravity(std::size_t i_begin, std::size_t i_end) {

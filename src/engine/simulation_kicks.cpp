@@ -31,6 +31,14 @@ void Simulation::precompute_kicks() {
       gravity3_[3 * i + d] = gravity_mass_[i] * gravity_[d];
     }
   }
+  // The ledger's mask, where body members sit among the kicked particles.
+  ledger_free3_.clear();
+  if (kick_count_ + members_.size() != p_.size()) {
+    ledger_free3_.resize(3 * p_.size());
+    for (std::size_t c = 0; c < ledger_free3_.size(); ++c) {
+      ledger_free3_[c] = body_of_[c / 3] < 0 ? 1.0 : 0.0;
+    }
+  }
   // One grain kind (the rheometer's): the kicks use the two factors as scalars.
   kick_uniform_ = kick_count_ > 0;
   for (std::size_t c = 0; c < 3 * kick_count_; ++c) {
@@ -56,13 +64,12 @@ bool Simulation::half_kick(std::size_t i_begin, std::size_t i_end) {
                         direct_forces() ? gravity3_.data() + c : nullptr) == 0;
 }
 
-bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, double works[3]) {
-  const bool finite = half_kick(i_begin, i_end);
-  if (!track_energy_) return finite;
-  // The ledger's sums run in grain order, as they always have (same bits). Body members move
-  // with their body; their contact loads are booked through it.
-  add_ledger_terms(i_begin, i_end, ledger_arrays(), works);
-  return finite;
+bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, LedgerLanes& lanes) {
+  if (!track_energy_) return half_kick(i_begin, i_end);
+  // One pass: the force parts' sum, the kick and the ledger's products. Body members move with
+  // their body (their products are masked out); their contact loads are booked through it.
+  return ledger_kick_flat(3 * i_begin, 3 * i_end, ledger_kick_arrays(), kick_factors(0), &lanes,
+                          nullptr) == 0;
 }
 
 void Simulation::begin_ledger_step() {
@@ -84,11 +91,13 @@ void Simulation::save_body_ledger_state() {
   }
 }
 
-void Simulation::add_ledger_works(const double works[3]) {
+void Simulation::add_ledger_works(const LedgerLanes& lanes) {
+  double works[3];
+  ledger_lane_totals(lanes, works);
   const double q = 0.25 * dt_;
   ledger_.work_pair += q * works[0];
   ledger_.work_wall_contact += q * works[1];
-  ledger_.work_gravity += q * works[2];
+  ledger_.work_gravity += q * (2.0 * works[2]);
   ledger_.work_walls_injected += 0.5 * dt_ * (wall_power_prev_ + wall_power_);
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& body = *bodies_[b];

@@ -222,13 +222,9 @@ void Simulation::set_range_cuts() {
 }
 
 bool Simulation::kick_ledger_terms(std::size_t i_begin, std::size_t i_end) {
-  const bool finite = half_kick(i_begin, i_end);
-  if (!track_energy_) return finite;
-  const LedgerArrays arrays = ledger_arrays();
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (body_of_[i] < 0) grain_ledger_terms(arrays, i, ledger_terms_.data() + 3 * i);
-  }
-  return finite;
+  if (!track_energy_) return half_kick(i_begin, i_end);
+  return ledger_kick_flat(3 * i_begin, 3 * i_end, ledger_kick_arrays(), kick_factors(0), nullptr,
+                          ledger_products_.data()) == 0;
 }
 
 double Simulation::forces_threaded(int r, bool update_history) {
@@ -315,7 +311,7 @@ void Simulation::step_threaded() {
   ++step_;
   ++multithreaded_steps_;
   const std::size_t nk = kick_count_, n = p_.size();
-  if (track_energy_) ledger_terms_.resize(3 * n);
+  if (track_energy_) ledger_products_.resize(9 * n);
   std::exception_ptr error;
   bool stop = false;
   team_->run([&](int tid) {
@@ -390,15 +386,10 @@ void Simulation::step_threaded() {
     if (!q.finite) check_finite();
   }
   if (track_energy_) {
-    // Grain order, as the serial kick adds them.
-    double works[3] = {0.0, 0.0, 0.0};
-    for (std::size_t i = 0; i < nk; ++i) {
-      if (body_of_[i] >= 0) continue;
-      works[0] += ledger_terms_[3 * i];
-      works[1] += ledger_terms_[3 * i + 1];
-      works[2] += ledger_terms_[3 * i + 2];
-    }
-    add_ledger_works(works);
+    // The same lanes, in the same order, as the serial kick adds them.
+    LedgerLanes lanes;
+    ledger_lanes_of_products(3 * nk, ledger_products_.data(), lanes);
+    add_ledger_works(lanes);
   }
 }
 

@@ -18,7 +18,7 @@ WORDS = {"params.overrides", "params.checkpoint", "params.runs", "params.args", 
          "params.modes", "params.packs", "params.seed_window", "params.section", "params.speed",
          "params.cost", "params.figures", "params.packings", "params.convergence",
          "params.twoblock", "params.files", "params.mode", "params.override", "params.dts",
-         "params.speeds", "CONV_SECTION"}
+         "params.speeds", "params.reference", "params.variants", "CONV_SECTION"}
 
 # Every path-valued key (and the names that become paths), as dotted paths into a config.
 PATH_KEYS = ["results", "vibro", "lmp", "dem.base", "convergence.base", "twoblock.fig7.base",

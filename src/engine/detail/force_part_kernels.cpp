@@ -12,20 +12,4 @@ namespace vibro {
   }
 }
 
-void add_ledger_terms(std::size_t i_begin, std::size_t i_end, const LedgerArrays& a,
-                      double works[3]) {
-  double w0 = works[0], w1 = works[1], w2 = works[2];
-  for (std::size_t i = i_begin; i < i_end; ++i) {
-    if (a.body_of && a.body_of[i] >= 0) continue;
-    double terms[3];
-    grain_ledger_terms(a, i, terms);
-    w0 += terms[0];
-    w1 += terms[1];
-    w2 += terms[2];
-  }
-  works[0] = w0;
-  works[1] = w1;
-  works[2] = w2;
-}
-
 }  // namespace vibro

@@ -1,7 +1,7 @@
 // The flat kernels of the force loop and the kicks must give what the per-grain Vec3 forms they
-// replaced give, bit for bit: the contact test's split, the sum of the force parts, the ledger's
-// works, and the kicks with scalar factors against per-component factors. The engine's runs
-// stay equal to the LAMMPS-order evaluation only if they do.
+// replaced give, bit for bit: the contact test's split, the sum of the force parts and the kicks
+// with scalar factors against per-component factors. The engine's runs stay equal to the
+// LAMMPS-order evaluation only if they do.
 #include "engine/detail/force_part_kernels.hpp"
 
 #include <gtest/gtest.h>
@@ -93,58 +93,6 @@ TEST(ForcePartKernels, SumEqualsTheVec3Expression) {
       EXPECT_TRUE(same_bits(t[i][d], want_t[d])) << i;
     }
   }
-}
-
-TEST(ForcePartKernels, LedgerTermsEqualThePerGrainForm) {
-  std::mt19937_64 rng(13);
-  const std::size_t n = 301;
-  const auto v = random_vectors(rng, n, 0.1), vp = random_vectors(rng, n, 0.1);
-  const auto w = random_vectors(rng, n, 10.0), wp = random_vectors(rng, n, 10.0);
-  const auto fp = random_vectors(rng, n, 1e-2), fpp = random_vectors(rng, n, 1e-2);
-  const auto tp = random_vectors(rng, n, 1e-5), tpp = random_vectors(rng, n, 1e-5);
-  const auto fw = random_vectors(rng, n, 1e-3), fwp = random_vectors(rng, n, 1e-3);
-  const auto tw = random_vectors(rng, n, 1e-6), twp = random_vectors(rng, n, 1e-6);
-  std::vector<double> mass(n);
-  std::vector<int> body_of(n, -1);
-  for (std::size_t i = 0; i < n; ++i) {
-    mass[i] = 2.7e-4 * (1.0 + 0.01 * static_cast<double>(i % 11));
-    if (i % 9 == 4) body_of[i] = 0;  // a member: skipped
-  }
-  const Vec3 g(0.0, 0.0, -9.81);
-  const LedgerArrays a{flat(v),   flat(vp),  flat(w),     flat(wp),       flat(fp),
-                       flat(fpp), flat(tp),  flat(tpp),   flat(fw),       flat(fwp),
-                       flat(tw),  flat(twp), mass.data(), body_of.data(), {g.x(), g.y(), g.z()}};
-  double works[3] = {1.5, -2.5, 0.25};  // the sums continue from what they hold
-  add_ledger_terms(3, n, a, works);
-  double want[3] = {1.5, -2.5, 0.25};
-  for (std::size_t i = 3; i < n; ++i) {
-    if (body_of[i] >= 0) continue;
-    const Vec3 vsum = vp[i] + v[i];
-    const Vec3 wsum = wp[i] + w[i];
-    want[0] += (fpp[i] + fp[i]).dot(vsum) + (tpp[i] + tp[i]).dot(wsum);
-    want[1] += (fwp[i] + fw[i]).dot(vsum) + (twp[i] + tw[i]).dot(wsum);
-    want[2] += 2.0 * mass[i] * g.dot(vsum);
-  }
-  for (int q = 0; q < 3; ++q) EXPECT_TRUE(same_bits(works[q], want[q])) << q;
-  // Each grain's terms alone (from zero, so no rounding of a larger sum can hide a difference in
-  // their last bits).
-  int compared = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    double one[3] = {0.0, 0.0, 0.0};
-    add_ledger_terms(i, i + 1, a, one);
-    if (body_of[i] >= 0) {
-      for (int q = 0; q < 3; ++q) EXPECT_TRUE(same_bits(one[q], 0.0)) << i;
-      continue;
-    }
-    const Vec3 vsum = vp[i] + v[i];
-    const Vec3 wsum = wp[i] + w[i];
-    const double t0 = (fpp[i] + fp[i]).dot(vsum) + (tpp[i] + tp[i]).dot(wsum);
-    const double t1 = (fwp[i] + fw[i]).dot(vsum) + (twp[i] + tw[i]).dot(wsum);
-    const double t2 = 2.0 * mass[i] * g.dot(vsum);
-    EXPECT_TRUE(same_bits(one[0], t0) && same_bits(one[1], t1) && same_bits(one[2], t2)) << i;
-    ++compared;
-  }
-  EXPECT_GT(compared, 250);
 }
 
 TEST(KickKernels, ScalarFactorsEqualPerComponentFactors) {

@@ -27,6 +27,7 @@ Modules here import each other relatively (`from .wfio import ...`).
   speed          speed-against-error: the impact runs and the table
   threads        threads per DEM job from a measurement
   plan           what a target runs and costs
+  ruleparams     values for rules' params: that format into shell commands but trigger no rerun
   deposit        the data deposit and its check
   parameters     the parameter table (reference/parameters.yaml)
   errorbar_marks, seed_window_marks   figure marks for Figures 1, 3 and 4
