@@ -2,7 +2,8 @@
 # Lint of the repository's Python: flake8 (configured in .flake8 at the root: 100 columns, as
 # the C++ style) on the Python files of workflow/, tests/ and tools/, and `snakemake --lint` on
 # the workflow. Exits 1 on any flake8 finding and on any `snakemake --lint` message not listed,
-# with its reason, in tests/lint/snakemake_lint_accepted.txt.
+# with its reason, in tests/lint/snakemake_lint_accepted.txt; and no function of workflow/scripts
+# over 80 lines without a '# long:' reason (tests/lint/python_function_size.py).
 #   tests/lint/python_lint.sh            (from anywhere; ctest -L lint runs it)
 set -u
 cd "$(dirname "$0")/../.." || exit 2
@@ -39,6 +40,13 @@ else
         echo "python_lint: snakemake --lint: $n messages, all of accepted kinds" \
              "(tests/lint/snakemake_lint_accepted.txt)"
     fi
+fi
+# No function of the workflow's scripts over 80 lines without a '# long:' reason (and the
+# check's own self-test: a planted 90-line function must be reported).
+if ! /usr/bin/python3 tests/lint/python_function_size.py --self-test ||
+   ! /usr/bin/python3 tests/lint/python_function_size.py; then
+    echo "python_lint: a workflow script's function is over 80 lines (above)" >&2
+    status=1
 fi
 [ $status -eq 0 ] && echo "python_lint: clean"
 exit $status

@@ -51,7 +51,7 @@ def spread_bars(g, col):
 # series drawn on each axis (mark_clipped needs them once the limits are final), the seed-window
 # marks and the sidecar's input list; as separate functions each panel would take most of these
 # as arguments and the figure would read worse.
-def main():
+def parse_args():
     p = figlib.figure_parser(__doc__)
     p.add_argument("--eta", required=True, help="fig3_eta_gamma.csv (vane runs)")
     p.add_argument("--K", required=True, help="fig3_K_gamma.csv (no-vane runs)")
@@ -59,11 +59,11 @@ def main():
     p.add_argument("--fit", help="eta_K_fit.csv: draws its K row on panel (d)")
     p.add_argument("--seed-window", nargs="+",
                    help="convergence table.csv (one per part): mark the seed-window runs")
-    args = p.parse_args()
-    figlib.use_style()
-    eta = pd.read_csv(args.eta)
-    kk = pd.read_csv(args.K)
-    inputs = [args.eta, args.K]
+    return p.parse_args()
+
+
+def layout(args, inputs):
+    """The figure and its panels (b), (c), (d); with the measured series, (a) drawn too."""
     exp = Path(args.experiment)
     if exp.is_file():
         # Four panels: (a) the measured series, (b)-(d) the simulation.
@@ -73,19 +73,22 @@ def main():
         (ax_a, ax_b), (ax_c, ax_d) = axes
         draw_experiment(ax_a, exp)
         inputs.append(str(exp))
-    else:
-        # No measured series: the three simulation panels in a row, lettered (b)-(d) as in the
-        # seed's Figure 3 (and the report, the claims and the docs), and one line saying where
-        # (a) went, instead of a quarter of the figure left empty.
-        fig, (ax_b, ax_c, ax_d) = plt.subplots(1, 3, figsize=(12.0, 4.3))
-        fig.subplots_adjust(left=0.065, right=0.985, bottom=0.14, top=0.84, wspace=0.3)
-        fig.text(0.01, 0.985, "(a), the seed's measured $\\eta(\\Gamma)$ (Gnoli et al. 2018), is "
-                 "not drawn: those data are not available offline.\n"
-                 f"To draw it, add {args.experiment} (columns Gamma, eta[, eta_err]) and rerun "
-                 "the workflow.", fontsize=8, ha="left", va="top", color="0.25", linespacing=1.3)
+        return fig, ax_b, ax_c, ax_d
+    # No measured series: the three simulation panels in a row, lettered (b)-(d) as in the
+    # seed's Figure 3 (and the report, the claims and the docs), and one line saying where
+    # (a) went, instead of a quarter of the figure left empty.
+    fig, (ax_b, ax_c, ax_d) = plt.subplots(1, 3, figsize=(12.0, 4.3))
+    fig.subplots_adjust(left=0.065, right=0.985, bottom=0.14, top=0.84, wspace=0.3)
+    fig.text(0.01, 0.985, "(a), the seed's measured $\\eta(\\Gamma)$ (Gnoli et al. 2018), is "
+             "not drawn: those data are not available offline.\n"
+             f"To draw it, add {args.experiment} (columns Gamma, eta[, eta_err]) and rerun "
+             "the workflow.", fontsize=8, ha="left", va="top", color="0.25", linespacing=1.3)
+    return fig, ax_b, ax_c, ax_d
 
-    amps = sorted(set(eta["A_um"]) | set(kk["A_um"]))
-    colors = dict(zip(amps, plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))))
+
+def draw_runs(eta, kk, colors, ax_b, ax_c, ax_d):
+    """The scale's points on (b), (c) and (d); returns what each panel drew (for the clipped
+    bars' note) and the (d) pairs."""
     drawn = {ax_b: [], ax_c: [], ax_d: []}
     for a, g in eta.groupby("A_um"):
         g = g.sort_values("Gamma")
@@ -94,6 +97,7 @@ def main():
                       capsize=2, color=colors[a], label=rf"A = {a:g} {figlib.UM}")
         drawn[ax_b].append((g["Gamma"], g["eta"], bars, colors[a]))
     pairs = fig3_pairs(eta, kk)
+    amps = sorted(colors)
     for a, g in pairs.groupby(pairs["A_m"] * 1e6):
         a = min(amps, key=lambda v: abs(v - a))
         ax_d.errorbar(g["K"], g["eta"], xerr=figlib.bars(g["K_err"]),
@@ -106,10 +110,11 @@ def main():
         ax_c.errorbar(g["Gamma"], g["K"], yerr=figlib.bars(bars), fmt="o-", ms=4, capsize=2,
                       color=colors[a], label=rf"A = {a:g} {figlib.UM}")
         drawn[ax_c].append((g["Gamma"], g["K"], bars, colors[a]))
-    ns = int(eta["n_seeds"].max())
-    ax_b.set_title(f"(b) vane runs, mean of {ns} seed(s)")
-    ax_c.set_title("(c) no vane")
-    ax_d.set_title(r"(d) $\eta$ (vane) vs K (no vane)")
+    return drawn, pairs
+
+
+def draw_guides(ax_d, pairs):
+    """The seed's guides K^-2 and K^-1.5 through the points' geometric centre."""
     ok = (pairs["K"] > 0) & (pairs["eta"] > 0)
     if ok.sum() >= 1:
         k0 = float(np.exp(np.log(pairs["K"][ok]).median()))
@@ -117,29 +122,34 @@ def main():
         kg = np.geomspace(pairs["K"][ok].min(), pairs["K"][ok].max(), 20)
         ax_d.plot(kg, e0 * (kg / k0) ** -2.0, "k--", lw=0.8, label=r"$K^{-2}$")
         ax_d.plot(kg, e0 * (kg / k0) ** -1.5, "k:", lw=0.8, label=r"$K^{-1.5}$")
-    if args.fit:
-        draw_fit(ax_d, pd.read_csv(args.fit), "K", "K")
-        inputs.append(args.fit)
-    if args.seed_window:
-        inputs += args.seed_window
-        marks = swm.load(args.seed_window)
 
-        def color(a):
-            return colors.get(a, "k")
 
-        seen = {ax_b: set(), ax_c: set(), ax_d: set()}
-        sw_eta, sw_K = swm.select(marks, "eta", "vane"), swm.select(marks, "K", "novane")
-        for ax, m in ((ax_b, sw_eta), (ax_c, sw_K)):
-            for r in m.itertuples():
-                swm.draw(ax, r.Gamma, r.value, None, r.se, r.prep, color(r.A_um),
-                         swm.label_once(seen[ax], r.prep), r.t0_s, r.T_s)
-        # (d) pairs as the scale's: eta of a vane run against K of the run without the vane at
-        # the same point and preparation
-        for r in sw_eta.itertuples():
-            k = sw_K[(sw_K["prep"] == r.prep) & (sw_K["A_um"] == r.A_um) & (sw_K["f_Hz"] == r.f_Hz)]
-            if len(k):
-                swm.draw(ax_d, float(k["value"].iloc[0]), r.value, float(k["se"].iloc[0]), r.se,
-                         r.prep, color(r.A_um), swm.label_once(seen[ax_d], r.prep), r.t0_s, r.T_s)
+def draw_seed_window(tables, colors, ax_b, ax_c, ax_d):
+    """The runs at the seed's windows (the convergence study's table) on (b), (c) and (d)."""
+    marks = swm.load(tables)
+
+    def color(a):
+        return colors.get(a, "k")
+
+    seen = {ax_b: set(), ax_c: set(), ax_d: set()}
+    sw_eta, sw_K = swm.select(marks, "eta", "vane"), swm.select(marks, "K", "novane")
+    for ax, m in ((ax_b, sw_eta), (ax_c, sw_K)):
+        for r in m.itertuples():
+            swm.draw(ax, r.Gamma, r.value, None, r.se, r.prep, color(r.A_um),
+                     swm.label_once(seen[ax], r.prep), r.t0_s, r.T_s)
+    # (d) pairs as the scale's: eta of a vane run against K of the run without the vane at
+    # the same point and preparation
+    for r in sw_eta.itertuples():
+        k = sw_K[(sw_K["prep"] == r.prep) & (sw_K["A_um"] == r.A_um) & (sw_K["f_Hz"] == r.f_Hz)]
+        if len(k):
+            swm.draw(ax_d, float(k["value"].iloc[0]), r.value, float(k["se"].iloc[0]), r.se,
+                     r.prep, color(r.A_um), swm.label_once(seen[ax_d], r.prep), r.t0_s, r.T_s)
+
+
+def label_axes(ax_b, ax_c, ax_d, n_seeds):
+    ax_b.set_title(f"(b) vane runs, mean of {n_seeds} seed(s)")
+    ax_c.set_title("(c) no vane")
+    ax_d.set_title(r"(d) $\eta$ (vane) vs K (no vane)")
     for ax in (ax_b, ax_c, ax_d):
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -158,6 +168,26 @@ def main():
     ax_c.set_ylabel("K [J]")
     ax_d.set_xlabel("K [J]")
     ax_d.set_ylabel(r"$\eta$ [N m s/deg]")
+
+
+def main():
+    args = parse_args()
+    figlib.use_style()
+    eta = pd.read_csv(args.eta)
+    kk = pd.read_csv(args.K)
+    inputs = [args.eta, args.K]
+    fig, ax_b, ax_c, ax_d = layout(args, inputs)
+    amps = sorted(set(eta["A_um"]) | set(kk["A_um"]))
+    colors = dict(zip(amps, plt.cm.viridis(np.linspace(0, 0.85, max(len(amps), 2)))))
+    drawn, pairs = draw_runs(eta, kk, colors, ax_b, ax_c, ax_d)
+    draw_guides(ax_d, pairs)
+    if args.fit:
+        draw_fit(ax_d, pd.read_csv(args.fit), "K", "K")
+        inputs.append(args.fit)
+    if args.seed_window:
+        inputs += args.seed_window
+        draw_seed_window(args.seed_window, colors, ax_b, ax_c, ax_d)
+    label_axes(ax_b, ax_c, ax_d, int(eta["n_seeds"].max()))
     for ax, series in drawn.items():
         mark_clipped(ax, series)
     fig.text(0.99, 0.005, f"scale {args.scale}", fontsize=8, ha="right", va="bottom")
