@@ -14,6 +14,11 @@ option(VIBRO_OPENMP "Parallelise the DEM step loop with OpenMP" ON)
 option(VIBRO_NATIVE "Compile with -march=native (not for CI or binaries shared between machines)" OFF)
 option(VIBRO_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(VIBRO_TESTS "Build the test suite" ON)
+# The two verification binaries the workflow's LAMMPS cross-check runs (config crosscheck.tests:
+# build/tests/lammps_two_body_test, lammps_shaken_bed_test; target vibro_crosscheck), built also
+# with VIBRO_TESTS=OFF when GoogleTest is found. Without them the workflow reports them "not
+# built" (rules/crosscheck_report.smk, docs/install.md).
+option(VIBRO_CROSSCHECK "Build the cross-check binaries even with VIBRO_TESTS=OFF (needs GoogleTest)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -57,5 +62,16 @@ if(VIBRO_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(VIBRO_CROSSCHECK)
+  find_package(GTest)
+  if(GTest_FOUND)
+    add_subdirectory(tests)   # only the cross-check binaries (tests/CMakeLists.txt)
+  else()
+    message(WARNING "vibro: GoogleTest not found, so the cross-check binaries "
+            "(lammps_two_body_test, lammps_shaken_bed_test) are not built; the workflow's "
+            "LAMMPS cross-check will report them as not built. Install GoogleTest (Spack "
+            "googletest, conda-forge gtest) or configure with -DVIBRO_CROSSCHECK=OFF "
+            "(docs/install.md).")
+  endif()
 endif()
 add_subdirectory(bench)

@@ -1,20 +1,37 @@
 # One GoogleTest executable per test file; the folder gives the ctest label.
 include(GoogleTest)
 include(${CMAKE_SOURCE_DIR}/cmake/sanitize.cmake)
+function(vibro_add_test_executable src libs)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main vibro_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE VIBRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             VIBRO_BINARY="$<TARGET_FILE:vibro>")
+  add_dependencies(${name} vibro)
+endfunction()
 function(vibro_add_test_dir dir label libs)
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main vibro_warnings)
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${name} PRIVATE VIBRO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                               VIBRO_BINARY="$<TARGET_FILE:vibro>")
-    add_dependencies(${name} vibro)
+    vibro_add_test_executable(${src} "${libs}")
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
                          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endforeach()
 endfunction()
+
+# The workflow's LAMMPS cross-check runs these two (config crosscheck.tests, as build/tests/NAME);
+# target vibro_crosscheck builds just them. With VIBRO_TESTS=OFF and VIBRO_CROSSCHECK=ON
+# (CMakeLists.txt) they are all this folder builds: no ctest, no test discovery.
+set(VIBRO_CROSSCHECK_BINARIES lammps_two_body_test lammps_shaken_bed_test)
+if(NOT VIBRO_TESTS)
+  foreach(name ${VIBRO_CROSSCHECK_BINARIES})
+    vibro_add_test_executable(${CMAKE_CURRENT_SOURCE_DIR}/verification/${name}.cpp vibro_dem)
+  endforeach()
+  add_custom_target(vibro_crosscheck)
+  add_dependencies(vibro_crosscheck ${VIBRO_CROSSCHECK_BINARIES})
+  return()
+endif()
 
 # tests/unit mirrors src/: tests/unit/<layer>/<file>_test.cpp tests src/<layer>/<file>.
 # The two-block tests link only the two-block library (it does not need the DEM engine).
@@ -26,6 +43,8 @@ foreach(layer core state geometry motion contact neighbor bodies engine io confi
   endif()
 endforeach()
 vibro_add_test_dir(verification verification vibro_dem)
+add_custom_target(vibro_crosscheck)
+add_dependencies(vibro_crosscheck ${VIBRO_CROSSCHECK_BINARIES})
 
 # Live LAMMPS reruns: only when lmp is installed.
 find_program(LMP_EXECUTABLE lmp)

@@ -5,7 +5,34 @@
 # rules/lammps.smk); their content digest is a parameter instead, so regenerated references
 # rerun the binaries. The binaries are ancient() inputs with their digest as a parameter
 # (see file_digest and tree_digest in common.smk).
+#
+# A build without the binaries (configured with -DVIBRO_CROSSCHECK=OFF, or without GoogleTest;
+# docs/install.md) still makes `all`: a binary that is not there when the workflow starts is
+# "not built". Its cases are left out of the table (a table with none has its header only), the
+# figure is made only when some binary is built, the report names the binaries that were not
+# (rules/paper.smk passes CROSSCHECK_NOT_BUILT), and the plan says so before anything runs.
+# Building them later changes this rule's inputs, so the next run remakes the table.
 CROSSCHECK_TESTS = config["crosscheck"]["tests"]
+CROSSCHECK_BUILT = {k: p for k, p in sorted(CROSSCHECK_TESTS.items()) if os.path.isfile(p)}
+CROSSCHECK_NOT_BUILT = {k: p for k, p in sorted(CROSSCHECK_TESTS.items())
+                        if k not in CROSSCHECK_BUILT}
+CROSSCHECK_FIGURE = bool(CROSSCHECK_BUILT)
+CROSSCHECK_COLUMNS = "case,quantity,deviation,tolerance,unit,within_tolerance,test_passed,detail"
+CROSSCHECK_NOTE = (
+    "crosscheck: not built, left out of the LAMMPS cross-check (table, figure, report): "
+    + ", ".join(CROSSCHECK_NOT_BUILT.values())
+    + "; configure with -DVIBRO_CROSSCHECK=ON (needs GoogleTest), build, and rerun"
+    " (docs/install.md)") if CROSSCHECK_NOT_BUILT else ""
+_CROSSCHECK_SHOWN = []
+
+from snakemake.logging import logger as _xc_logger  # noqa: E402
+
+# Says which binaries are not built, once, where Snakemake reports its job stats (a dry run too),
+# as rules/plan.smk prints the plan (a lambda: no functions beside rules, `snakemake --lint`).
+_xc_logger.log_handler.append(
+    lambda msg: _CROSSCHECK_SHOWN.append(print(CROSSCHECK_NOTE, file=sys.stderr))
+    if (CROSSCHECK_NOTE and not _CROSSCHECK_SHOWN and msg.get("level") == "run_info"
+        and str(msg.get("msg", "")).startswith("Job stats")) else None)
 
 
 localrules: crosscheck_table, crosscheck_figure, crosscheck_report
@@ -27,7 +54,7 @@ rule crosscheck_test:
         references=tree_digest("reference/lammps"),
         binary_sha256=lambda w: file_digest(CROSSCHECK_TESTS[w.kind]),
     wildcard_constraints:
-        kind="|".join(sorted(CROSSCHECK_TESTS)),
+        kind="|".join(CROSSCHECK_BUILT) or "(?!)",   # none built: no job matches
     threads: 1
     resources:
         runtime=10,
@@ -38,8 +65,9 @@ rule crosscheck_test:
 
 
 rule crosscheck_table:
+    """The deviations of the binaries that are built; with none, the header only."""
     input:
-        runs=expand(f"{RES}/crosscheck/{{kind}}.{{ext}}", kind=sorted(CROSSCHECK_TESTS),
+        runs=expand(f"{RES}/crosscheck/{{kind}}.{{ext}}", kind=sorted(CROSSCHECK_BUILT),
                     ext=["txt", "json"]),
         script="workflow/scripts/crosscheck_table.py",
         lib=lib_modules("workflow/scripts/crosscheck_table.py"),
@@ -50,9 +78,17 @@ rule crosscheck_table:
     params:
         py=unrecorded(PY),
         runs=words(f"{k}:{RES}/crosscheck/{k}.txt:{RES}/crosscheck/{k}.json"
-                      for k in sorted(CROSSCHECK_TESTS)),
+                      for k in sorted(CROSSCHECK_BUILT)),
+        # Which binaries were built is a rerun trigger: building one later remakes the table.
+        not_built=" ".join(sorted(CROSSCHECK_NOT_BUILT)) or "none",
+        note=CROSSCHECK_NOTE or "crosscheck: every binary built",
+        header=CROSSCHECK_COLUMNS,
     shell:
-        "{params.py:q} {input.script:q} --out {output:q} {params.runs} 2> {log:q}"
+        "echo {params.note:q} > {log:q} && "
+        + ("{params.py:q} {input.script:q} --out {output:q} {params.runs} 2>> {log:q}"
+           if CROSSCHECK_BUILT else
+           "(echo {params.header:q} > {output:q}.partial && mv {output:q}.partial {output:q})"
+           " 2>> {log:q}")
 
 
 rule crosscheck_figure:
@@ -72,7 +108,7 @@ rule crosscheck_figure:
 
 
 rule crosscheck_report:
-    """Target: the deviation table and its figure."""
+    """Target: the deviation table and its figure (the figure only when a binary is built)."""
     input:
         rules.crosscheck_table.output,
-        rules.crosscheck_figure.output,
+        rules.crosscheck_figure.output if CROSSCHECK_FIGURE else [],
