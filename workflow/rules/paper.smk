@@ -1,5 +1,6 @@
 # The report: paper/report.tex with its generated parts (results/<scale>/report/generated/*.tex,
-# written by scripts/report_inputs.py from this scale's tables) and this scale's figures, built
+# written by scripts/report_inputs.py from this scale's tables, and its parameters from the
+# runs, job configs and packing records of this scale) and this scale's figures, built
 # with pdflatex in results/<scale>/report/ into results/<scale>/report/report.pdf
 # (scripts/build_pdf.py: temporary folder, atomic move, log on failure). Each scale has its own
 # report folder, so a smoke report never touches the quick one.
@@ -79,16 +80,30 @@ REPORT_FIGURES = [
 ]
 REPORT_FIGURE_WIDTH = {"fig9_twoblock_schematic": 0.45, "fig2_apparatus": 0.6,
                        "fig3_eta_gamma": 1.0}  # else 0.85 (Fig. 3: three panels in a row)
-REPORT_AVAILABLE = {"convergence_seed": REPORT_HAS_CONVERGENCE}
+# The cross-check figure exists only when a verification binary is built
+# (CROSSCHECK_FIGURE, rules/crosscheck_report.smk).
+REPORT_AVAILABLE = {"convergence_seed": REPORT_HAS_CONVERGENCE,
+                    "crosscheck_lammps": CROSSCHECK_FIGURE}
 REPORT_ACTIVE = [name for name, dem, _ in REPORT_FIGURES
                  if (config["dem"]["enabled"] or not dem) and REPORT_AVAILABLE.get(name, True)]
 REPORT_FIGURE_PDFS = [f"{FIG}/{n}.pdf" for n in REPORT_ACTIVE]
 REPORT_FIGURE_SIDECARS = [f"{FIG}/{n}.json" for n in REPORT_ACTIVE]
 REPORT_GENERATED = expand(f"{REPORT}/generated/{{part}}.tex",
-                          part=["macros", "parameters", "grids", "claims", "crosscheck", "speed",
-                                "cost", "figures", "packings", "convergence"])
+                          part=["macros", "parameters", "preparation", "grids", "claims",
+                                "crosscheck", "speed", "cost", "figures", "packings",
+                                "convergence"])
 REPORT_RUN_TABLES = ([f"{RES}/tables/{s}_runs.csv" for s in sorted(config["dem"]["studies"])]
                      if config["dem"]["enabled"] else [])
+# What ran, for the parameters of the text and of Table 1 (lib/ran_parameters.py): every study
+# run (its /parameters, and its job config for the walls' friction) and the records of the
+# packings they started from (PACKING.csv.geometry.yaml: the preparation, pack_overrides
+# included). reference/parameters.yaml gives the reference values shown beside them.
+REPORT_POINTS = all_points(DEM) if config["dem"]["enabled"] else []
+REPORT_RUNS = [dem_run_file(pt) for pt in REPORT_POINTS]
+REPORT_RUN_ITEMS = [f"{pt['variant']}={dem_run_file(pt)}" for pt in REPORT_POINTS]  # VARIANT=RUN
+REPORT_RUN_CONFIGS = [dem_run_file(pt, "yaml") for pt in REPORT_POINTS]
+REPORT_PACKING_RECORDS = ([f"{RES}/dem/packings/{k}_p{p}_s{s}.csv.geometry.yaml"
+                           for k, p, s in packings(DEM)] if config["dem"]["enabled"] else [])
 REPORT_CONVERGENCE_USED = (REPORT_CONVERGENCE_FILES if config["dem"]["enabled"]
                            and REPORT_HAS_CONVERGENCE else {})
 # Every figure of the list, for report_inputs.py (one shell word of JSON).
@@ -111,6 +126,9 @@ rule report_inputs:
         runs=REPORT_RUN_TABLES,
         convergence=[f for files in REPORT_CONVERGENCE_USED.values() for f in files],
         parameters="reference/parameters.yaml",
+        dem_runs=REPORT_RUNS,
+        dem_configs=REPORT_RUN_CONFIGS,
+        packing_records=REPORT_PACKING_RECORDS,
         twoblock=expand(f"{RES}/twoblock/{{job}}.yaml", job=sorted(TWOBLOCK)),
         sidecars=REPORT_FIGURE_SIDECARS,
         script="workflow/scripts/report_inputs.py",
@@ -124,12 +142,16 @@ rule report_inputs:
         report=unrecorded(REPORT),
         figures=REPORT_FIGURES_JSON,
         section=json_arg({"scale": SCALE, "dem": config["dem"], "report": config.get("report", {}),
-                          "experiment": config.get("experiment", {})}),
+                          "experiment": config.get("experiment", {}),
+                          "crosscheck_not_built": CROSSCHECK_NOT_BUILT}),
         speed=f"--speed {shlex.quote(SPEED_CSV)}" if SPEED_TABLE else "",
         cost=(f"--cost {shlex.quote(f'{RES}/cost/scales.csv')}" if config["dem"]["enabled"]
               else ""),
         twoblock=words(f"{j}={RES}/twoblock/{j}.yaml" for j in sorted(TWOBLOCK)),
         packings=(f"--packings {words(REPORT_RUN_TABLES)}" if REPORT_RUN_TABLES else ""),
+        runs=f"--runs {words(REPORT_RUN_ITEMS)}" if REPORT_RUN_ITEMS else "",
+        packs=(f"--packing-records {words(REPORT_PACKING_RECORDS)}"
+               if REPORT_PACKING_RECORDS else ""),
         convergence=(f"--convergence-table {words(REPORT_CONVERGENCE_USED['table'])}"
                      f" --convergence-answers {words(REPORT_CONVERGENCE_USED['answers'])}"
                      if REPORT_CONVERGENCE_USED else ""),
@@ -138,7 +160,8 @@ rule report_inputs:
         " --tex-dir {params.report:q} --claims {input.claims:q} --crosscheck {input.crosscheck:q}"
         " {params.speed} {params.cost} --parameters {input.parameters:q}"
         " --figures {params.figures} --section {params.section} {params.packings}"
-        " {params.convergence} --twoblock {params.twoblock} 2> {log:q}"
+        " {params.convergence} --twoblock {params.twoblock} {params.runs} {params.packs}"
+        " 2> {log:q}"
 
 
 rule paper:

@@ -4,11 +4,16 @@ the workflow's tables, so that every number in the report comes from a file the 
     report_inputs.py --outdir results/S/report/generated --tex-dir results/S/report
         --claims CLAIMS.csv --crosscheck TABLE.csv [--speed SPEED.csv]
         --parameters reference/parameters.yaml --figures FIGURES.json --section SECTION.json
-        --twoblock JOB=CONFIG.yaml ...
+        --twoblock JOB=CONFIG.yaml ... [--runs VARIANT=RUN.h5 ...]
+        [--packing-records PACKING.csv.geometry.yaml ...]
 
 Writes macros.tex (\\vbdef{name}{value} lines and the \\ifvb... switches), parameters.tex,
-grids.tex, claims.tex, crosscheck.tex, speed.tex, cost.tex, packings.tex, convergence.tex and
-figures.tex (\\vbfigdef{name}{...}).
+preparation.tex, grids.tex, claims.tex, crosscheck.tex, speed.tex, cost.tex, packings.tex,
+convergence.tex and figures.tex (\\vbfigdef{name}{...}).
+The parameters of the text and of Table 1 are the ones that ran (lib/ran_parameters.py: the
+study runs' /parameters and job configs, the packings' records, the two-block job configs);
+reference/parameters.yaml gives each row's meaning, unit, source and the reference value shown
+beside them.
 Text from the tables is escaped for LaTeX; captions come from rules/paper.smk and are LaTeX.
 The tables and macros are built in lib/report.py (LaTeX helpers in lib/latex.py); this script
 reads the inputs and writes the files.
@@ -21,14 +26,14 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from lib import parameters
+from lib import parameters, ran_parameters, runfile
 from lib.latex import escape, number
 from lib.report import (CLAIMS_COLUMNS, CONV_ANSWER_COLUMNS, CONV_TABLE_COLUMNS,
                         CROSSCHECK_COLUMNS, SPEED_COLUMNS, check_scales, claims_tex,
                         convergence_macros, convergence_tex, cost_tex, crosscheck_summary,
                         crosscheck_tex, figures_tex, grids_tex, macros_tex, packings_table,
-                        packings_tex, parameter_macros, parameters_tex, read_table, speed_tex,
-                        value_range)
+                        packings_tex, parameter_macros, parameters_tex, preparation_tex,
+                        read_table, speed_tex, value_range)
 from lib.wfio import git_describe, write_text_atomic
 
 COST_COLUMNS = ["scale", "runs", "packings", "steps_per_run", "core_hours", "wall_hours_2_cores",
@@ -46,17 +51,33 @@ def parse_args(argv):
     p.add_argument("--parameters", required=True)
     p.add_argument("--figures", required=True,
                    help="JSON list of {name, caption, active, pdf, sidecar}")
-    p.add_argument("--section", required=True, help="JSON: scale, dem, report, experiment")
+    p.add_argument("--section", required=True,
+                   help="JSON: scale, dem, report, experiment and crosscheck_not_built {kind: "
+                        "binary} (the verification binaries this build of vibro lacks)")
     p.add_argument("--packings", nargs="+", default=[], metavar="RUNS.csv",
                    help="the scale's *_runs.csv tables (the packings' solid fraction, heights)")
     p.add_argument("--convergence-table", nargs="+", default=None,
                    help="the convergence study's table.csv (one per part of a study run in parts)")
     p.add_argument("--convergence-answers", nargs="+", default=None, help="its answers.csv")
     p.add_argument("--twoblock", nargs="*", default=[], metavar="JOB=CONFIG")
+    p.add_argument("--runs", nargs="*", default=[], metavar="VARIANT=RUN.h5",
+                   help="the study runs (their /parameters and job configs RUN.yaml)")
+    p.add_argument("--packing-records", nargs="*", default=[], metavar="PACKING.geometry.yaml",
+                   help="the records of the packings the runs started from")
     return p.parse_args(argv)
 
 
-def read_inputs(a):
+def _pairs(items, what):
+    out = []
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key or not value:
+            raise SystemExit(f"report_inputs: {what} {item!r} is not NAME=PATH")
+        out.append((key, value))
+    return out
+
+
+def read_inputs(a, section):
     """The report's inputs as tables: {rows (parameters), claims, xc (cross-check), xs (its
     summary), speed, cost, twoblock {job: config}, packs, conv, conv_answers}; None for the
     optional ones not given."""
@@ -67,9 +88,14 @@ def read_inputs(a):
     d["speed"] = read_table(a.speed, SPEED_COLUMNS, "speed against error") if a.speed else None
     d["cost"] = read_table(a.cost, COST_COLUMNS, "cost of the scales") if a.cost else None
     d["twoblock"] = {}
-    for item in a.twoblock:
-        job, _, path = item.partition("=")
+    for job, path in _pairs(a.twoblock, "--twoblock"):
         d["twoblock"][job] = yaml.safe_load(Path(path).read_text())
+    try:
+        d["ran"] = ran_parameters.read(_pairs(a.runs, "--runs"), a.packing_records, d["twoblock"])
+        d["ranvals"] = ran_parameters.row_values(d["rows"], d["ran"])
+    except (ran_parameters.RanError, runfile.RunFileDigestError, KeyError) as e:
+        raise SystemExit(f"report_inputs: {e}")
+    d["not_built"] = sorted((section.get("crosscheck_not_built") or {}).items())
     d["packs"] = packings_table(a.packings) if a.packings else None
     if (a.convergence_table is None) != (a.convergence_answers is None):
         raise SystemExit("report_inputs: --convergence-table and --convergence-answers go together")
@@ -99,7 +125,7 @@ def macro_values(d, scale, dem):
     """The \\vbdef values of macros.tex, in order."""
     claims, xc, xs = d["claims"], d["xc"], d["xs"]
     counts = claims["verdict"].value_counts()
-    two_body = xc[~xc["case"].str.startswith(("shaken_bed", "energy"))]
+    two_body = xc[~xc["case"].astype(str).str.startswith(("shaken_bed", "energy"))]
     values = [("scale", escape(scale)), ("git", escape(git_describe())),
               ("claims:total", str(len(claims))),
               ("claims:holds", str(int(counts.get("holds", 0)))),
@@ -110,10 +136,15 @@ def macro_values(d, scale, dem):
               ("xc:passed", str(int(xs["passed"].sum()))),
               ("xc:twobody:max", number(float(two_body["deviation"].max()), 2)
                if len(two_body) else "--"),
-              ("dem:dt", number(dem.get("time", {}).get("dt", float("nan")))),
-              ("dem:transient", number(dem.get("time", {}).get("transient", float("nan")))),
-              ("dem:measure", number(dem.get("time", {}).get("measure", float("nan"))))]
-    values += parameter_macros(d["rows"])
+              ("xc:notbuilt", ", ".join(r"\texttt{" + escape(p) + "}"
+                                        for _, p in d["not_built"]) or "--")]
+    # The windows and time step of the text: those the runs ran with.
+    ran, t = d["ran"], dem.get("time", {})
+    values += [(f"dem:{name}", ran_parameters.window_text(ran, f"time.{name}", t.get(name)))
+               for name in ("dt", "transient", "measure")]
+    values += [("dem:runs", str(len(ran["runs"]))), ("packing:records", str(len(ran["packings"]))),
+               ("lid:members", ran_parameters.lid_members(ran) or "--")]
+    values += parameter_macros(d["rows"], d["ranvals"])
     if d["cost"] is not None:
         values += cost_macros(d["cost"])
     if d["packs"] is not None:
@@ -131,13 +162,16 @@ def report_files(d, scale, dem, figures, tex_dir):
                 "cost": cost is not None,
                 "costfast": cost is not None and "core_hours_fast" in cost.columns,
                 "smoke": scale == "smoke", "packings": packs is not None,
-                "convergence": conv is not None}
+                "convergence": conv is not None, "ran": bool(d["ran"]["runs"]),
+                "xcany": len(d["xc"]) > 0, "xcnotbuilt": bool(d["not_built"]),
+                "xcfigure": any(f["name"] == "crosscheck_lammps" and f["active"] for f in figures)}
     return {
         "macros.tex": macros_tex(macro_values(d, scale, dem), switches),
-        "parameters.tex": parameters_tex(d["rows"]),
+        "parameters.tex": parameters_tex(d["rows"], d["ranvals"]),
+        "preparation.tex": preparation_tex(d["ran"], dem.get("pack_overrides", {})),
         "grids.tex": grids_tex(d["twoblock"], dem.get("studies") if dem.get("enabled") else None),
         "claims.tex": claims_tex(d["claims"]),
-        "crosscheck.tex": crosscheck_tex(d["xs"]),
+        "crosscheck.tex": crosscheck_tex(d["xs"], d["not_built"]),
         "speed.tex": speed_tex(speed) if speed is not None else "% speed table not requested\n",
         "cost.tex": cost_tex(cost) if cost is not None else "% cost table not requested\n",
         "figures.tex": figures_tex(figures, tex_dir),
@@ -154,7 +188,7 @@ def main(argv=None):
     scale = section["scale"]
     dem = section.get("dem", {})
     check_scales(figures, scale)
-    files = report_files(read_inputs(a), scale, dem, figures, a.tex_dir)
+    files = report_files(read_inputs(a, section), scale, dem, figures, a.tex_dir)
     out = Path(a.outdir)
     for name, text in files.items():
         write_text_atomic(out / name, text)

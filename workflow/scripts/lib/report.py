@@ -25,27 +25,163 @@ def read_table(path, columns, what):
     return df
 
 
-def parameters_tex(rows):
+def parameters_tex(rows, ran):
+    """Table 1: per row of reference/parameters.yaml the value that ran (lib/ran_parameters:
+    the runs' /parameters, the packings' records, the two-block job configs; bold where it is
+    not the reference value, -- where no job of this build has the row) beside the reference
+    value (the seed's, or our choice, marked assumed)."""
     body = []
     group = None
     for r in rows:
         g = escape(r["group"]) if r["group"] != group else ""
         group = r["group"]
         src = r"\textit{assumed}" if r["source"] == "assumed" else "seed"
-        key = r"\texttt{" + escape(r["key"]).replace(".", r".\allowbreak{}") + "}"
-        body.append([g, key, number(r["value"]), unit(r["unit"]), escape(r["meaning"]), src])
-    return longtable(f"l{RAGGED}p{{0.25\\linewidth}}ll{RAGGED}p{{0.30\\linewidth}}l",
-                     ["group", "key", "value", "unit", "meaning", "source"], body,
-                     r"\vbcaptionparameters", "tab:parameters")
+        key = r"\texttt{" + escape(r["key"]).replace(".", r".\allowbreak{}").replace(
+            r"\_", r"\_\allowbreak{}") + "}"
+        got = ran[r["key"]]
+        cell = got["text"] or "--"
+        if got["differs"]:
+            cell = r"\textbf{" + cell + "}"
+        body.append([g, key, cell, number(r["value"]), unit(r["unit"]), escape(r["meaning"]), src])
+    return longtable(f"l{RAGGED}p{{0.17\\linewidth}}{RAGGED}p{{0.18\\linewidth}}l"
+                     f"l{RAGGED}p{{0.17\\linewidth}}l",
+                     ["group", "key", "this build ran", "reference", "unit", "meaning", "source"],
+                     body, r"\vbcaptionparameters", "tab:parameters")
 
 
-def parameter_macros(rows):
+def parameter_macros(rows, ran):
+    """\\vb{par:KEY}: the value that ran, with its unit (the reference value where no job of
+    this build has the row: a build without DEM runs); \\vb{ref:KEY}: the reference value."""
     out = []
     for r in rows:
         u = unit(r["unit"])
-        val = number(r["value"]) + ("" if u == "--" else "~" + u)
-        out.append((f"par:{r['key']}", val))
+        tail = "" if u == "--" else "~" + u
+        ref = number(r["value"]) + tail
+        got = ran[r["key"]]["text"]
+        out.append((f"par:{r['key']}", got + tail if got else ref))
+        out.append((f"ref:{r['key']}", ref))
     return out
+
+
+def _mm(metres):
+    return f"{number(float(metres) * 1e3)}~mm"
+
+
+def _s(seconds):
+    return f"{number(float(seconds))}~s"
+
+
+def _hz(hz):
+    return f"{number(float(hz))}~Hz"
+
+
+def preparation_sentence(prep):
+    """The preparation one packing record (`prepared_with`, flat keys) says its bed was made
+    with, as one LaTeX sentence (the phases of docs/packing.md)."""
+    g = prep.get
+    if g("insertion.kind", "random") == "lattice":
+        start = ("The grains are placed on the nodes of a simple cubic lattice (spacing "
+                 f"{_mm(g('insertion.spacing'))}) above the funnel and fall")
+    else:
+        start = "The grains are placed at random without overlap above the funnel and fall"
+    amp, dur, taper = (float(g(f"pour_shake.{k}", 0) or 0)
+                       for k in ("amplitude", "duration", "taper"))
+    if amp > 0 and (dur > 0 or taper > 0):
+        how = [f"at full amplitude for {_s(dur)}"] if dur > 0 else []
+        if taper > 0:
+            how.append(f"then with an amplitude stepping down to zero over {_s(taper)}")
+        start += (", while the container is shaken vertically (the shaken pour: amplitude "
+                  f"{_mm(amp)}, {_hz(g('pour_shake.frequency'))}) " + ", ".join(how))
+    parts = [start + ";", f"they settle for {_s(g('settle_time', 0))} with the walls at rest,"]
+    c_amp, c_time = float(g("compact.amplitude", 0) or 0), float(g("compact.time", 0) or 0)
+    if c_amp > 0 and c_time > 0:
+        parts.append(f"are compacted by a strong shaking (amplitude {_mm(c_amp)}, "
+                     f"{_hz(g('compact.frequency'))}, for {_s(c_time)}, a whole number of "
+                     "periods),")
+    else:
+        parts.append("are not shaken again after the pour (no compaction phase),")
+    parts.append(f"rest for {_s(g('rest_time', 0))} and receive the lid, which settles for "
+                 f"{_s(g('lid_settle_time', 0))}.")
+    return " ".join(parts)
+
+
+_PREP_SKIP = ("pressure",)
+
+
+def _prep_key(pk):
+    return tuple(sorted((k, str(v)) for k, v in pk["prepared"].items() if k not in _PREP_SKIP))
+
+
+def _base_differences(pk, runs):
+    """(key, recorded, base) where the packing's record differs from the scene.prepare the runs
+    that started from it carry in their /parameters (the base config's preparation, which a run
+    from a packing does not use)."""
+    mine = [r for r in runs if r["packing"] is not None and r["packing"]["path"] == pk["path"]]
+    if not mine:
+        return []
+    params = mine[0]["params"]
+    out = []
+    for k, v in sorted(pk["prepared"].items()):
+        base = params.get(f"scene.prepare.{k}")
+        if k in _PREP_SKIP or base is None:
+            continue
+        try:
+            same = f"{float(v):.12g}" == f"{float(base):.12g}"
+        except (TypeError, ValueError):
+            same = str(v) == str(base)
+        if not same:
+            out.append((k, v, base))
+    return out
+
+
+def preparation_tex(ran, pack_overrides):
+    """The report's paragraph on the preparation of the bed, from the packings' records: one
+    sentence per distinct preparation (with the kinds of packing that had it), then where the
+    records differ from the base config's preparation and which keys the scale's
+    dem.pack_overrides set."""
+    packs = ran["packings"]
+    if not packs:
+        return ("% no DEM runs\nA packing is prepared before each measurement (no DEM job ran in "
+                "this build; docs/packing.md describes the phases).\n")
+    groups = {}
+    for pk in packs:
+        groups.setdefault(_prep_key(pk), []).append(pk)
+    lines = ["% generated by workflow/scripts/report_inputs.py from the packings' records"
+             " (PACKING.csv.geometry.yaml, prepared_with); do not edit",
+             f"A packing is prepared before each measurement. The {len(packs)} packings the runs "
+             "of this build started from record how they were made (their "
+             r"\texttt{.geometry.yaml} sidecars, section \texttt{prepared\_with}):"]
+    for members in groups.values():
+        kinds = sorted({pk["kind"] for pk in members})
+        pressures = sorted({float(pk["prepared"]["pressure"]) for pk in members
+                            if pk["prepared"].get("pressure") is not None}
+                           | {float(pk["pressure"]) for pk in members
+                              if pk.get("pressure") is not None})
+        if len(groups) > 1:
+            lines.append(f"Packings of kind {escape(', '.join(kinds))} ({len(members)}):")
+        lines.append(preparation_sentence(members[0]["prepared"]))
+        if pressures:
+            lines.append("Each packing's lid weighs what the pressure of its runs asks ("
+                         + ", ".join(number(p) for p in pressures) + "~Pa).")
+    diffs = {}
+    for pk in packs:
+        for k, v, base in _base_differences(pk, ran["runs"]):
+            diffs.setdefault(k, (v, base))
+    over = sorted((pack_overrides or {}).keys())
+    if over:
+        lines.append(r"This is the scale's own preparation: its config sets \texttt{dem.pack\_"
+                     r"overrides} (" + ", ".join(r"\texttt{" + escape(k) + "}" for k in over)
+                     + ") in every packing's job, over the base configuration.")
+    if diffs:
+        lines.append("Where the records differ from the base configuration's preparation (which "
+                     r"the runs' own \texttt{/parameters} carry, unused by a run that starts "
+                     "from a packing): " + "; ".join(
+                         rf"\texttt{{{escape(k)}}} {number(v)} (base {number(b)})"
+                         for k, (v, b) in sorted(diffs.items())) + ".")
+    elif not over:
+        lines.append(r"They are the base configuration's preparation (the scale sets no "
+                     r"\texttt{dem.pack\_overrides}).")
+    return "\n".join(lines) + "\n"
 
 
 def claims_tex(df):
@@ -63,6 +199,9 @@ def claims_tex(df):
 
 def crosscheck_summary(df):
     """One row per case: the quantity with the largest deviation relative to its tolerance."""
+    if df.empty:   # no verification binary was built (see crosscheck_tex)
+        return pd.DataFrame(columns=["case", "n", "quantity", "deviation", "tolerance", "unit",
+                                     "within", "passed"])
     df = df.copy()
     df["ratio"] = df["deviation"].abs() / df["tolerance"]
     out = []
@@ -79,10 +218,15 @@ def _yes(flag):
     return "yes" if flag else r"\textbf{no}"
 
 
-def crosscheck_tex(summary):
+def crosscheck_tex(summary, not_built=()):
+    """One row per case; then one per verification binary this build of vibro lacks
+    (`not_built`: (kind, path); rules/crosscheck_report.smk leaves them out of the table)."""
     rows = [[escape(r.case), str(r.n), escape(r.quantity), number(float(r.deviation), 2),
              number(float(r.tolerance), 2), unit(r.unit), _yes(r.within), _yes(r.passed)]
             for r in summary.itertuples()]
+    rows += [[escape(kind), r"\multicolumn{7}{l}{\textbf{not built}: \texttt{"
+              + escape(path) + "} (configure with \\texttt{-DVIBRO\\_CROSSCHECK=ON}; "
+              "docs/install.md)}"] for kind, path in not_built]
     return tabular("lrlrrlcc", ["case", "n", "closest to tolerance", "deviation",
                                 "tolerance", "unit", "within", "passed"], rows)
 
