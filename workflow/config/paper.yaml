@@ -107,3 +107,27 @@ convergence:
     # 0.569 for two seeds, so beyond 4 s the gain is within the seed-to-seed spread).
     loose: {pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0, taper: 0.0}}
     compacted: {pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}}
+
+# The seed-window study (issue 21, item 5; rules/seed_windows.smk, target `seed_windows`;
+# reference/seed_windows/README.md): ordinary paper-scale DEM runs (dem.time 13 + 33 s, the
+# compacted packings of dem.pack_overrides, seeds 1..3) at the points below, with and without the
+# vane; the target's tables (runs, points, seeds against their errors, alpha, claims) from them.
+# A point both parts name is one point, run once (24 + 96 runs listed, 108 distinct).
+seed_windows:
+  variants: [vane, novane]
+  seeds: 3
+  # true (or --config 'seed_windows={complete_only: true}'): the tables from the runs complete
+  # now (RUN.h5 and RUN.h5.sha256, no .ckpt/.lock/.spool beside it), so a partial table can be
+  # made while the study runs; false: every run is an input (rules/dem.smk makes the missing).
+  complete_only: false
+  # runs_root: the results/<scale> folder the runs are read from (default: this scale's,
+  # results/paper); another one only with complete_only (its runs are never made here).
+  parts:
+    # (a) the convergence study extended to Gamma < 1 and p != 92 Pa: [A m, f Hz, p Pa]
+    convergence:
+      points: [[26.0e-6, 50, 92], [58.0e-6, 30, 92], [26.0e-6, 400, 924], [58.0e-6, 400, 31]]
+    # (b) the Figure 4(d) set: vane runs and their no-vane twins
+    fig4d:
+      amplitudes_m: [26.0e-6, 58.0e-6]
+      frequencies_Hz: [200, 400, 700, 1000]
+      pressures_Pa: [31, 924]

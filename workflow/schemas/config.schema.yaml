@@ -319,6 +319,52 @@ properties:
           omega: {$ref: "#/definitions/positive_number"}
           lid_z: {$ref: "#/definitions/positive_number"}
 
+  seed_windows:
+    description: >-
+      The seed-window study (rules/seed_windows.smk, target `seed_windows`;
+      reference/seed_windows/README.md): paper-scale DEM runs of the scale's dem section at the
+      parts' points, with and without the vane, and the tables made from them.
+    type: object
+    additionalProperties: false
+    required: [parts]
+    properties:
+      variants:
+        type: array
+        minItems: 1
+        items: {enum: [vane, novane]}
+        default: [vane, novane]
+      seeds: {type: integer, minimum: 1, default: 3}
+      complete_only:
+        enum: [true, false, "true", "false"]
+        default: false
+        description: >-
+          the tables from the runs complete now (RUN.h5 and its .sha256, no .ckpt, .lock or
+          .spool beside it) instead of every run (--config 'seed_windows={complete_only: true}')
+      runs_root:
+        $ref: "#/definitions/path"
+        description: >-
+          the results/<scale> folder whose dem/runs/ the runs are read from (default: this
+          scale's); another folder only with complete_only: its runs are never made here
+      parts:
+        description: "name -> points [A m, f Hz, p Pa] and/or a grid (amplitudes x frequencies x pressures)"
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9]+$"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          properties:
+            points:
+              type: array
+              items: {type: array, minItems: 3, maxItems: 3, items: {$ref: "#/definitions/positive_number"}}
+            amplitudes_m: {$ref: "#/definitions/positive_list"}
+            frequencies_Hz: {$ref: "#/definitions/positive_list"}
+            pressures_Pa: {$ref: "#/definitions/positive_list"}
+          dependencies:
+            amplitudes_m: [frequencies_Hz, pressures_Pa]
+            frequencies_Hz: [amplitudes_m, pressures_Pa]
+            pressures_Pa: [amplitudes_m, frequencies_Hz]
+
   speed:
     description: speed against error (rules/speed.smk; docs/model.md, Speed against error)
     type: object
