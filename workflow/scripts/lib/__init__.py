@@ -22,6 +22,13 @@ Modules here import each other relatively (`from .wfio import ...`).
   dem_analysis   eta_min, collapse and power-law analysis of the DEM tables
   twoblock_analysis  mu_min and collapse metrics of the two-block tables
   convergence    the convergence study's arithmetic and tables
+  seed_windows   the study at the seed's windows: its runs, long tables, seeds against errors
+  sensitivity    the sensitivity study's variants and analysis (sensitivity_rules: its rules'
+                 helpers)
+  ran_parameters the parameters the scale's runs used, for the report (job configs, /parameters,
+                 packing records)
+  movie          frames of a run for a movie (make_movie.py, render_movie.py)
+  adaptive_window  the adaptive-window rule applied to a finished run's series
   claims         the checks of reference/claims.yaml
   crosscheck     parsing of the LAMMPS verification binaries' output
   speed          speed-against-error: the impact runs and the table
