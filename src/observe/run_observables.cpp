@@ -69,7 +69,8 @@ void RunObservables::sample(ObservableSink& out) {
     lid_load_checked_ = true;
     check_lid_load(
         lid_force_samples_ > 0 ? lid_force_sum_ / static_cast<double>(lid_force_samples_) : 0.0,
-        -lid_->weight_z(), lid_force_samples_, lid_->z(), lid_->vz(), t_measure_start_s_);
+        -lid_->weight_z(), static_cast<std::size_t>(lid_force_samples_), lid_->z(), lid_->vz(),
+        t_measure_start_s_);
   }
   double ke_t = 0.0, ke_r = 0.0;
   for (std::size_t i : grains_) {
@@ -168,7 +169,8 @@ std::vector<std::vector<double>> RunObservables::accumulator_samples() const {
 }
 
 void RunObservables::restore(const std::vector<std::vector<double>>& samples,
-                             double max_ledger_residual, const std::string& ckpt_path) {
+                             double max_ledger_residual, const std::string& ckpt_path,
+                             const std::optional<LidLoad>& lid_load) {
   if (samples.size() != kAverages) {
     throw InputError("checkpoint '" + ckpt_path + "' is corrupt: it has " +
                      std::to_string(samples.size()) + " accumulators, expected " +
@@ -176,6 +178,19 @@ void RunObservables::restore(const std::vector<std::vector<double>>& samples,
   }
   for (std::size_t a = 0; a < kAverages; ++a) averages_[a] = TimeAverage(samples[a]);
   max_ledger_residual_ = max_ledger_residual;
+  if (lid_load) {
+    if (!std::isfinite(lid_load->force_sum_n)) {
+      throw InputError("checkpoint '" + ckpt_path +
+                       "' is corrupt: the lid's load over the transient is not finite");
+    }
+    lid_force_sum_ = lid_load->force_sum_n;
+    lid_force_samples_ = lid_load->samples;
+  } else if (lid_ && !lid_load_checked_) {
+    std::cerr << "vibro dem: warning: checkpoint '" << ckpt_path
+              << "' was written by an older vibro (run state version 2, without the lid's load "
+                 "over the transient so far): the check that the lid carries its weight at t0 "
+                 "sees only the resumed part of the transient\n";
+  }
 }
 
 namespace {

@@ -45,9 +45,19 @@ class RunObservables {
   // For checkpoints: the accumulators' samples and the largest ledger residual so far.
   std::vector<std::vector<double>> accumulator_samples() const;
   double max_ledger_residual() const { return max_ledger_residual_; }
+  // The lid's contact force over the transient so far (its sum and sample count), which the
+  // check at t0 (check_lid_load) averages: a checkpoint carries it, so that a resumed run's
+  // check sees the whole transient, not only its own part of it.
+  struct LidLoad {
+    double force_sum_n = 0.0;
+    std::uint64_t samples = 0;
+  };
+  LidLoad lid_load() const { return {lid_force_sum_, lid_force_samples_}; }
   // From a checkpoint; InputError naming `ckpt_path` if the count of accumulators differs.
+  // `lid_load` absent (a checkpoint of an older vibro): the check at t0 sees only the resumed
+  // part of the transient, and a warning says so where that check is still to come.
   void restore(const std::vector<std::vector<double>>& samples, double max_ledger_residual,
-               const std::string& ckpt_path);
+               const std::string& ckpt_path, const std::optional<LidLoad>& lid_load);
 
   // The summary physics over the window into `v` (a value without enough samples is NaN and is
   // dropped by the caller).
@@ -70,10 +80,11 @@ class RunObservables {
   SanityLimits sanity_;
   // The vane's tip radius (its outermost member's distance from the axis plus its radius) [m].
   double vane_tip_radius_m_ = 0.0;
-  // The lid's contact force summed over the transient samples this process took, and whether the
-  // window's start was checked (check_lid_load) already.
+  // The lid's contact force summed over the transient's samples (a resumed run: from the
+  // checkpoint on, those before it included), and whether the window's start was checked
+  // (check_lid_load) already.
   double lid_force_sum_ = 0.0;
-  std::size_t lid_force_samples_ = 0;
+  std::uint64_t lid_force_samples_ = 0;
   bool lid_load_checked_ = false;
   std::array<TimeAverage, kAverages> averages_;
   double max_ledger_residual_ = 0.0;

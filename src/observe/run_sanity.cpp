@@ -97,7 +97,8 @@ void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, d
     s << "the lid does not rest on the grains when the measuring window starts (t0 = "
       << "time.transient = " << t0_s << " s): over the transient the grains carried a mean force "
       << mean_force_n << " N of its weight " << weight_n << " N (" << ratio
-      << ", expected at least " << kLidLoadMinRatio << "); the lid is at z = " << lid_z_m
+      << ", expected at least " << kLidLoadMinRatio << "; the mean of " << samples
+      << " samples from t = 0 s on); the lid is at z = " << lid_z_m
       << " m moving at vz = " << lid_vz_m_s
       << " m/s, still falling or bouncing, so the window would measure no confined bed: use a "
          "longer time.transient or scene.prepare.lid_settle_time (or a packing whose lid has "

@@ -42,12 +42,13 @@ void check_vane_speed(double omega_rad_s, double tip_radius_m, double max_impact
                       std::int64_t step, double t_s);
 
 // The lid must carry its weight before the window starts: `mean_force_n` is the mean contact force
-// on the lid over the transient [0, t0) (or the part of it this process saw), `weight_n` the lid's
-// weight M |g|. A ratio below kLidLoadMinRatio (a lid still falling onto, or bouncing off, the
-// bed) ends the run with RuntimeFailure naming the lid's z and velocity, the force and the weight.
-// Healthy runs: 0.88 .. 1.12 (examples/rheometer_short.yaml shortened to a 0.02 s transient, and
-// the smoke scale's 12 vane runs of workflow/config/smoke.yaml: A 14/58 um, f 50/150/400 Hz,
-// p 31/92 Pa, transient 0.02 s), so 0.5 leaves a wide margin both ways: a falling lid carries 0.
+// on the lid over the transient [0, t0) (`samples` observations; a resumed run's include those
+// before its checkpoint, run/run_state.hpp), `weight_n` the lid's weight M |g|. A ratio below
+// kLidLoadMinRatio (a lid still falling onto, or bouncing off, the bed) ends the run with
+// RuntimeFailure naming the lid's z and velocity, the force and the weight. Healthy runs: 0.88
+// .. 1.12 (examples/rheometer_short.yaml shortened to a 0.02 s transient, and the smoke scale's 12
+// vane runs of workflow/config/smoke.yaml: A 14/58 um, f 50/150/400 Hz, p 31/92 Pa, transient 0.02
+// s), so 0.5 leaves a wide margin both ways: a falling lid carries 0.
 constexpr double kLidLoadMinRatio = 0.5;
 void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, double lid_z_m,
                     double lid_vz_m_s, double t0_s);

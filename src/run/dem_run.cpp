@@ -215,7 +215,14 @@ void DemRun::start_output() {
   }
   output_.emplace(writer_ ? &*writer_ : nullptr, spool_ ? &*spool_ : nullptr);
   observables_.emplace(config_, scene_);
-  if (saved_) observables_->restore(saved_->averages, saved_->max_ledger_residual, ckpt_path_);
+  if (saved_) {
+    std::optional<observe::RunObservables::LidLoad> lid_load;
+    if (saved_->has_lid_load) {
+      lid_load =
+          observe::RunObservables::LidLoad{saved_->lid_force_sum_n, saved_->lid_force_samples};
+    }
+    observables_->restore(saved_->averages, saved_->max_ledger_residual, ckpt_path_, lid_load);
+  }
 }
 
 void DemRun::frame() {
@@ -242,6 +249,9 @@ void DemRun::write_checkpoint() {
   r.spool_hash = spool_->hash();
   r.max_ledger_residual = observables_->max_ledger_residual();
   r.averages = observables_->accumulator_samples();
+  const observe::RunObservables::LidLoad lid_load = observables_->lid_load();
+  r.lid_force_sum_n = lid_load.force_sum_n;
+  r.lid_force_samples = lid_load.samples;
   r.git_describe = kGitDescribe;
   r.inputs = inputs_;
   io::write_checkpoint(ckpt_path_, sim_->save_checkpoint(), io::fingerprint(config_.yaml_text),

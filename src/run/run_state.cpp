@@ -92,12 +92,22 @@ std::vector<unsigned char> encode_run_state(const RunState& r) {
     b.text(d.path);
     b.text(d.sha256);
   }
+  b.pod(r.lid_force_sum_n);
+  b.pod(r.lid_force_samples);
   return std::move(b.data);
 }
 
 RunState decode_run_state(const std::vector<unsigned char>& data, const std::string& path) {
   BytesReader b(data, path);
-  if (b.pod<std::uint32_t>() != kRunStateVersion) b.fail();
+  const auto version = b.pod<std::uint32_t>();
+  if (version < kOldestRunStateVersion || version > kRunStateVersion) {
+    // Version 1 (before the inputs' digests) and anything newer than this build.
+    throw InputError("checkpoint '" + path + "' holds a run state of version " +
+                     std::to_string(version) + ", expected " +
+                     std::to_string(kOldestRunStateVersion) + " to " +
+                     std::to_string(kRunStateVersion) +
+                     " (written by another vibro, or corrupt): start afresh without --resume");
+  }
   RunState r;
   r.yaml_text = b.text();
   const auto n = b.pod<std::uint64_t>();
@@ -123,6 +133,11 @@ RunState decode_run_state(const std::vector<unsigned char>& data, const std::str
     d.path = b.text();
     d.sha256 = b.text();
     r.inputs.push_back(std::move(d));
+  }
+  if (version >= 3) {
+    r.has_lid_load = true;
+    r.lid_force_sum_n = b.pod<double>();
+    r.lid_force_samples = b.pod<std::uint64_t>();
   }
   if (!b.done()) b.fail();
   return r;

@@ -12,7 +12,11 @@
 namespace vibro::run {
 
 // 2: the inputs' digests (run/input_digests.hpp) follow git_describe.
-constexpr std::uint32_t kRunStateVersion = 2;
+// 3: the lid's load over the transient so far (observe::RunObservables::LidLoad) follows them,
+//    so that a resumed run checks the lid over the whole transient (issue 24). A version 2
+//    checkpoint is still read: its run resumes, with that check on the resumed part only.
+constexpr std::uint32_t kRunStateVersion = 3;
+constexpr std::uint32_t kOldestRunStateVersion = 2;
 
 // What the DEM run adds to the engine's checkpoint: how to check that a resume continues the
 // same run, where its output stands, and the accumulators of /summary.
@@ -27,10 +31,17 @@ struct RunState {
       averages;  // samples of each observe::TimeAverage, in a fixed order
   std::string git_describe;
   std::vector<InputDigest> inputs;  // the inputs' SHA-256 when the run started
+  // Version 3: the lid's contact force summed over the transient's observations so far, and their
+  // count (absent when read from a version 2 checkpoint).
+  bool has_lid_load = false;
+  double lid_force_sum_n = 0.0;
+  std::uint64_t lid_force_samples = 0;
 };
 
 std::vector<unsigned char> encode_run_state(const RunState& r);
-// InputError naming `path` (the checkpoint) if `data` is not a run state of this version.
+// Writes version kRunStateVersion (the lid's load always: has_lid_load is ignored).
+// InputError naming `path` (the checkpoint) if `data` is not a run state of a version from
+// kOldestRunStateVersion to kRunStateVersion (another version is named as such).
 RunState decode_run_state(const std::vector<unsigned char>& data, const std::string& path);
 
 }  // namespace vibro::run

@@ -311,6 +311,12 @@ RheometerPacking prepare_packing(const config::DemConfig& c, const PrepareProgre
     add_vane(r, vane_probe, 0.0);
     obstacles = vane_probe.x;
   }
+  // A random pour fills the container up to its height: one from too high for dt is refused
+  // before its grid is allocated (check_dt below sees the lattice's own top layer).
+  if (!r.lattice_insertion) {
+    check_pour_height(c, r.container_height_m - r.radius_m, r.radius_m,
+                      sphere_mass(r.radius_m, r.density_kg_m3));
+  }
   ParticleState grains = r.lattice_insertion
                              ? lattice_positions(r, obstacles, r.vane_radius_m)
                              : pour_positions(r, c.seed, obstacles, r.vane_radius_m);

@@ -6,9 +6,12 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <string>
 #include <variant>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "engine/timestep_check.hpp"
@@ -73,22 +76,25 @@ namespace {
 // Free fall adds speed too (issue 24.4: grains released 20 m above the floor hit it at 20 m/s,
 // exit 0): sqrt(2 |g| h), h the highest grain's height (its underside) above the lowest floor (a
 // plane or disk facing up against gravity). Grains placed one by one (scene kind particles) may
-// not fall faster than time.max_impact_velocity; a shaken box's random insertion region is
-// checked for impacts at that speed instead (examples/shaken_bed.yaml inserts up to 12 cm high
-// and lands at 1.54 m/s, still resolved with margin). A rheometer's pour is exempt: its grains
-// land on the funnel and on each other, its first impacts are part of the preparation.
+// not fall faster than time.max_impact_velocity. A pour (the shaken box's random insertion, the
+// rheometer's pour above the funnel) lands at its fall speed by design (examples/shaken_bed.yaml
+// inserts up to 12 cm high and lands at 1.54 m/s, the rheometer's default pour 1.37 m/s): dt is
+// checked for impacts at that speed (plus the walls' speed while the rheometer pours shaken), and
+// a pour too high for dt is refused naming the key that sets its height. A rheometer's packing
+// is a settled bed: it does not fall.
 struct FreeFall {
   double speed_m_s = 0.0, height_m = 0.0, floor_m = 0.0;
   std::int64_t id = 0;
 };
 
-FreeFall free_fall(const config::DemConfig& c, const ParticleState& grains) {
+FreeFall free_fall(const config::DemConfig& c, const std::vector<Wall>& walls,
+                   const ParticleState& grains) {
   FreeFall f;
   const double g = c.gravity.norm();
-  if (c.kind == config::SceneKind::kRheometer || !(g > 0.0) || grains.size() == 0) return f;
+  if (!(g > 0.0) || grains.size() == 0) return f;
   const Vec3 up = -c.gravity / g;
   double floor = std::numeric_limits<double>::infinity();
-  for (const Wall& w : c.walls) {
+  for (const Wall& w : walls) {
     if (const auto* p = std::get_if<Plane>(&w.shape); p && p->normal.dot(up) > 0.99) {
       floor = std::min(floor, p->point.dot(up));
     } else if (const auto* d = std::get_if<Disk>(&w.shape); d && d->normal.dot(up) > 0.99) {
@@ -107,11 +113,65 @@ FreeFall free_fall(const config::DemConfig& c, const ParticleState& grains) {
   return f;
 }
 
-}  // namespace
+// The pour of a scene (none for kind particles and for a rheometer read from its packing): the
+// key that sets its height, the walls it falls into and their speed while it falls.
+struct Pour {
+  std::string key;
+  double value = 0.0;
+  std::string remedy;
+  std::vector<Wall> walls;
+  double wall_speed_m_s = 0.0;
+};
+
+std::optional<Pour> pour_of(const config::DemConfig& c) {
+  if (c.kind == config::SceneKind::kShakenBox) {
+    // The walls rest while the inserted grains settle (build_shaken_box).
+    return Pour{"scene.insert.zmax", c.box.insert_zmax_m,
+                "lower scene.insert.zmax (the insertion region's top) or time.dt", c.walls, 0.0};
+  }
+  if (c.kind != config::SceneKind::kRheometer || !c.rheo.packing_path.empty()) return {};
+  const config::RheometerSpec& r = c.rheo;
+  Pour p;
+  p.walls = rheometer_walls(r);
+  // The container shakes from the pour's start (scene.prepare.pour_shake).
+  if (r.pour_shake_duration_s > 0.0 || r.pour_shake_taper_s > 0.0) {
+    p.wall_speed_m_s =
+        2.0 * std::numbers::pi * r.pour_shake_frequency_hz * r.pour_shake_amplitude_m;
+  }
+  if (r.lattice_insertion) {
+    p.key = "scene.prepare.insertion.spacing";
+    p.value = r.lattice_spacing_m;
+    p.remedy =
+        "a smaller spacing (or fewer grains, scene.count) lowers the lattice's top layer; or "
+        "lower time.dt";
+  } else {
+    p.key = "scene.container.height";
+    p.value = r.container_height_m;
+    p.remedy = "lower scene.container.height (the pour fills the container up to it) or time.dt";
+  }
+  return p;
+}
+
+// InputError for a pour whose impacts dt does not resolve (`verdict` at the pour's speed).
+[[noreturn]] void refuse_pour(const config::DemConfig& c, const Pour& pour, const FreeFall& fall,
+                              const std::string& verdict) {
+  std::ostringstream s;
+  s << "config key '" << pour.key << "' is " << pour.value << " m: the pour releases grains up to "
+    << fall.height_m << " m above the lowest floor (z = " << fall.floor_m
+    << " m), which they hit at sqrt(2 |g| h) = " << fall.speed_m_s << " m/s";
+  if (pour.wall_speed_m_s > 0.0) {
+    s << " plus the walls' " << pour.wall_speed_m_s
+      << " m/s while the pour is shaken (scene.prepare.pour_shake)";
+  }
+  s << ", above time.max_impact_velocity = " << c.max_impact_velocity_m_s << " m/s: " << verdict
+    << "; " << pour.remedy << " (nothing was inserted)";
+  throw InputError(s.str());
+}
 
 // Checks dt against the shortest contact time among the grains: two equal grains of each
-// (radius, mass) meeting at max_impact_velocity.
-void check_dt(const config::DemConfig& c, const ParticleState& grains) {
+// (radius, mass) meeting at max_impact_velocity (or at a pour's impact speed); `warn`: print the
+// verdict's warnings (a dt resolving contacts with fewer than 20 steps).
+void check_dt_for(const config::DemConfig& c, const ParticleState& grains, bool warn) {
   // The check below assumes no impact faster than max_impact_velocity: a grain that starts
   // faster (a packing file's row, an explicit list) is refused, not left to tunnel.
   for (std::size_t i = 0; i < grains.size(); ++i) {
@@ -128,7 +188,10 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
       throw InputError(s.str());
     }
   }
-  const FreeFall fall = free_fall(c, grains);
+  const std::optional<Pour> pour = pour_of(c);
+  FreeFall fall;
+  if (c.kind == config::SceneKind::kParticles) fall = free_fall(c, c.walls, grains);
+  if (pour) fall = free_fall(c, pour->walls, grains);
   if (c.kind == config::SceneKind::kParticles && fall.speed_m_s > c.max_impact_velocity_m_s) {
     std::ostringstream s;
     s << "grain " << fall.id << " starts " << fall.height_m
@@ -139,7 +202,8 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
          "time.max_impact_velocity (dt is then checked for that speed)";
     throw InputError(s.str());
   }
-  const double impact = std::max(c.max_impact_velocity_m_s, fall.speed_m_s);
+  const double impact =
+      std::max(c.max_impact_velocity_m_s, fall.speed_m_s + (pour ? pour->wall_speed_m_s : 0.0));
   double radius = grains.radius[0], mass = grains.mass[0];
   double shortest = 1e300;
   for (std::size_t i = 0; i < grains.size(); ++i) {
@@ -153,17 +217,27 @@ void check_dt(const config::DemConfig& c, const ParticleState& grains) {
   }
   const TimestepVerdict v =
       check_timestep(c.dt_s, c.material.kn, radius / 2.0, mass / 2.0, impact, c.drive.frequency_hz);
-  if (!v.error.empty() && impact > c.max_impact_velocity_m_s) {
-    std::ostringstream s;
-    s << "grain " << fall.id << " starts " << fall.height_m
-      << " m above the lowest floor (z = " << fall.floor_m
-      << " m) and falls onto it at sqrt(2 |g| h) = " << fall.speed_m_s
-      << " m/s, above time.max_impact_velocity = " << c.max_impact_velocity_m_s
-      << " m/s: " << v.error << " (or release the grains lower)";
-    throw InputError(s.str());
+  if (!v.error.empty() && pour && impact > c.max_impact_velocity_m_s) {
+    refuse_pour(c, *pour, fall, v.error);
   }
   if (!v.error.empty()) throw InputError(v.error);
-  for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
+  if (warn) {
+    for (const auto& w : v.warnings) std::cerr << "vibro: warning: " << w << "\n";
+  }
+}
+
+}  // namespace
+
+void check_dt(const config::DemConfig& c, const ParticleState& grains) {
+  check_dt_for(c, grains, true);
+}
+
+void check_pour_height(const config::DemConfig& c, double top_z_m, double radius_m,
+                       double mass_kg) {
+  // One grain at rest where the pour's highest grain can be: what check_dt sees of it.
+  ParticleState probe;
+  probe.add(1, Vec3(0.0, 0.0, top_z_m), Vec3::Zero(), Vec3::Zero(), radius_m, mass_kg);
+  check_dt_for(c, probe, false);  // its warnings are the inserted grains' (check_dt)
 }
 
 namespace {

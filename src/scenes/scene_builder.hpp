@@ -38,8 +38,15 @@ Scene build_scene(const config::DemConfig& config, const PrepareProgress& progre
 // Helpers shared by the scene builders.
 double sphere_mass(double radius, double density);
 SimulationSetup common_setup(const config::DemConfig& c);
-// Refuses (InputError) a dt too coarse for the shortest contact time among `grains`.
+// Refuses (InputError) a dt too coarse for the shortest contact time among `grains`, at impacts
+// of time.max_impact_velocity or, for a pour (shaken box, rheometer without scene.packing), at
+// the speed its grains fall onto the floor with: then naming the key that sets the pour's height
+// (scene.insert.zmax, scene.container.height, scene.prepare.insertion.spacing). Grains of kind
+// particles may not fall faster than time.max_impact_velocity.
 void check_dt(const config::DemConfig& c, const ParticleState& grains);
+// check_dt for a pour before its grains are inserted (refused at once, before the insertion's
+// grids are allocated): the highest grain's centre can be at z = `top_z_m`.
+void check_pour_height(const config::DemConfig& c, double top_z_m, double radius_m, double mass_kg);
 // Orders grains by cell (one `cell` per cell, z then y then x) and renumbers ids in that order.
 void sort_spatially(ParticleState& p, double cell);
 // Orders grains by x (ties by their current order) and renumbers ids in that order. Threads own

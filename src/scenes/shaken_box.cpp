@@ -28,6 +28,8 @@ void insert_random(const config::DemConfig& c, ParticleState& p) {
                              std::numbers::pi * b.insert_radius_m * b.insert_radius_m * h,
                              region.str(), "enlarge scene.insert or lower scene.count");
   }
+  // A pour from too high for dt is refused before the insertion's grid is allocated.
+  check_pour_height(c, b.insert_zmax_m - r, r, sphere_mass(r, b.density_kg_m3));
   // Cell hash of accepted grains for the overlap test (cell = one diameter).
   const double cell = 2.0 * r;
   const int nx = static_cast<int>(2.0 * b.insert_radius_m / cell) + 3;
