@@ -12,8 +12,18 @@ subcommand under a time and memory limit. It asserts, for every case:
   wall time), exit code in {0, 1, 2}, a message on stderr for 1 and 2,
   no NaN in any output of an exit-0 run, no output (nor .partial, nor an orphan spool) after a
   failure, no sanitizer report.
-The cases are a function of --seed and the case number only: `--case N` reruns one of them and
-keeps its directory. Prints counts per target and per mutation class; exit 1 on any violation.
+Issue 24's targets (--suite issue24; both suites by default) make cases of their own, each with
+its oracle (docs/robustness.md): links, private device nodes, FIFOs and directories planted at an
+output's name and at its temporary names (NAME.partial, .ckpt, .ckpt.partial, .spool, .lock,
+.sha256) for `dem`, `--final-state`, `twoblock` and `dump` (never written through or into,
+refused with exit 2 naming the path, nothing partial left); two writers on one output (the
+second refused at once, the first's files untouched and its output its own); path-valued keys
+and options with shell characters (plain names to vibro; refused by the workflow's Snakefile,
+`snakemake -n`, naming the key); YAML anchors, aliases and alias bombs (refused at once naming
+the line).
+The cases are a function of --suite, --seed and the case number only: `--case N` reruns one of
+them and keeps its directory. Prints counts per target and per mutation class; exit 1 on any
+violation.
 """
 import argparse
 import collections
@@ -26,6 +36,7 @@ import re
 import resource
 import shutil
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -37,15 +48,37 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CORPUS = os.path.join(HERE, "corpus")
-OUTCOMES = ["exit0", "exit1", "exit2", "crash", "hang", "badexit", "nomsg", "nan", "leftover"]
-VIOLATIONS = ["crash", "hang", "badexit", "nomsg", "nan", "leftover"]
+OUTCOMES = ["exit0", "exit1", "exit2", "crash", "hang", "badexit", "nomsg", "nan", "leftover",
+            "through", "norefuse", "unnamed", "slow", "shell", "damaged", "missed", "known"]
+# Issue 24's (docs/robustness.md): written through a planted link or into a planted node;
+# not refused (or exit 1) where a refusal is due; a refusal naming not the path, key or line;
+# slower than "at once"; a shell ran a name; the first of two writers' files changed or its
+# output not its own. "missed" (the first writer ended before it could be stopped) is no
+# violation: that case tested nothing. "known": violations of an open defect (KNOWN_DEFECTS).
+VIOLATIONS = ["crash", "hang", "badexit", "nomsg", "nan", "leftover", "through", "norefuse",
+              "unnamed", "slow", "shell", "damaged"]
 
 # --- YAML mutations -----------------------------------------------------------------------------
 
 SPECIAL_NUMBERS = [float("nan"), float("inf"), float("-inf"), 1e300, -1e300, 1e20, -1e20, 0.0,
                    -1.0, 1e-300, 2.0**63, -(2.0**63), 4294967297]
 WRONG_TYPES = ["text", [1, 2], {"a": 1}, True, None, "", [], "1e-5x", "0x10"]
-WRONG_PATHS = ["does/not/exist.csv", "/dev/urandom", "/dev/null", ".", "/", "corpus_dir_link"]
+# Private device nodes (made with mknod in the case's directory when a case names them), never the
+# real /dev/null or /dev/urandom: scene.save_packing is an output, and a defective binary run as
+# root replaces a device it writes to with a regular file (docs/robustness.md).
+WRONG_PATHS = ["does/not/exist.csv", "dev_urandom_node", "dev_null_node", ".", "/",
+               "corpus_dir_link"]
+PRIVATE_NODES = {"dev_urandom_node": (1, 9), "dev_null_node": (1, 3)}
+
+
+def make_private_nodes(case_dir, text):
+    """The private nodes `text` names, in `case_dir` (root only; else the names stay absent)."""
+    if os.geteuid() != 0:
+        return
+    for name, (major, minor) in PRIVATE_NODES.items():
+        path = os.path.join(case_dir, name)
+        if name in text and not os.path.lexists(path):
+            os.mknod(path, 0o600 | stat.S_IFCHR, os.makedev(major, minor))
 
 
 def paths_of(node, prefix=()):
@@ -250,6 +283,7 @@ def yaml_case(rng, seed_name, case_dir):
         classes.append(cls)
     path = os.path.join(case_dir, "config.yaml")
     open(path, "w", encoding="latin-1", errors="replace").write(text)
+    make_private_nodes(case_dir, text)
     return path, classes
 
 
@@ -316,6 +350,7 @@ def target_packing(rng, case_dir, ctx):
         else:
             text, cls = mutate_text(rng, raw)
     open(os.path.join(case_dir, name), "w", encoding="latin-1", errors="replace").write(text)
+    make_private_nodes(case_dir, text)
     return ["dem", "rheometer.yaml", "--out", "out.h5"], ["out.h5"], [cls]
 
 
@@ -372,6 +407,707 @@ def target_lammps_export(rng, case_dir, ctx):
     return ["lammps-export", config, "--dir", "lmp"], ["lmp"], classes
 
 
+# --- issue 24 classes: planted names, concurrent writers, shell characters, YAML aliases -------
+# Each of these targets makes a Case: the command, the classes, and an oracle of its own that
+# runs after it (docs/robustness.md, "The fuzzer", tables of the issue 24 classes). Their seeds
+# are valid, so every outcome but exit 0 and a refusal that names the path is a violation.
+
+REPO = os.path.dirname(os.path.dirname(HERE))
+SNAKEMAKE = "/usr/bin/snakemake"
+# Private nodes only (mknod in the case's own directory): a test must never point at the real
+# /dev/null, which a defective binary run as root replaces with a regular file. "full" makes a
+# write into it fail (ENOSPC), so a run that writes into a planted device exits 1 and is caught.
+DEVICES = {"null": (1, 3), "zero": (1, 5), "full": (1, 7)}
+PLANT_KINDS = ["plant_link", "plant_dangling", "plant_link_device", "plant_device", "plant_fifo",
+               "plant_link_fifo", "plant_directory", "plant_link_directory"]
+# The content of a planted link's victim file: it must be the same after the run.
+PRECIOUS = b"precious: must not change\n"
+NEW_WALL_S = 15.0  # wall limit of a case of these targets (the seeds run in well under 1 s)
+# Open defects the issue 24 targets found (docs/robustness.md, "Open defects they found"): a case
+# whose violations are all explained by one is counted as "known", not failed; --fail-on-known
+# fails it again (for the fix). `dem --resume` reads RUN.h5.ckpt and RUN.h5.spool as they are:
+# a FIFO or a device there (or a link to one) is read for ever (a hang holding the lock), a link
+# to a directory fails with exit 1 naming no file, and a link at the spool is refused only after
+# the scene is built (exit 1: "cannot reopen output spool"); nothing is written through them.
+KNOWN_DEFECTS = {
+    "resume_reads_special_files": "dem --resume reads a FIFO, device, directory or link at "
+                                  "RUN.h5.ckpt / RUN.h5.spool (hang or exit 1) instead of "
+                                  "refusing it with exit 2",
+}
+
+
+def known_resume_defect(plants):
+    special = [p for p in plants if p.name in ("out.h5.ckpt", "out.h5.spool")
+               and p.kind not in ("plant_directory", "plant_dangling")]
+
+    def known(found):
+        bad = {f for f in found if f in VIOLATIONS}
+        if special and bad and bad <= {"hang", "norefuse"}:
+            return "resume_reads_special_files"
+        return None
+    return known
+
+
+class Case:
+    """A case of the issue 24 targets: `args` run in the case directory (or `runner` instead),
+    then `check(rc, err, wall)` returns the violations and their detail lines."""
+
+    def __init__(self, args, classes, check=None, runner=None, wall_s=NEW_WALL_S, cwd=None,
+                 binary=None, known=None):
+        self.args, self.classes, self.check, self.runner = args, classes, check, runner
+        self.wall_s, self.cwd, self.binary = wall_s, cwd, binary
+        # known(found): the name of an open defect (KNOWN_DEFECTS) these violations are, or None.
+        self.known = known
+
+
+def can_mknod():
+    return hasattr(os, "geteuid") and os.geteuid() == 0
+
+
+def make_node(path, device):
+    major, minor = DEVICES[device]
+    os.mknod(path, 0o600 | stat.S_IFCHR, os.makedev(major, minor))
+
+
+def file_state(path):
+    """What lstat says of `path` (None if absent), the link's text, a file's bytes, a device's
+    number: enough to tell whether anything changed."""
+    try:
+        s = os.lstat(path)
+    except FileNotFoundError:
+        return None
+    kind = ("link" if stat.S_ISLNK(s.st_mode) else "dir" if stat.S_ISDIR(s.st_mode) else
+            "chr" if stat.S_ISCHR(s.st_mode) else "fifo" if stat.S_ISFIFO(s.st_mode) else
+            "file" if stat.S_ISREG(s.st_mode) else "other")
+    extra = None
+    if kind == "link":
+        extra = os.readlink(path)
+    elif kind == "chr":
+        extra = s.st_rdev
+    elif kind == "file":
+        extra = (open(path, "rb").read(), s.st_mtime_ns)
+    elif kind == "dir":
+        extra = tuple(sorted(os.listdir(path)))
+    return (kind, s.st_ino, extra)
+
+
+class Plant:
+    """Something planted at `name` (a path relative to the case directory): a link to a victim
+    (a file, a device, a FIFO, a directory), a dangling link, a device node, a FIFO or a
+    directory. Records what must not change."""
+
+    def __init__(self, rng, case_dir, name, kind, victim_src=None):
+        self.case_dir, self.name, self.kind = case_dir, name, kind
+        self.path = os.path.join(case_dir, name)
+        self.reader = None
+        nodes = os.path.join(case_dir, "planted")
+        os.makedirs(nodes, exist_ok=True)
+        tag = name.replace("/", "_")
+        self.target = None
+        if os.path.lexists(self.path):
+            os.remove(self.path)
+        if kind == "plant_link":
+            self.target = os.path.join(nodes, tag + ".victim")
+            if victim_src:  # a valid input (a checkpoint, a spool) as the link's target
+                shutil.copy(victim_src, self.target)
+            else:
+                open(self.target, "wb").write(PRECIOUS)
+        elif kind == "plant_dangling":
+            self.target = os.path.join(nodes, tag + ".nothing")
+        elif kind in ("plant_link_device", "plant_device"):
+            device = rng.choice(sorted(DEVICES))
+            where = os.path.join(nodes, tag + "." + device) if kind == "plant_link_device" else self.path
+            make_node(where, device)
+            self.target = where if kind == "plant_link_device" else None
+        elif kind in ("plant_fifo", "plant_link_fifo"):
+            where = os.path.join(nodes, tag + ".fifo") if kind == "plant_link_fifo" else self.path
+            os.mkfifo(where)
+            self.target = where if kind == "plant_link_fifo" else None
+            # Half of them with a reader held open: a write into the FIFO is then read back.
+            if rng.random() < 0.5:
+                self.reader = os.open(where, os.O_RDONLY | os.O_NONBLOCK)
+        elif kind in ("plant_directory", "plant_link_directory"):
+            where = os.path.join(nodes, tag + ".dir") if kind == "plant_link_directory" else self.path
+            os.makedirs(where)
+            open(os.path.join(where, "keep"), "wb").write(PRECIOUS)
+            self.target = where if kind == "plant_link_directory" else None
+        if self.target is not None:
+            os.symlink(os.path.relpath(self.target, os.path.dirname(self.path)), self.path)
+        self.before = file_state(self.path)
+        self.target_before = file_state(self.target) if self.target else None
+
+    def written(self):
+        """Bytes a writer put into the planted FIFO (with a reader held), else b""."""
+        if self.reader is None:
+            return b""
+        try:
+            data = os.read(self.reader, 1 << 16)
+        except BlockingIOError:
+            data = b""
+        os.close(self.reader)
+        self.reader = None
+        return data
+
+
+def plant_oracle(plants, final_names, outputs, case_dir, fresh_outputs):
+    """The oracle of a planted case (docs/robustness.md): returns check(rc, err, wall)."""
+    def check(rc, err, wall):
+        found, lines = [], []
+        text = err.decode(errors="replace")
+        for p in plants:
+            data = p.written()
+            if data:
+                found.append("through")
+                lines.append(f"{p.name}: {len(data)} bytes written into the planted FIFO")
+            if p.target is not None and file_state(p.target) != p.target_before:
+                found.append("through")
+                lines.append(f"{p.name}: the link's target {os.path.basename(p.target)} changed "
+                             f"({p.target_before and p.target_before[0]} -> "
+                             f"{(file_state(p.target) or ('absent',))[0]})")
+            now = file_state(p.path)
+            if now is not None and now != p.before:
+                ok = rc == 0 and p.name in final_names and now[0] == "file"
+                if not ok:
+                    found.append("through" if now[0] != "file" else "leftover")
+                    lines.append(f"{p.name}: was {p.before[0]}, now {now[0]}")
+        if rc == 1:
+            found.append("norefuse")
+            lines.append("exit 1 (a runtime failure) where the seed is valid: expected exit 0 or a "
+                         "refusal (exit 2)")
+        if rc == 2:
+            named = [p.name for p in plants if os.path.basename(p.name) in text]
+            if not named:
+                found.append("unnamed")
+                lines.append("the refusal names none of " + ", ".join(p.name for p in plants))
+        planted = {p.name for p in plants}
+        if rc != 0:
+            for o in outputs:
+                for name in (o, o + ".partial", o + ".lock"):
+                    if name not in planted and os.path.lexists(os.path.join(case_dir, name)):
+                        found.append("leftover")
+                        lines.append(f"{name} left after exit {rc}")
+            for name in fresh_outputs:
+                if name not in planted and os.path.lexists(os.path.join(case_dir, name)):
+                    found.append("leftover")
+                    lines.append(f"{name} left after exit {rc}")
+        if rc == 0:
+            for o in outputs:
+                st = file_state(os.path.join(case_dir, o))
+                if st is None or st[0] != "file":
+                    found.append("through")
+                    lines.append(f"{o} is {st and st[0]} after exit 0, expected a regular file")
+                for name in (o + ".partial", o + ".lock"):
+                    if name not in planted and os.path.lexists(os.path.join(case_dir, name)):
+                        found.append("leftover")
+                        lines.append(f"{name} left after exit 0")
+            if outputs_with_nan(case_dir, [o for o in outputs if not o.endswith(".xdmf")]):
+                found.append("nan")
+        return found, lines
+    return check
+
+
+def planted_names(rng, names):
+    """One name (three quarters of the cases) or two, each with a kind."""
+    count = 1 if rng.random() < 0.75 else 2
+    picked = rng.sample(names, min(count, len(names)))
+    kinds = PLANT_KINDS if can_mknod() else [k for k in PLANT_KINDS if "device" not in k]
+    return [(n, rng.choice(kinds)) for n in picked]
+
+
+def temporaries(out):
+    return [out + s for s in (".partial", ".lock")]
+
+
+def dem_temporaries(out):
+    return [out + s for s in (".partial", ".ckpt", ".ckpt.partial", ".spool", ".lock", ".sha256",
+                              ".sha256.partial")]
+
+
+def target_plant_dem(rng, case_dir, ctx):
+    resume = rng.random() < 0.25
+    if resume:  # a valid checkpoint and spool of shaken_box.yaml, resumed
+        copy_corpus(case_dir, "shaken_box.yaml")
+        shutil.copy(ctx["ckpt"], os.path.join(case_dir, "out.h5.ckpt"))
+        shutil.copy(ctx["spool"], os.path.join(case_dir, "out.h5.spool"))
+        args = ["dem", "shaken_box.yaml", "--out", "out.h5", "--resume"]
+    else:
+        copy_corpus(case_dir, "particles.yaml")
+        args = ["dem", "particles.yaml", "--out", "out.h5"]
+        if rng.random() < 0.5:
+            args += ["--checkpoint-every", str(rng.choice([7, 50, 200]))]
+    plants = []
+    for name, kind in planted_names(rng, ["out.h5"] + dem_temporaries("out.h5")):
+        # A link at the checkpoint or spool of a resume points to a valid copy: read it, but write
+        # nothing through it.
+        src = None
+        if resume and kind == "plant_link" and name in ("out.h5.ckpt", "out.h5.spool"):
+            src = ctx["ckpt"] if name.endswith(".ckpt") else ctx["spool"]
+        plants.append(Plant(rng, case_dir, name, kind, victim_src=src))
+    classes = sorted({p.kind for p in plants}) + (["plant_resume"] if resume else [])
+    fresh = [] if resume else ["out.h5.ckpt", "out.h5.spool", "out.h5.sha256"]
+    check = plant_oracle(plants, {"out.h5", "out.h5.sha256"}, ["out.h5"], case_dir, fresh)
+    return Case(args, classes, check, known=known_resume_defect(plants) if resume else None)
+
+
+def target_plant_final_state(rng, case_dir, ctx):
+    copy_corpus(case_dir, "particles.yaml")
+    args = ["dem", "particles.yaml", "--out", "out.h5", "--final-state", "final.csv"]
+    plants = [Plant(rng, case_dir, n, k)
+              for n, k in planted_names(rng, ["final.csv"] + temporaries("final.csv"))]
+    check = plant_oracle(plants, {"final.csv"}, ["out.h5", "final.csv"], case_dir,
+                         ["out.h5.sha256"])
+    return Case(args, sorted({p.kind for p in plants}), check)
+
+
+def target_plant_twoblock(rng, case_dir, ctx):
+    copy_corpus(case_dir, "twoblock.yaml")
+    out = rng.choice(["out.csv", "out.h5"])
+    plants = [Plant(rng, case_dir, n, k) for n, k in planted_names(rng, [out] + temporaries(out))]
+    check = plant_oracle(plants, {out}, [out], case_dir, [])
+    return Case(["twoblock", "twoblock.yaml", "--out", out], sorted({p.kind for p in plants}),
+                check)
+
+
+def target_plant_dump(rng, case_dir, ctx):
+    shutil.copy(ctx["run_h5"], os.path.join(case_dir, "run.h5"))
+    outs = rng.choice([["run.dump"], ["run.xdmf"], ["run.dump", "run.xdmf"]])
+    args = ["dump", "run.h5"]
+    for o in outs:
+        args += ["--out" if o.endswith(".dump") else "--xdmf", o]
+    names = [n for o in outs for n in [o] + temporaries(o)]
+    plants = [Plant(rng, case_dir, n, k) for n, k in planted_names(rng, names)]
+    check = plant_oracle(plants, set(outs), outs, case_dir, [])
+    return Case(args, sorted({p.kind for p in plants}), check)
+
+
+# Concurrent writers: the first run (two grains, 300000 steps, ~0.4 s) is stopped (SIGSTOP) at a
+# random point once it holds its lock (and, checkpointed, has written a checkpoint); a second
+# command on the same output must be refused at once, touching none of the first's files; the
+# first, continued, must end with its own whole file, equal to a run made alone.
+SLOW_YAML = """scene:
+  kind: particles
+  walls:
+    - {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+  particles:
+    - {id: 1, x: [0, 0, 0.0021]}
+    - {id: 2, x: [0, 0, 0.0070], v: [0, 0, -0.1]}
+time: {dt: 1.0e-5, steps: 300000}
+output: {every: 20000, observe_every: 1000}
+"""
+TWO_YAML = SLOW_YAML.replace("steps: 300000", "steps: 200").replace(
+    "every: 20000, observe_every: 1000", "every: 20, observe_every: 10")
+SECOND_WRITERS = {
+    "writer2_plain": ["dem", "two.yaml", "--out", "out.h5"],
+    "writer2_checkpointed": ["dem", "two.yaml", "--out", "out.h5", "--checkpoint-every", "50"],
+    "writer2_resume": ["dem", "slow.yaml", "--out", "out.h5", "--resume"],
+    "writer2_final_state": ["dem", "two.yaml", "--out", "other.h5", "--final-state", "out.h5"],
+    "writer2_twoblock": ["twoblock", "twoblock.yaml", "--out", "out.h5"],
+    "writer2_dump": ["dump", "run.h5", "--out", "out.h5"],
+    "writer2_lammps_export": ["lammps-export", "two.yaml", "--dir", "out.h5"],
+}
+SECOND_OUTPUTS = ["other.h5", "other.h5.partial", "other.h5.lock", "other.h5.ckpt",
+                  "other.h5.spool"]
+
+
+def h5_datasets(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset) and name.startswith(("observables", "particles")):
+                out[name] = obj[()]
+        f.visititems(visit)
+    return out
+
+
+def same_datasets(a, b):
+    if sorted(a) != sorted(b):
+        return False
+    return all(np.array_equal(a[k], b[k], equal_nan=np.asarray(a[k]).dtype.kind == "f")
+               for k in a)
+
+
+def target_concurrent(rng, case_dir, ctx):
+    open(os.path.join(case_dir, "slow.yaml"), "w").write(SLOW_YAML)
+    open(os.path.join(case_dir, "two.yaml"), "w").write(TWO_YAML)
+    copy_corpus(case_dir, "twoblock.yaml")
+    shutil.copy(ctx["run_h5"], os.path.join(case_dir, "run.h5"))
+    checkpointed = rng.random() < 0.5
+    first = ["dem", "slow.yaml", "--out", "out.h5"]
+    if checkpointed:
+        first += ["--checkpoint-every", "20000"]
+    second_kind = rng.choice(sorted(SECOND_WRITERS))
+    delay = rng.random() * 0.15
+    classes = ["writer1_checkpointed" if checkpointed else "writer1_plain", second_kind]
+
+    def runner(opts, env):
+        found, lines = [], []
+        p1 = subprocess.Popen([opts.vibro] + first, cwd=case_dir, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, preexec_fn=limits(opts.memory, opts.timeout),
+                              env=env)
+        stopped = False
+        try:
+            deadline = time.monotonic() + 20
+            need = ["out.h5.lock"] + (["out.h5.ckpt"] if checkpointed else [])
+            while time.monotonic() < deadline and p1.poll() is None:
+                if all(os.path.exists(os.path.join(case_dir, n)) for n in need):
+                    break
+                time.sleep(0.001)
+            time.sleep(delay)
+            if p1.poll() is not None:
+                return ["missed"], ["the first run ended before it could be stopped"], 0, b""
+            os.kill(p1.pid, signal.SIGSTOP)
+            stopped = True
+            mine = {n: file_state(os.path.join(case_dir, n)) for n in os.listdir(case_dir)
+                    if n.startswith("out.h5")}
+            start = time.monotonic()
+            p2 = subprocess.Popen([opts.vibro] + SECOND_WRITERS[second_kind], cwd=case_dir,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                  preexec_fn=limits(opts.memory, opts.timeout), env=env)
+            try:
+                _, err2 = p2.communicate(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(p2.pid, signal.SIGKILL)
+                _, err2 = p2.communicate()
+                found.append("hang")
+            wall2 = time.monotonic() - start
+            text = err2.decode(errors="replace")
+            if p2.returncode < 0 and "hang" not in found:
+                found.append("crash")
+            if p2.returncode != 2 or "another vibro is writing" not in text:
+                found.append("norefuse")
+                lines.append(f"second writer: exit {p2.returncode}: {text[:300]}")
+            elif wall2 > 5.0:
+                found.append("slow")
+                lines.append(f"second writer refused after {wall2:.2f} s, expected at once")
+            now = {n: file_state(os.path.join(case_dir, n)) for n in os.listdir(case_dir)
+                   if n.startswith("out.h5")}
+            if now != mine:
+                found.append("damaged")
+                lines.append(f"the first run's files changed under it: {sorted(mine)} -> "
+                             f"{sorted(now)}")
+            for n in SECOND_OUTPUTS:
+                if os.path.lexists(os.path.join(case_dir, n)):
+                    found.append("leftover")
+                    lines.append(f"the refused second writer left {n}")
+            os.kill(p1.pid, signal.SIGCONT)
+            stopped = False
+            try:
+                _, err1 = p1.communicate(timeout=120)
+            except subprocess.TimeoutExpired:
+                os.killpg(p1.pid, signal.SIGKILL)
+                _, err1 = p1.communicate()
+                found.append("hang")
+            rc1 = p1.returncode
+            if rc1 != 0:
+                found.append("damaged")
+                lines.append(f"the first run exited {rc1}: {err1.decode(errors='replace')[:300]}")
+            else:
+                try:
+                    ok = same_datasets(h5_datasets(os.path.join(case_dir, "out.h5")),
+                                       ctx["slow_datasets"])
+                except OSError as e:
+                    ok = False
+                    lines.append(f"out.h5 unreadable: {e}")
+                if not ok:
+                    found.append("damaged")
+                    lines.append("out.h5 differs from the first run's config run alone")
+            for n in ("out.h5.lock", "out.h5.partial", "out.h5.ckpt", "out.h5.spool"):
+                if os.path.lexists(os.path.join(case_dir, n)):
+                    found.append("leftover")
+                    lines.append(f"{n} left after the first run")
+            return found, lines, p2.returncode, err2
+        finally:
+            if p1.poll() is None:
+                if stopped:
+                    os.kill(p1.pid, signal.SIGCONT)
+                os.killpg(p1.pid, signal.SIGKILL)
+                p1.communicate()
+    return Case(None, classes, runner=runner)
+
+
+# Path-valued keys with shell characters. The DEM config's (scene.particles_file, scene.packing,
+# scene.save_packing) and the command line's (--out, --final-state, twoblock/dump --out) are
+# plain file names to vibro: a file of that name is read or written, a missing one refused naming
+# it verbatim, and nothing is ever run. The workflow config's path keys are refused by the
+# Snakefile (lib/configcheck.py, the schema's patterns) naming the key, before any rule runs.
+SHELL_BITS = [";touch {m}1", "$(touch {m}2)", "`touch {m}3`", " a space", "'q", '"dq', "|cat",
+              "&& touch {m}4", "> {m}5", "*", "?", "~", "#x", "\\", "$HOME", "{{a,b}}", "\t",
+              "é"]
+# The workflow config's path-valued keys and names (tests/workflow/test_shell_quoting.py).
+WORKFLOW_KEYS = ["results", "vibro", "lmp", "dem.base", "convergence.base", "twoblock.fig7.base",
+                 "twoblock.fig8_hertz.base", "twoblock.fig8_hooke.base",
+                 "twoblock.one_particle_energy.base", "crosscheck.tests.two_body",
+                 "crosscheck.tests.shaken_bed", "experiment.fig3a", "report.convergence",
+                 "scale", "slurm.account", "slurm.partition"]
+
+
+def shell_name(rng, suffix):
+    """A file name with one to three shell constructs; a shell that ran it (in the case
+    directory, vibro's working directory) would make a file MARK1..MARK5 there. It starts with
+    'p', so that no legitimate file's name starts with MARK."""
+    bits = rng.sample(SHELL_BITS, rng.randint(1, 3))
+    return "p" + "".join(b.format(m="MARK") for b in bits) + suffix
+
+
+def marks(case_dir):
+    """Files a shell would have made: any whose name starts with MARK, under the case dir."""
+    found = []
+    for root, dirs, files in os.walk(case_dir):
+        found += [os.path.join(root, f) for f in files + dirs if f.startswith("MARK")]
+    return found
+
+
+def shell_oracle(case_dir, name, exists, produced):
+    def check(rc, err, wall):
+        found, lines = [], []
+        text = err.decode(errors="replace")
+        bad = marks(case_dir)
+        if bad:
+            found.append("shell")
+            lines.append(f"a shell ran the name: {bad}")
+        if exists and rc != 0:
+            found.append("norefuse")
+            lines.append(f"the file {name!r} exists, exit {rc}: {text[:300]}")
+        if not exists:
+            if rc != 2:
+                found.append("norefuse")
+                lines.append(f"the file {name!r} does not exist, exit {rc}")
+            elif name not in text:
+                found.append("unnamed")
+                lines.append(f"the refusal does not name {name!r} verbatim: {text[:300]}")
+        if rc == 0:
+            for p in produced:
+                st = file_state(os.path.join(case_dir, p))
+                if st is None or st[0] != "file":
+                    found.append("leftover" if st else "norefuse")
+                    lines.append(f"{p!r} is {st and st[0]} after exit 0, expected the file")
+        return found, lines
+    return check
+
+
+def workflow_case(rng, case_dir):
+    cfg = yaml.safe_load(open(os.path.join(REPO, "workflow/config/smoke.yaml")))
+    cfg["results"] = os.path.join(case_dir, "results")
+    key = rng.choice(WORKFLOW_KEYS)
+    mark = os.path.join(case_dir, "MARK")
+    value = "x" + "".join(b.format(m=mark) for b in rng.sample(SHELL_BITS[:10], rng.randint(1, 3)))
+    node = cfg
+    *head, last = key.split(".")
+    for k in head:
+        node = node.setdefault(k, {})
+    node[last] = value
+    path = os.path.join(case_dir, "workflow.yaml")
+    open(path, "w").write(yaml.safe_dump(cfg, sort_keys=False))
+    args = ["-s", "workflow/Snakefile", "all", "-n", "--nolock", "--configfile", path]
+
+    def check(rc, err, wall):
+        found, lines = [], []
+        text = err.decode(errors="replace")
+        if marks(case_dir):
+            found.append("shell")
+            lines.append(f"a shell ran the value: {marks(case_dir)}")
+        if rc == 0:
+            found.append("norefuse")
+            lines.append(f"snakemake -n accepted {key} = {value!r}")
+        elif f"config key {key} = " not in text or "is refused" not in text:
+            found.append("unnamed")
+            lines.append(f"the refusal does not name the key {key}: {text[-400:]}")
+        if os.path.exists(os.path.join(case_dir, "results")):
+            found.append("leftover")
+            lines.append("the dry run made the results folder")
+        return found, lines
+    return Case(args, ["shell_workflow_key"], check, wall_s=120.0, cwd=REPO, binary=SNAKEMAKE)
+
+
+def target_shell_paths(rng, case_dir, ctx):
+    if os.path.exists(SNAKEMAKE) and rng.random() < 0.08:
+        return workflow_case(rng, case_dir)
+    exists = rng.random() < 0.7
+    kind = rng.choice(["particles_file", "packing", "save_packing", "cli_out", "cli_final_state",
+                       "twoblock_out", "dump_out"])
+    produced = []
+    if kind == "particles_file":
+        name = shell_name(rng, ".csv")
+        tree = yaml.safe_load(open(os.path.join(CORPUS, "particles_file.yaml")))
+        tree["scene"]["particles_file"] = name
+        if exists:
+            shutil.copy(os.path.join(CORPUS, "grains.csv"), os.path.join(case_dir, name))
+        args = ["dem", "config.yaml", "--out", "out.h5"]
+    elif kind in ("packing", "save_packing"):
+        name = shell_name(rng, ".csv")
+        tree = yaml.safe_load(open(os.path.join(CORPUS, "rheometer.yaml")))
+        if kind == "packing":
+            tree["scene"]["packing"] = name
+            if exists:
+                shutil.copy(os.path.join(CORPUS, "pack.csv"), os.path.join(case_dir, name))
+                shutil.copy(os.path.join(CORPUS, "pack.csv.geometry.yaml"),
+                            os.path.join(case_dir, name + ".geometry.yaml"))
+        else:
+            del tree["scene"]["packing"]
+            tree["scene"]["save_packing"] = name
+            exists = True  # an output: written under its name
+            produced = [name, name + ".geometry.yaml"]
+        args = ["dem", "config.yaml", "--out", "out.h5"]
+    else:
+        tree = None
+        exists = True
+        if kind == "cli_out":
+            name = shell_name(rng, ".h5")
+            copy_corpus(case_dir, "particles.yaml")
+            args = ["dem", "particles.yaml", "--out", name]
+        elif kind == "cli_final_state":
+            name = shell_name(rng, ".csv")
+            copy_corpus(case_dir, "particles.yaml")
+            args = ["dem", "particles.yaml", "--out", "out.h5", "--final-state", name]
+        elif kind == "twoblock_out":
+            name = shell_name(rng, rng.choice([".csv", ".h5"]))
+            copy_corpus(case_dir, "twoblock.yaml")
+            args = ["twoblock", "twoblock.yaml", "--out", name]
+        else:
+            name = shell_name(rng, ".dump")
+            shutil.copy(ctx["run_h5"], os.path.join(case_dir, "run.h5"))
+            args = ["dump", "run.h5", "--out", name]
+        produced = [name]
+    if tree is not None:
+        open(os.path.join(case_dir, "config.yaml"), "w").write(dump_yaml(tree))
+    return Case(args, ["shell_" + kind], shell_oracle(case_dir, name, exists, produced))
+
+
+# YAML anchors and aliases: refused at once (a pass over the parser's events, nothing expanded),
+# naming the line of the first one. A comment or quoted text holding & or * is no anchor.
+ALIAS_SEEDS = ["particles.yaml", "shaken_box.yaml", "rheometer.yaml", "twoblock.yaml",
+               "one_particle.yaml", "pack.csv.geometry.yaml"]
+
+
+def bomb(levels, width):
+    rows = ["fuzz_bomb:", "  l0: &l0 [" + ", ".join(["lol"] * width) + "]"]
+    for k in range(1, levels):
+        rows.append(f"  l{k}: &l{k} [" + ", ".join([f"*l{k - 1}"] * width) + "]")
+    return "\n".join(rows) + "\n"
+
+
+def scalar_lines(text):
+    """Lines `indent key: value` of block mappings whose value is a plain scalar."""
+    out = []
+    for i, line in enumerate(text.splitlines()):
+        m = re.match(r"^(\s*)([A-Za-z_][\w.]*): ([^\s#{\[&*|>][^#]*?)\s*$", line)
+        if m:
+            out.append(i)
+    return out
+
+
+def first_anchor_line(text):
+    """The 1-based line of the first anchor or alias PyYAML's parser reports (None if none)."""
+    try:
+        for ev in yaml.parse(text):
+            if isinstance(ev, yaml.AliasEvent) or getattr(ev, "anchor", None):
+                return ev.start_mark.line + 1
+    except yaml.YAMLError:
+        return None
+    return None
+
+
+def mutate_alias(rng, text):
+    lines = text.splitlines()
+    cands = scalar_lines(text)
+    choice = rng.choice(["alias_simple", "anchor_only", "alias_undefined", "alias_bomb",
+                         "alias_merge", "alias_flow", "alias_comment", "alias_block"])
+    parents = [i for i, line in enumerate(lines) if re.match(r"^\s*[A-Za-z_]\w*:\s*$", line)]
+    if choice == "alias_block" and parents:
+        # An anchor on a block mapping (`scene: &s`, its keys on the next lines).
+        i = rng.choice(parents)
+        lines[i] = lines[i].rstrip() + " &blk"
+        return "\n".join(lines) + "\n", choice
+    if choice == "alias_block":
+        choice = "anchor_only"
+    if choice == "alias_bomb":
+        b = bomb(rng.randint(4, 10), rng.randint(3, 10))
+        where = rng.choice(["start", "end"])
+        text = b + text if where == "start" else text.rstrip("\n") + "\n" + b
+        return text, choice
+    if choice == "alias_comment" or not cands:
+        i = rng.randrange(len(lines) + 1)
+        lines.insert(i, "# a comment with &anchor and *alias is no anchor")
+        return "\n".join(lines) + "\n", "alias_comment"
+    if choice == "alias_flow":
+        i = rng.choice(cands)
+        key, value = lines[i].split(": ", 1)
+        lines[i] = f"{key}: [&f {value}, *f]"
+        return "\n".join(lines) + "\n", choice
+    if choice == "alias_merge":
+        lines.append("fuzz_base: &base {x: 1}")
+        lines.append("fuzz_merged: {<<: *base, y: 2}")
+        return "\n".join(lines) + "\n", choice
+    i = rng.choice(cands)
+    key, value = lines[i].split(": ", 1)
+    if choice == "alias_undefined":
+        lines[i] = f"{key}: *nowhere"
+        return "\n".join(lines) + "\n", choice
+    lines[i] = f"{key}: &a1 {value}"
+    if choice == "alias_simple":
+        later = [j for j in cands if j > i]
+        if later:
+            j = rng.choice(later)
+            k2 = lines[j].split(": ", 1)[0]
+            lines[j] = f"{k2}: *a1"
+    return "\n".join(lines) + "\n", choice
+
+
+def target_yaml_alias(rng, case_dir, ctx):
+    seed = rng.choice(ALIAS_SEEDS)
+    if seed == "pack.csv.geometry.yaml":
+        copy_corpus(case_dir, "rheometer.yaml", "pack.csv")
+        name, args = seed, ["dem", "rheometer.yaml", "--out", "out.h5"]
+    elif seed in ("twoblock.yaml", "one_particle.yaml"):
+        name, args = "config.yaml", ["twoblock", "config.yaml", "--out", "out.csv"]
+    else:
+        if seed == "rheometer.yaml":
+            copy_corpus(case_dir, "pack.csv", "pack.csv.geometry.yaml")
+        name, args = "config.yaml", ["dem", "config.yaml", "--out", "out.h5"]
+    text, cls = mutate_alias(rng, open(os.path.join(CORPUS, seed)).read())
+    open(os.path.join(case_dir, name), "w").write(text)
+    line = first_anchor_line(text)
+
+    def check(rc, err, wall):
+        found, lines = [], []
+        msg = err.decode(errors="replace")
+        if cls == "alias_comment":
+            if rc != 0 or "anchor" in msg:
+                found.append("norefuse")
+                lines.append(f"a comment with & and * was refused or failed: exit {rc}: {msg[:300]}")
+            return found, lines
+        # An alias of no anchor is refused by the parser itself, naming the line too.
+        undefined = "the referenced anchor is not defined" in msg
+        if rc != 2 or not (re.search(r"holds an (anchor|alias)", msg) or undefined):
+            found.append("norefuse")
+            lines.append(f"exit {rc}, expected the anchor refusal: {msg[:300]}")
+        elif line is not None and f"line {line} holds" not in msg and not (
+                undefined and f"line {line}," in msg):
+            found.append("unnamed")
+            lines.append(f"expected line {line} named: {msg[:300]}")
+        if wall > 5.0:  # a bomb expanded takes minutes; a refusal, milliseconds
+            found.append("slow")
+            lines.append(f"refused after {wall:.2f} s, expected at once")
+        out = args[args.index("--out") + 1]
+        for n in (out, out + ".partial", out + ".lock"):
+            if os.path.lexists(os.path.join(case_dir, n)):
+                found.append("leftover")
+                lines.append(f"{n} left")
+        return found, lines
+    return Case(args, [cls, "alias_in_" + seed.split(".")[0]], check)
+
+
+ISSUE24_TARGETS = {
+    "plant_dem": target_plant_dem,
+    "plant_final_state": target_plant_final_state,
+    "plant_twoblock": target_plant_twoblock,
+    "plant_dump": target_plant_dump,
+    "concurrent_writers": target_concurrent,
+    "shell_paths": target_shell_paths,
+    "yaml_alias": target_yaml_alias,
+}
+
+
 TARGETS = {
     "dem_particles": target_dem("particles.yaml"),
     "dem_shaken_box": target_dem("shaken_box.yaml"),
@@ -384,6 +1120,12 @@ TARGETS = {
     "one_particle": target_twoblock("one_particle.yaml"),
     "lammps_export": target_lammps_export,
 }
+# The suites (--suite): issue12, the targets of 15 Dec (their case numbers as then, e.g.
+# `--suite issue12 --seed 1012 --case 635`); issue24, the planted names, concurrent writers,
+# shell characters and YAML aliases; all, both (the default, as ctest runs it).
+SUITES = {"issue12": sorted(TARGETS), "issue24": sorted(ISSUE24_TARGETS),
+          "all": sorted(list(TARGETS) + list(ISSUE24_TARGETS))}
+TARGETS.update(ISSUE24_TARGETS)
 
 # --- checks -------------------------------------------------------------------------------------
 
@@ -469,33 +1211,58 @@ def limits(memory_bytes, cpu_s):
     return apply
 
 
-def run_case(index, opts, ctx):
-    rng = random.Random(opts.seed * 1_000_003 + index)
-    target = opts.targets[index % len(opts.targets)]
-    case_dir = os.path.join(opts.work, f"case{index:06d}")
-    os.makedirs(case_dir)
-    args, outputs, classes = TARGETS[target](rng, case_dir, ctx)
-    # The work budgets (src/apps/work_budget.hpp) refuse valid-but-long runs (a deleted time key
-    # falls back to the seed's 46 s; a sweep of 2000 frequencies) with exit 2, so that a timeout
-    # means a hang.
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    if args and args[0] in ("dem", "lammps-export"):
-        args = args + ["--test-max-particle-steps", str(opts.budget)]
-    elif args and args[0] == "twoblock":
-        args = args + ["--test-max-twoblock-periods", str(opts.twoblock_budget)]
+def run_command(opts, cmd, cwd, env, wall_s):
+    """Runs `cmd` under the limits; returns (rc, out, err, hang, wall)."""
     start = time.monotonic()
-    proc = subprocess.Popen([opts.vibro] + args, cwd=case_dir, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, preexec_fn=limits(opts.memory, opts.timeout),
-                            env=env)
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            preexec_fn=limits(opts.memory, opts.timeout), env=env)
     try:
-        out, err = proc.communicate(timeout=4 * opts.timeout)
+        out, err = proc.communicate(timeout=wall_s)
         hang = proc.returncode in (-signal.SIGXCPU, -signal.SIGKILL)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
         hang = True
-    wall = time.monotonic() - start
-    rc = proc.returncode
+    return proc.returncode, out, err, hang, time.monotonic() - start
+
+
+def with_budget(opts, args):
+    # The work budgets (src/apps/work_budget.hpp) refuse valid-but-long runs (a deleted time key
+    # falls back to the seed's 46 s; a sweep of 2000 frequencies) with exit 2, so that a timeout
+    # means a hang.
+    if args and args[0] in ("dem", "lammps-export"):
+        return args + ["--test-max-particle-steps", str(opts.budget)]
+    if args and args[0] == "twoblock":
+        return args + ["--test-max-twoblock-periods", str(opts.twoblock_budget)]
+    return args
+
+
+def run_case(index, opts, ctx):
+    rng = random.Random(opts.seed * 1_000_003 + index)
+    target = opts.targets[index % len(opts.targets)]
+    case_dir = os.path.join(opts.work, f"case{index:06d}")
+    os.makedirs(case_dir)
+    made = TARGETS[target](rng, case_dir, ctx)
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    extra, extra_lines = [], []
+    if isinstance(made, Case):
+        classes, outputs = made.classes, []
+        if made.runner:
+            start = time.monotonic()
+            extra, extra_lines, rc, err = made.runner(opts, env)
+            wall, hang, args = time.monotonic() - start, False, ["(two writers)"]
+        else:
+            args = made.args if made.binary else with_budget(opts, made.args)
+            cmd = [made.binary or opts.vibro] + args
+            rc, out, err, hang, wall = run_command(opts, cmd, made.cwd or case_dir, env,
+                                                   made.wall_s)
+            if made.binary:
+                err = out + err  # Snakemake prints its WorkflowError on stdout
+    else:
+        args, outputs, classes = made
+        args = with_budget(opts, args)
+        rc, out, err, hang, wall = run_command(opts, [opts.vibro] + args, case_dir, env,
+                                               4 * opts.timeout)
     found = []
     if hang:
         found.append("hang")
@@ -509,20 +1276,38 @@ def run_case(index, opts, ctx):
             found.append("nomsg")
         if rc == 0 and outputs_with_nan(case_dir, outputs):
             found.append("nan")
-        if rc != 0 and leftovers(case_dir, outputs):
+        if rc != 0 and not isinstance(made, Case) and leftovers(case_dir, outputs):
             found.append("leftover")
+        if isinstance(made, Case) and made.check:
+            extra, extra_lines = made.check(rc, err, wall)
+    if isinstance(made, Case) and "missed" in extra:
+        found = ["missed"]
+    for f in extra:
+        if f not in found:
+            found.append(f)
     violation = any(f in VIOLATIONS for f in found)
+    known = made.known(found) if isinstance(made, Case) and made.known and violation else None
+    if known and not opts.fail_on_known:
+        extra_lines.insert(0, f"known defect {known}: {KNOWN_DEFECTS[known]}")
+        found = [f for f in found if f not in VIOLATIONS] + ["known"]
+        violation = False
     detail = ""
     if violation:
         detail = (f"case {index} [{target}] {' '.join(classes)}: {' '.join(found)} rc={rc} "
                   f"args={' '.join(args)}\n  stderr: {err.decode(errors='replace')[:600]}")
-        if "nan" in found:
+        if "nan" in found and outputs:
             detail += f"\n  NaN in: {outputs_with_nan(case_dir, outputs)[:5]}"
-        if "leftover" in found:
+        if "leftover" in found and outputs:
             detail += f"\n  left: {leftovers(case_dir, outputs)}"
+        for line in extra_lines:
+            detail += f"\n  {line}"
+    if known and not violation:
+        detail = f"case {index} [{target}] {' '.join(classes)}: " + "; ".join(extra_lines[:3])
     if not violation and not opts.keep:
         shutil.rmtree(case_dir, ignore_errors=True)
-    return index, target, classes, found, violation, detail, wall
+    first = err.decode(errors="replace").strip().splitlines()
+    log = f"{index}\t{target}\t{' '.join(classes)}\t{' '.join(found)}\t{first[0] if first else ''}"
+    return index, target, classes, found, violation, detail, wall, log
 
 
 def prepare_context(opts):
@@ -543,6 +1328,12 @@ def prepare_context(opts):
     for k in ("ckpt", "spool"):
         if not os.path.exists(ctx[k]):
             raise SystemExit(f"fuzz: could not make the {k} input in {base}")
+    if "concurrent_writers" in opts.targets:
+        # What the first of two writers must write: its config run alone.
+        open(os.path.join(base, "slow.yaml"), "w").write(SLOW_YAML)
+        subprocess.run([opts.vibro, "dem", "slow.yaml", "--out", "slow.h5"], cwd=base, check=True,
+                       capture_output=True)
+        ctx["slow_datasets"] = h5_datasets(os.path.join(base, "slow.h5"))
     return ctx
 
 
@@ -577,9 +1368,17 @@ def main():
     ap.add_argument("--twoblock-budget", type=float, default=1000,
                     help="--test-max-twoblock-periods of every twoblock case (25 times the seed's 40 periods;"
                          " at the largest gamma allowed, 16 ms of CPU a period)")
+    ap.add_argument("--suite", choices=sorted(SUITES), default="all",
+                    help="the targets: issue12 (those of 15 Dec, their case numbers as then), "
+                         "issue24 (planted names, two writers, shell characters, YAML aliases) "
+                         "or all")
+    ap.add_argument("--fail-on-known", action="store_true",
+                    help="count the open defects of KNOWN_DEFECTS as violations (to check a fix)")
     ap.add_argument("--case", type=int, help="run only this case and keep its directory")
     ap.add_argument("--work", help="directory for the cases (default: a temporary one)")
     ap.add_argument("--keep", action="store_true", help="keep every case directory")
+    ap.add_argument("--log", help="write a line per case (number, target, classes, outcomes, "
+                                  "the first line of stderr) to this file")
     ap.add_argument("--skip-unless-env", help="exit 77 (ctest: skipped) unless this variable is 1")
     opts = ap.parse_args()
     if opts.skip_unless_env and os.environ.get(opts.skip_unless_env) != "1":
@@ -587,7 +1386,7 @@ def main():
         return 77
     opts.vibro = os.path.abspath(opts.vibro)
     opts.memory = opts.memory_mib << 20
-    opts.targets = sorted(TARGETS)
+    opts.targets = SUITES[opts.suite]
     own_work = opts.work is None
     opts.work = opts.work or tempfile.mkdtemp(prefix="vibro-fuzz-")
     os.makedirs(opts.work, exist_ok=True)
@@ -598,11 +1397,15 @@ def main():
     ctx = prepare_context(opts)
     per_target = collections.defaultdict(collections.Counter)
     per_class = collections.defaultdict(collections.Counter)
-    details = []
+    details, knowns = [], []
     slowest = (0.0, None)
+    log_file = open(opts.log, "w") if opts.log else None
     with concurrent.futures.ThreadPoolExecutor(max_workers=opts.jobs) as pool:
-        for index, target, classes, found, violation, detail, wall in pool.map(
+        for index, target, classes, found, violation, detail, wall, log in pool.map(
                 lambda i: run_case(i, opts, ctx), indices):
+            if log_file:
+                log_file.write(log + "\n")
+                log_file.flush()
             per_target[target]["cases"] += 1
             for f in found:
                 per_target[target][f] += 1
@@ -612,23 +1415,33 @@ def main():
                     per_class[cls][f] += 1
             if violation:
                 details.append(detail)
+            elif "known" in found:
+                knowns.append(detail)
             slowest = max(slowest, (wall, index))
     elapsed = time.monotonic() - start
     total = sum(c["cases"] for c in per_target.values())
-    print(f"vibro fuzz: {total} cases, seed {opts.seed}, {opts.jobs} jobs, {elapsed:.1f} s wall "
+    print(f"vibro fuzz: {total} cases, suite {opts.suite}, seed {opts.seed}, {opts.jobs} jobs, "
+          f"{elapsed:.1f} s wall "
           f"(slowest case {slowest[1]}: {slowest[0]:.2f} s)")
     table("target", per_target, total=True)
     print()
     table("mutation", per_class)
+    for d in knowns:
+        print("KNOWN " + d)
     for d in details:
         print("VIOLATION " + d)
     if details:
         print(f"vibro fuzz: {len(details)} violation(s); rerun one with --case N "
               f"(case directories kept under {opts.work})")
         return 1
+    if knowns:
+        print(f"vibro fuzz: {len(knowns)} case(s) of open defects (KNOWN_DEFECTS) counted as "
+              "known, not failed (--fail-on-known fails them)")
     if own_work and not opts.keep:
         shutil.rmtree(opts.work, ignore_errors=True)
-    print("vibro fuzz: no crash, hang, bad exit code, silent failure, NaN output or leftover")
+    print("vibro fuzz: no crash, hang, bad exit code, silent failure, NaN output or leftover; "
+          "nothing written through a planted link or node, every refusal due made and naming "
+          "its path, key or line, no shell, no writer disturbed")
     return 0
 
 
