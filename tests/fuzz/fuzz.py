@@ -422,7 +422,9 @@ PLANT_KINDS = ["plant_link", "plant_dangling", "plant_link_device", "plant_devic
                "plant_link_fifo", "plant_directory", "plant_link_directory"]
 # The content of a planted link's victim file: it must be the same after the run.
 PRECIOUS = b"precious: must not change\n"
-NEW_WALL_S = 15.0  # wall limit of a case of these targets (the seeds run in well under 1 s)
+# Wall limit of a case of these targets (the seeds run in well under 1 s): a blocked open of a
+# FIFO is a hang after this long, or after half of --timeout where that is longer (sanitizers).
+NEW_WALL_S = 15.0
 # Open defects the issue 24 targets found (docs/robustness.md, "Open defects they found"): a case
 # whose violations are all explained by one is counted as "known", not failed; --fail-on-known
 # fails it again (for the fix). `dem --resume` reads RUN.h5.ckpt and RUN.h5.spool as they are:
@@ -452,7 +454,7 @@ class Case:
     """A case of the issue 24 targets: `args` run in the case directory (or `runner` instead),
     then `check(rc, err, wall)` returns the violations and their detail lines."""
 
-    def __init__(self, args, classes, check=None, runner=None, wall_s=NEW_WALL_S, cwd=None,
+    def __init__(self, args, classes, check=None, runner=None, wall_s=None, cwd=None,
                  binary=None, known=None):
         self.args, self.classes, self.check, self.runner = args, classes, check, runner
         self.wall_s, self.cwd, self.binary = wall_s, cwd, binary
@@ -726,6 +728,21 @@ def same_datasets(a, b):
                for k in a)
 
 
+def wait_stopped(pid, timeout_s=5.0):
+    """True once /proc says `pid` is stopped (state T), False if it is not within timeout_s."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                state = f.read().rsplit(")", 1)[1].split()[0]
+        except (OSError, IndexError):
+            return False
+        if state in ("T", "t"):
+            return True
+        time.sleep(0.0005)
+    return False
+
+
 def target_concurrent(rng, case_dir, ctx):
     open(os.path.join(case_dir, "slow.yaml"), "w").write(SLOW_YAML)
     open(os.path.join(case_dir, "two.yaml"), "w").write(TWO_YAML)
@@ -757,6 +774,10 @@ def target_concurrent(rng, case_dir, ctx):
                 return ["missed"], ["the first run ended before it could be stopped"], 0, b""
             os.kill(p1.pid, signal.SIGSTOP)
             stopped = True
+            # kill(2) returns before the target has stopped (it may be running on the other
+            # core, writing a checkpoint): wait until the kernel reports it stopped.
+            if not wait_stopped(p1.pid):
+                return ["missed"], ["the first run did not stop within 5 s"], 0, b""
             mine = {n: file_state(os.path.join(case_dir, n)) for n in os.listdir(case_dir)
                     if n.startswith("out.h5")}
             start = time.monotonic()
@@ -1254,8 +1275,8 @@ def run_case(index, opts, ctx):
         else:
             args = made.args if made.binary else with_budget(opts, made.args)
             cmd = [made.binary or opts.vibro] + args
-            rc, out, err, hang, wall = run_command(opts, cmd, made.cwd or case_dir, env,
-                                                   made.wall_s)
+            wall_s = made.wall_s or max(NEW_WALL_S, opts.timeout / 2)
+            rc, out, err, hang, wall = run_command(opts, cmd, made.cwd or case_dir, env, wall_s)
             if made.binary:
                 err = out + err  # Snakemake prints its WorkflowError on stdout
     else:
