@@ -46,6 +46,7 @@ def synthetic_table(noise=0.0, seed=0, ratio=3.0):
                 rows.append({"variant": "vane", "A_m": a, "f_Hz": float(f), "p_Pa": p,
                              "Gamma": gamma, "eta": eta, "eta_err": eta * (0.03 + 0.01 * i),
                              "Kbar": kbar, "Kbar_err": 0.01 * kbar,
+                             "omega_deg_s": 0.006 / eta, "omega_deg_s_err": 0.006 / eta * 0.03,
                              "K": kbar * p * math.pi * 0.002 ** 3, "K_err": 1e-10})
     return pd.DataFrame(rows)
 
@@ -81,7 +82,21 @@ def test_pressure_ratios_and_their_geometric_mean():
     g, ge = sens.geometric_mean([2.0, 8.0], [0.2, 0.8])
     assert g == pytest.approx(4.0)
     assert ge == pytest.approx(4.0 * math.sqrt(0.1 ** 2 + 0.1 ** 2) / 2)
-    row = sens.variant_row("v", df, None, 31.0, 924.0, {"bed": "x"})
+    # The pooled ratio: torque / mean <Omega> at each pressure; a vane that nearly stops at
+    # the high pressure (<Omega> = 0.1 +- 1) makes its point's ratio meaningless, not the pool.
+    om = pd.DataFrame([{"A_m": 1.0, "f_Hz": float(f), "p_Pa": p, "omega_deg_s": w,
+                        "omega_deg_s_err": e}
+                       for f, p, w, e in ((1, 31.0, 20.0, 1.0), (1, 924.0, 0.1, 1.0),
+                                          (2, 31.0, 40.0, 2.0), (2, 924.0, 9.9, 1.0))])
+    r, e, w_lo, e_lo, w_hi, e_hi = sens.pooled_ratio(om, 31.0, 924.0)
+    assert (w_lo, w_hi) == pytest.approx((30.0, 5.0))
+    assert (e_lo, e_hi) == pytest.approx((math.sqrt(5) / 2, math.sqrt(2) / 2))
+    assert r == pytest.approx(6.0)
+    assert e == pytest.approx(6.0 * math.hypot(e_lo / 30.0, e_hi / 5.0))
+    row = sens.variant_row("v", df.assign(omega_deg_s=0.006 / df["eta"],
+                                          omega_deg_s_err=0.006 / df["eta"] * 0.05),
+                           None, 31.0, 924.0, {"bed": "x"})
+    assert row["eta924_over_eta31_pooled"] == pytest.approx(3.0)
     assert row["eta924_over_eta31_geomean"] == pytest.approx(3.0)
     assert row["eta924_over_eta31_A26um_f400Hz"] == pytest.approx(3.0)
     assert row["alpha_Kbar"] == pytest.approx(ALPHA, abs=1e-9)
@@ -120,8 +135,20 @@ def test_the_analysis_script_on_a_synthetic_variant(tmp_path):
     assert t.loc[0, "bed"] == "pour shake 1 mm 50 Hz 0.5 s taper 8 s"
     assert t.loc[0, "solid_fraction_p924"] == pytest.approx(0.57)
     assert t.loc[0, "claim_alpha_Kbar"] == "holds"      # -1.7 lies in [-2, -1.5]
+    assert t.loc[0, "eta_vs_baseline_p924_geomean"] == pytest.approx(1.0)   # its own baseline
     p = pd.read_csv(pts)
     assert len(p) == 20 + 4 and p["on_branch"].sum() == t.loc[0, "alpha_Kbar_n_points"]
+
+
+def test_against_the_baseline():
+    base = synthetic_table()
+    other = base.assign(eta=2 * base["eta"], eta_err=2 * base["eta_err"], K=0.5 * base["K"],
+                        K_err=0.5 * base["K_err"])
+    g, e = sens.against_baseline(other, base, "eta")
+    assert g == pytest.approx(2.0)
+    rel = np.hypot(base["eta_err"] / base["eta"], base["eta_err"] / base["eta"])
+    assert e == pytest.approx(2.0 * np.sqrt(np.sum(rel ** 2)) / len(base))
+    assert sens.against_baseline(other, base, "K")[0] == pytest.approx(0.5)
 
 
 def test_blade_under_the_bed_top():

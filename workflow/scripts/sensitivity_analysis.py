@@ -14,9 +14,12 @@ Gamma >= Gamma_m of each (A, p) curve, weighted by eta's relative errors and unw
 with its residual-scaled error (the claims' fit, lib/dem_analysis.fit_row), the number of
 branch points and of curves whose minimum lies on the grid's edge, eta(p_hi)/eta(p_lo) at each
 (A, f) with its error and their geometric mean, and K without the vane at each (A, f, p) of the
-no-vane table; `*_vs_baseline` columns give alpha's difference from the baseline's in combined
-standard errors; `claim_alpha_Kbar` is the verdict of reference/claims.yaml's
-dem_eta_power_law_in_Kbar (alpha in [-2, -1.5], both fits within 2 s.e.) on the variant's fit.
+no-vane table; `*_vs_baseline_se` columns give alpha's difference from the baseline's in
+combined standard errors, and `eta_vs_baseline_p<p>_geomean` (`K_...`) the geometric mean over
+the vane runs' (A, f) at pressure p of the variant's eta (K) over the baseline's;
+`claim_alpha_Kbar` is
+the verdict of reference/claims.yaml's dem_eta_power_law_in_Kbar (alpha in [-2, -1.5], both
+fits within 2 s.e.) on the variant's fit.
 POINTS.csv: every mean-table row of every variant (vane and no-vane), with `on_branch`.
 Errors are the tables' `_err` columns: the autocorrelation errors of docs/statistics.md.
 """
@@ -28,7 +31,7 @@ import pandas as pd
 import yaml
 
 from lib.claims import power_law_both_fits
-from lib.sensitivity import alpha_kbar, blade_half_height, variant_row
+from lib.sensitivity import against_baseline, alpha_kbar, blade_half_height, variant_row
 from lib.wfio import write_csv_atomic
 
 
@@ -61,7 +64,7 @@ def read_variant(name, root, k_root):
     if k is not None:
         pts = pd.concat([pts, k.assign(variant=name, study="fig5_K_pressure", on_branch=False)],
                         ignore_index=True)
-    return row, pts
+    return row, pts, eta
 
 
 def describe_bed(pack_overrides):
@@ -91,11 +94,20 @@ def main():
     ap.add_argument("--points-out", required=True)
     ap.add_argument("--claims", default="reference/claims.yaml")
     a = ap.parse_args()
-    rows, points = [], []
+    rows, points, etas = [], [], {}
     for name, root, k_root in a.variant:
-        row, pts = read_variant(name, root, k_root)
+        row, pts, etas[name] = read_variant(name, root, k_root)
         rows.append(row)
         points.append(pts)
+    if a.baseline in etas:
+        base = etas[a.baseline]
+        for row in rows:
+            df = etas[row["variant"]]
+            for p in sorted(set(df["p_Pa"])):
+                for col in ("eta", "K"):
+                    tag = f"{col}_vs_baseline_p{p:g}_geomean"
+                    row[tag], row[f"{tag}_err"] = against_baseline(
+                        df[df["p_Pa"] == p], base[base["p_Pa"] == p], col)
     claim = next(c for c in yaml.safe_load(Path(a.claims).read_text())["claims"]
                  if c["id"] == "dem_eta_power_law_in_Kbar")
     for row in rows:
@@ -116,7 +128,8 @@ def main():
     write_csv_atomic(pd.concat(points, ignore_index=True), a.points_out, float_format="%.6g")
     show = [c for c in ("variant", "blade_center_z_m", "solid_fraction_p31", "alpha_Kbar",
                         "alpha_Kbar_err", "alpha_Kbar_unweighted", "alpha_Kbar_unweighted_err",
-                        "eta924_over_eta31_geomean", "eta924_over_eta31_geomean_err")
+                        "eta924_over_eta31_geomean", "eta924_over_eta31_geomean_err",
+                        "eta924_over_eta31_pooled", "eta924_over_eta31_pooled_err")
             if c in table]
     print(table[show].to_string(index=False))
 

@@ -11,7 +11,8 @@ the workflow's jobs of that config (make_dem_config.py --scale).
 Per variant the table gives the seed's Figure 4(d) exponent alpha of eta ~ Kbar^alpha on the
 branch Gamma >= Gamma_m of every (A, p) curve, fitted as the claims fit it
 (lib/dem_analysis.py: eta_min_table, fluid_branch, fit_row; weighted and unweighted), the ratio
-eta(p_hi) / eta(p_lo) at every (A, f) and its geometric mean, and K at the no-vane study's
+eta(p_hi) / eta(p_lo) at every (A, f), their geometric mean and the ratio of the pooled
+angular velocities (mean <Omega> over the (A, f) at each pressure), and K at the no-vane study's
 points.
 """
 import copy
@@ -131,6 +132,28 @@ def pressure_ratios(df, p_lo, p_hi):
     return rows
 
 
+def pooled_ratio(df, p_lo, p_hi, torque_sign=1.0):
+    """eta(p_hi) / eta(p_lo) of the pooled angular velocity: the mean over the (A, f) both
+    pressures have of <Omega> (signed: the torque turns the vane forwards) at p_lo over that at
+    p_hi, i.e. torque / mean <Omega> at each pressure. Where the vane nearly stops at p_hi, a
+    point's own ratio is unbounded (eta = T / |<Omega>| with <Omega> within its error of 0); the
+    pooled ratio stays defined as long as the mean <Omega> at p_hi is. Returns (ratio, error,
+    mean Omega at p_lo, its error, at p_hi, its error)."""
+    key = ["A_m", "f_Hz"]
+    lo = df[np.isclose(df["p_Pa"], p_lo)].set_index(key)
+    hi = df[np.isclose(df["p_Pa"], p_hi)].set_index(key)
+    both = sorted(set(lo.index) & set(hi.index))
+    if not both:
+        return (math.nan,) * 6
+    n = len(both)
+    w_lo = torque_sign * float(lo.loc[both, "omega_deg_s"].sum()) / n
+    w_hi = torque_sign * float(hi.loc[both, "omega_deg_s"].sum()) / n
+    e_lo = float(np.sqrt((lo.loc[both, "omega_deg_s_err"] ** 2).sum())) / n
+    e_hi = float(np.sqrt((hi.loc[both, "omega_deg_s_err"] ** 2).sum())) / n
+    r, e = ratio_with_error(w_lo, e_lo, w_hi, e_hi)
+    return r, e, w_lo, e_lo, w_hi, e_hi
+
+
 def geometric_mean(values, errors):
     """exp(mean log x) of independent values, with the error propagated through the logs."""
     x = np.asarray(values, dtype=float)
@@ -140,6 +163,20 @@ def geometric_mean(values, errors):
         return math.nan, math.nan
     g = float(np.exp(np.mean(np.log(x[ok]))))
     return g, g * float(np.sqrt(np.sum((e[ok] / x[ok]) ** 2))) / int(ok.sum())
+
+
+def against_baseline(df, base, column):
+    """Geometric mean over the (A, f, p) both tables have of column(df) / column(base), with
+    its error (the two runs of a point are independent: different packings)."""
+    key = ["A_m", "f_Hz", "p_Pa"]
+    m = df[key + [column, f"{column}_err"]].merge(base[key + [column, f"{column}_err"]], on=key,
+                                                  suffixes=("", "_base"))
+    if m.empty:
+        return math.nan, math.nan
+    r = m[column] / m[f"{column}_base"]
+    e = r.abs() * np.hypot(m[f"{column}_err"] / m[column],
+                           m[f"{column}_err_base"] / m[f"{column}_base"])
+    return geometric_mean(r, e)
 
 
 def point_label(a_m, f_hz):
@@ -164,6 +201,10 @@ def variant_row(name, eta_df, k_df, p_lo, p_hi, extra=None):
         row[f"{tag}_{point_label(r['A_m'], r['f_Hz'])}_err"] = r["ratio_err"]
     g, ge = geometric_mean([r["ratio"] for r in ratios], [r["ratio_err"] for r in ratios])
     row[f"{tag}_geomean"], row[f"{tag}_geomean_err"] = g, ge
+    r, re_, w_lo, e_lo, w_hi, e_hi = pooled_ratio(eta_df, p_lo, p_hi)
+    row[f"{tag}_pooled"], row[f"{tag}_pooled_err"] = r, re_
+    row[f"omega_mean_p{p_lo:g}"], row[f"omega_mean_p{p_lo:g}_err"] = w_lo, e_lo
+    row[f"omega_mean_p{p_hi:g}"], row[f"omega_mean_p{p_hi:g}_err"] = w_hi, e_hi
     if k_df is not None:
         for r in k_df.sort_values(["A_m", "f_Hz", "p_Pa"]).itertuples():
             lab = f"K_p{r.p_Pa:g}_{point_label(r.A_m, r.f_Hz)}"
