@@ -5,7 +5,7 @@
 
 #include "core/errors.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 AxisRotor::AxisRotor(std::vector<int> members, std::vector<Vec3> offsets_m, const Vec3& pivot_m,
                      double member_mass_kg, double member_radius_m, double external_torque_n_m)
@@ -104,4 +104,4 @@ void AxisRotor::load_state(const std::vector<double>& s) {
   locked_ = s[4] != 0.0;
 }
 
-}  // namespace vibro
+}  // namespace vibro::bodies

@@ -11,7 +11,7 @@
 
 #include "bodies/rigid_body.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 class AxisRotor : public RigidBody {
  public:
@@ -73,4 +73,4 @@ class AxisRotor : public RigidBody {
   bool locked_ = false;
 };
 
-}  // namespace vibro
+}  // namespace vibro::bodies

@@ -4,7 +4,7 @@
 // freedom, the height z, under their own weight M g_z and the grains' reaction.
 #include "bodies/rigid_body.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 class Lid : public RigidBody {
  public:
@@ -18,4 +18,4 @@ class Lid : public RigidBody {
   virtual void set_locked(bool locked) = 0;  // held at rest while locked
 };
 
-}  // namespace vibro
+}  // namespace vibro::bodies

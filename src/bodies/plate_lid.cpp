@@ -4,7 +4,7 @@
 
 #include "core/errors.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 PlateLid::PlateLid(double z_m, double mass_kg, double gravity_z_m_s2, bool friction)
     : z_(z_m), mass_(mass_kg), gz_(gravity_z_m_s2), z_at_build_(z_m) {
@@ -45,4 +45,4 @@ void PlateLid::load_state(const std::vector<double>& s) {
   z_at_build_ = s[4];
 }
 
-}  // namespace vibro
+}  // namespace vibro::bodies

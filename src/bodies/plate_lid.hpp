@@ -16,7 +16,7 @@
 
 #include "bodies/lid.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 class PlateLid : public Lid {
  public:
@@ -71,4 +71,4 @@ class PlateLid : public Lid {
   bool locked_ = false;
 };
 
-}  // namespace vibro
+}  // namespace vibro::bodies

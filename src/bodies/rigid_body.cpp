@@ -4,7 +4,7 @@
 
 #include "core/errors.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 double RigidBody::max_member_speed_sq(const ParticleState& p) const {
   double m = 0.0;
@@ -20,4 +20,4 @@ void RigidBody::load_state(const std::vector<double>&) {
   throw RuntimeFailure("body " + name() + " does not support checkpoints");
 }
 
-}  // namespace vibro
+}  // namespace vibro::bodies

@@ -18,7 +18,7 @@
 #include "geometry/wall.hpp"
 #include "state/particle_state.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 class RigidBody {
  public:
@@ -80,4 +80,4 @@ class RigidBody {
   virtual double gravitational_energy() const { return 0.0; }
 };
 
-}  // namespace vibro
+}  // namespace vibro::bodies

@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 VerticalSlider::VerticalSlider(std::vector<int> members, std::vector<Vec3> offsets_m, double z_m,
                                double mass_kg, double gravity_z_m_s2)
@@ -142,4 +142,4 @@ void VerticalSlider::load_state(const std::vector<double>& s) {
   locked_ = s[3] != 0.0;
 }
 
-}  // namespace vibro
+}  // namespace vibro::bodies

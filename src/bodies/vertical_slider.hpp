@@ -11,7 +11,7 @@
 
 #include "bodies/lid.hpp"
 
-namespace vibro {
+namespace vibro::inline bodies {
 
 struct LidLattice {
   std::vector<Vec3> offsets_m;  // (x, y, 0) of each member
@@ -80,4 +80,4 @@ class VerticalSlider : public Lid {
   bool locked_ = false;
 };
 
-}  // namespace vibro
+}  // namespace vibro::bodies

@@ -22,7 +22,7 @@
 #include "contact/material.hpp"
 #include "core/vec3.hpp"
 
-namespace vibro {
+namespace vibro::inline contact {
 
 struct ContactKinematics {
   Vec3 delta;               // x_i - x_j, or x_i - (closest wall point) [m]
@@ -108,4 +108,4 @@ struct ContactForce {
   return out;
 }
 
-}  // namespace vibro
+}  // namespace vibro::contact

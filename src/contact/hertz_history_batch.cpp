@@ -1,6 +1,6 @@
 #include "contact/hertz_history_batch.hpp"
 
-namespace vibro {
+namespace vibro::inline contact {
 
 namespace {
 
@@ -27,4 +27,4 @@ void hertz_history_block(const Material& mat, double dt, bool update_history, st
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::contact

@@ -7,7 +7,7 @@
 
 #include "contact/material.hpp"
 
-namespace vibro {
+namespace vibro::inline contact {
 
 struct ContactBlock {
   static constexpr std::size_t kSize = 128;
@@ -102,4 +102,4 @@ template <bool kUpdateHistory>
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::contact

@@ -2,7 +2,7 @@
 // Contact material of LAMMPS `pair_style gran/hertz/history Kn Kt gamma_n gamma_t xmu dampflag`,
 // with the seed's values as defaults (SI units).
 
-namespace vibro {
+namespace vibro::inline contact {
 
 struct Material {
   double kn = 6.1e7;               // normal stiffness [Pa]
@@ -15,4 +15,4 @@ struct Material {
   double effective_gamma_t() const { return tangential_damping ? gamma_t : 0.0; }
 };
 
-}  // namespace vibro
+}  // namespace vibro::contact

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vibro {
+namespace vibro::inline core {
 
 // Bad user input (config, packing file, CLI value). The message names the key, the value and
 // what was expected; the CLI exits with code 2 and writes nothing.
@@ -18,4 +18,4 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace vibro
+}  // namespace vibro::core

@@ -2,6 +2,6 @@
 // The 3-vector used everywhere (SI units unless a name says otherwise).
 #include <Eigen/Core>
 
-namespace vibro {
+namespace vibro::inline core {
 using Vec3 = Eigen::Vector3d;
-}  // namespace vibro
+}  // namespace vibro::core

@@ -10,7 +10,7 @@
 #include "core/errors.hpp"
 #include "engine/detail/kick_kernels.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 namespace {
 
@@ -200,4 +200,4 @@ void Simulation::reset_clock() {
   setup_done_ = false;
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

@@ -29,7 +29,7 @@
 #include "state/energy_ledger.hpp"
 #include "state/particle_state.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 struct SimulationSetup {
   ParticleState particles;
@@ -322,4 +322,4 @@ class Simulation {
   EnergyLedger ledger_;
 };
 
-}  // namespace vibro
+}  // namespace vibro::engine

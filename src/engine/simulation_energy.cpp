@@ -9,7 +9,7 @@
 #include "engine/detail/kick_kernels.hpp"
 #include "engine/simulation.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 double Simulation::kinetic_energy_translational() const {
   double e = 0.0;
@@ -86,4 +86,4 @@ double Simulation::wall_power_on_grains() const {
   return power;
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

@@ -13,7 +13,7 @@
 #include "engine/simulation.hpp"
 #include "neighbor/touching_pairs.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 namespace {
 
@@ -410,4 +410,4 @@ void Simulation::wall_range(std::size_t i_begin, std::size_t i_end, bool update_
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

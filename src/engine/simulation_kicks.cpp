@@ -9,7 +9,7 @@
 #include "engine/detail/kick_kernels.hpp"
 #include "engine/simulation.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 void Simulation::precompute_kicks() {
   // The factors of nve/sphere's half kick, computed as LAMMPS does each step (same rounding).
@@ -108,4 +108,4 @@ void Simulation::add_ledger_works(const LedgerLanes& lanes) {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

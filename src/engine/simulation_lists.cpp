@@ -10,7 +10,7 @@
 #include "engine/detail/kick_kernels.hpp"
 #include "engine/simulation.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 void Simulation::build_lists() {
   pruned_.release_history(pairs_);  // the build carries the history over
@@ -79,4 +79,4 @@ void Simulation::update_lists(double max_speed_sq, double kicked_disp_sq) {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

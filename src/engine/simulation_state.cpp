@@ -9,7 +9,7 @@
 #include "engine/detail/kick_kernels.hpp"
 #include "engine/simulation.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 CheckpointState Simulation::save_checkpoint() const {
   CheckpointState c;
@@ -93,4 +93,4 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   setup_done_ = true;  // no new setup: that would recompute forces without history update
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

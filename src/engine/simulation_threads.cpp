@@ -13,7 +13,7 @@
 #include "engine/simulation.hpp"
 #include "engine/thread_choice.hpp"
 
-namespace vibro {
+namespace vibro::inline engine {
 
 namespace {
 
@@ -393,4 +393,4 @@ void Simulation::step_threaded() {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

@@ -3,7 +3,7 @@
 // when clearly faster than one, since timing noise must not pick them and a wrong pick costs
 // more on a loaded machine (threads wait for each other) than a missed gain.
 
-namespace vibro {
+namespace vibro::inline engine {
 
 // Fraction of the one-thread time per step the requested count must beat.
 inline constexpr double kThreadsMustBeFaster = 0.95;
@@ -14,4 +14,4 @@ inline bool more_threads_pay(double threaded_s_per_step, double one_thread_s_per
   return threaded_s_per_step < kThreadsMustBeFaster * one_thread_s_per_step;
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

@@ -4,7 +4,7 @@
 #include <limits>
 #include <sstream>
 
-namespace vibro {
+namespace vibro::inline engine {
 
 double hertz_contact_time(double kn, double reduced_radius, double reduced_mass, double speed) {
   const double k = kn * std::sqrt(reduced_radius);
@@ -46,4 +46,4 @@ TimestepVerdict check_timestep(double dt, double kn, double reduced_radius, doub
   return v;
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace vibro {
+namespace vibro::inline engine {
 
 double hertz_contact_time(double kn, double reduced_radius, double reduced_mass, double speed);
 
@@ -22,4 +22,4 @@ struct TimestepVerdict {
 TimestepVerdict check_timestep(double dt, double kn, double reduced_radius, double reduced_mass,
                                double speed, double drive_frequency_hz);
 
-}  // namespace vibro
+}  // namespace vibro::engine

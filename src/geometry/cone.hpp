@@ -8,7 +8,7 @@
 
 #include "geometry/wall_contact.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 struct Cone {
   double r_bottom, r_top;
@@ -43,4 +43,4 @@ struct Cone {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::geometry

@@ -7,7 +7,7 @@
 
 #include "geometry/wall_contact.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 struct Cylinder {
   double radius;
@@ -33,4 +33,4 @@ struct Cylinder {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::geometry

@@ -6,7 +6,7 @@
 
 #include "geometry/wall_contact.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 struct Disk {
   Vec3 center;
@@ -29,4 +29,4 @@ struct Disk {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::geometry

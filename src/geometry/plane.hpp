@@ -2,7 +2,7 @@
 // An infinite plane through `point` with unit `normal`; grains live on the normal's side.
 #include "geometry/wall_contact.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 struct Plane {
   Vec3 point;
@@ -23,4 +23,4 @@ struct Plane {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::geometry

@@ -9,7 +9,7 @@
 #include "geometry/disk.hpp"
 #include "geometry/plane.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 using WallShape = std::variant<Plane, Cylinder, Cone, Disk>;
 
@@ -37,4 +37,4 @@ struct Wall {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::geometry

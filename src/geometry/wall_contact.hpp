@@ -6,7 +6,7 @@
 // R* = r rwall / (rwall + r), or r for a flat wall.
 #include "core/vec3.hpp"
 
-namespace vibro {
+namespace vibro::inline geometry {
 
 struct WallContact {
   Vec3 delta = Vec3::Zero();      // grain centre minus closest wall point [m]
@@ -19,4 +19,4 @@ inline double wall_reduced_radius(double grain_radius, double curvature_radius) 
   return grain_radius * curvature_radius / (curvature_radius + grain_radius);
 }
 
-}  // namespace vibro
+}  // namespace vibro::geometry

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace vibro {
+namespace vibro::inline motion {
 
 enum class WallVelocity { kAnalytic, kBackwardDifference };
 
@@ -40,4 +40,4 @@ struct Drive {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::motion

@@ -1,6 +1,6 @@
 #include "neighbor/pruned_pair_list.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 void PrunedPairList::release_history(VerletList& list) {
   if (!holds_history_) return;
@@ -67,4 +67,4 @@ void PrunedPairList::prune(VerletList& list, const std::vector<Vec3>& x,
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
 }
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

@@ -16,7 +16,7 @@
 #include "core/vec3.hpp"
 #include "neighbor/verlet_list.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 class PrunedPairList {
  public:
@@ -64,4 +64,4 @@ class PrunedPairList {
   bool holds_history_ = false;
 };
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

@@ -1,6 +1,6 @@
 #include "neighbor/touching_pairs.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 namespace {
 
@@ -46,4 +46,4 @@ TouchingSplit split_touching_listed(const int* __restrict entries, int count,
   return {nt, no};
 }
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

@@ -4,7 +4,7 @@
 // order the contact law's caller uses). Entry indices are compacted without branches (about
 // half the candidates touch, in no pattern a branch predictor could learn): the touching ones
 // to `touching`, the others to `open`, each in increasing order.
-namespace vibro {
+namespace vibro::inline neighbor {
 
 struct TouchingSplit {
   int touching = 0;  // entries written to `touching`
@@ -23,4 +23,4 @@ TouchingSplit split_touching_listed(const int* entries, int count, const int* ow
                                     const double* radsum, const double* x, const double* partner_x,
                                     int partner_stride, int* touching, int* open);
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

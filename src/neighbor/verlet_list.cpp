@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 void VerletList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
                        const std::vector<int>* group) {
@@ -140,4 +140,4 @@ void VerletList::restore(std::vector<int> offsets, std::vector<int> partners,
   find_owners();
 }
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

@@ -9,7 +9,7 @@
 
 #include "core/vec3.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 class VerletList {
  public:
@@ -47,4 +47,4 @@ class VerletList {
   std::int64_t builds_ = 0;
 };
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

@@ -1,6 +1,6 @@
 #include "neighbor/wall_list.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 void WallList::build(const std::vector<Vec3>& x, const std::vector<double>& radius,
                      const std::vector<Wall>& walls, double z_shift, double skin) {
@@ -50,4 +50,4 @@ void WallList::restore(std::vector<int> offsets, std::vector<int> walls, std::ve
   find_grains();
 }
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

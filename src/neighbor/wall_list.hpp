@@ -8,7 +8,7 @@
 #include "core/vec3.hpp"
 #include "geometry/wall.hpp"
 
-namespace vibro {
+namespace vibro::inline neighbor {
 
 class WallList {
  public:
@@ -43,4 +43,4 @@ class WallList {
   std::vector<Vec3> new_shear_;
 };
 
-}  // namespace vibro
+}  // namespace vibro::neighbor

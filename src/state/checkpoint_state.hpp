@@ -9,7 +9,7 @@
 #include "core/vec3.hpp"
 #include "state/energy_ledger.hpp"
 
-namespace vibro {
+namespace vibro::inline state {
 
 struct CheckpointState {
   std::int64_t step = 0;
@@ -29,4 +29,4 @@ struct CheckpointState {
   std::vector<std::vector<double>> bodies;  // RigidBody::save_state() of each body
 };
 
-}  // namespace vibro
+}  // namespace vibro::state

@@ -9,7 +9,7 @@
 //   elastic energy U_el (Hertz normal 2/5 kn sqrt(R*) d^(5/2) plus tangential 1/2 kt a |s|^2),
 //   dissipated D = W_in - (W_pair + W_wall_contact) ... see dissipated() below.
 
-namespace vibro {
+namespace vibro::inline state {
 
 struct EnergyLedger {
   double work_gravity = 0.0;         // work of gravity on the grains
@@ -34,4 +34,4 @@ struct EnergyLedger {
   }
 };
 
-}  // namespace vibro
+}  // namespace vibro::state

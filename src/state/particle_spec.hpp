@@ -5,7 +5,7 @@
 
 #include "core/vec3.hpp"
 
-namespace vibro {
+namespace vibro::inline state {
 
 // |coordinate| of an initial position [m]: the apparatus is 0.1 m; a coordinate beyond 1 km is
 // a unit error, and positions near 1e300 overflow the neighbour grid's extent.
@@ -18,4 +18,4 @@ struct ParticleSpec {
   double density_kg_m3 = 0.0;
 };
 
-}  // namespace vibro
+}  // namespace vibro::state

@@ -5,7 +5,7 @@
 
 #include "core/vec3.hpp"
 
-namespace vibro {
+namespace vibro::inline state {
 
 struct ParticleState {
   std::vector<std::int64_t> id;  // external ids (1-based, stable across runs)
@@ -35,4 +35,4 @@ struct ParticleState {
 // Moment of inertia factor of a solid sphere, I = 0.4 m r^2 (LAMMPS nve/sphere).
 inline constexpr double kSphereInertiaFactor = 0.4;
 
-}  // namespace vibro
+}  // namespace vibro::state

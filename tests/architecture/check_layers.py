@@ -29,11 +29,14 @@ RANKS = {
     "run": 9, "convert": 9,
     "apps": 10,
 }
-PHYSICS_RANK = 4  # folders up to this rank share namespace vibro
+# Folders up to this rank declare their namespace inline (vibro::inline core, ...): each name
+# has its folder's full name (vibro::core::Vec3) and is also reachable as vibro::Vec3, as the
+# physics layers' code and tests use it.
+PHYSICS_RANK = 4
 # Generated at build time (tools/make_version.cmake): the version, readable from any layer.
 GENERATED = {"vibro/version.hpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
-NAMESPACE = re.compile(r"^namespace\s+(vibro(?:::\w+)*)\s*\{", re.M)
+NAMESPACE = re.compile(r"^namespace\s+(vibro(?:::(?:inline\s+)?\w+)*)\s*\{", re.M)
 
 
 def folder_of(rel):
@@ -66,8 +69,10 @@ def check(src):
                 kind = "a peer layer" if RANKS[there] == RANKS[here] else "a higher layer"
                 problems.append(f"{rel}: includes '{target}' from {kind} "
                                 f"({there} rank {RANKS[there]} >= {here} rank {RANKS[here]})")
-        expected = "vibro" if RANKS[here] <= PHYSICS_RANK else f"vibro::{here}"
+        physics = RANKS[here] <= PHYSICS_RANK
+        expected = f"vibro::inline {here}" if physics else f"vibro::{here}"
         for ns in NAMESPACE.findall(text):
+            ns = re.sub(r"\s+", " ", ns)
             if not (ns == expected or ns.startswith(expected + "::")):
                 problems.append(f"{rel}: namespace '{ns}', expected '{expected}' "
                                 f"for folder {here}/")
@@ -94,7 +99,13 @@ def self_test(src):
         if not any("private to engine" in p or "higher layer" in p for p in check(copy)):
             print("self-test: an include of engine/detail/ from core/ was not reported")
             return 1
-    print("self-test: planted upward includes are reported")
+        # A namespace that does not follow its folder: geometry code in core's namespace.
+        wall = copy / "geometry" / "wall.hpp"
+        wall.write_text(wall.read_text() + "\nnamespace vibro::inline core {}\n")
+        if not any("geometry/wall.hpp: namespace 'vibro::inline core'" in p for p in check(copy)):
+            print("self-test: a namespace outside its folder was not reported")
+            return 1
+    print("self-test: planted upward includes and a misplaced namespace are reported")
     return 0
 
 

@@ -1,6 +1,6 @@
 #include "engine/detail/force_part_kernels.hpp"
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] void sum_force_parts_flat(
     std::size_t count, double* __restrict f, double* __restrict t, const double* __restrict f_pair,
@@ -12,4 +12,4 @@ namespace vibro {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

@@ -5,7 +5,7 @@
 // order as the per-grain Vec3 expressions they replace, so the results are the same bits.
 #include <cstddef>
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 // For k < count (3 per grain): f[k] = (f_pair[k] + f_wall[k]) + gravity[k],
 // t[k] = t_pair[k] + t_wall[k].
@@ -13,4 +13,4 @@ void sum_force_parts_flat(std::size_t count, double* f, double* t, const double*
                           const double* f_wall, const double* gravity, const double* t_pair,
                           const double* t_wall);
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

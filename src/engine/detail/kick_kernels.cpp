@@ -1,6 +1,6 @@
 #include "engine/detail/kick_kernels.hpp"
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 namespace {
 
@@ -112,4 +112,4 @@ kick_drift_flat(std::size_t count, double* v, double* w, const double* f, const 
   return m;
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

@@ -7,7 +7,7 @@
 // are the same bits either way.
 #include <cstddef>
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 // Kick factors dt/(2m) and dt/(2 I/r^2 ...) per component (kv, kw), or, if kv is null, the
 // same kv_all and kw_all for every component.
@@ -35,4 +35,4 @@ double max_speed_sq_flat(std::size_t n, const double* v, double floor);
 // forms it, (dx^2 + dy^2) + dz^2, or `floor` if larger.
 double max_displacement_sq_flat(std::size_t n, const double* x, const double* x0, double floor);
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

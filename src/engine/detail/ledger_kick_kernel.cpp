@@ -1,6 +1,6 @@
 #include "engine/detail/ledger_kick_kernel.hpp"
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 namespace {
 
@@ -157,4 +157,4 @@ void ledger_lane_totals(const LedgerLanes& lanes, double totals[3]) {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

@@ -18,7 +18,7 @@
 
 #include "engine/detail/kick_kernels.hpp"
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 inline constexpr std::size_t kLedgerLanes = 24;  // 8 grains x 3 components
 
@@ -54,4 +54,4 @@ void ledger_lanes_of_products(std::size_t count, const double* products, LedgerL
 // The three works' sums of products (pair, wall, gravity): the lanes added in order.
 void ledger_lane_totals(const LedgerLanes& lanes, double totals[3]);
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

@@ -7,7 +7,7 @@
 #define VIBRO_PAUSE() std::this_thread::yield()
 #endif
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 ThreadTeam::ThreadTeam(int threads, int slots, int spin_iterations)
     : size_(threads < 1 ? 1 : threads),
@@ -91,4 +91,4 @@ void ThreadTeam::await(int slot) const {
   }
 }
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail

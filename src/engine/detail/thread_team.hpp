@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace vibro {
+namespace vibro::inline engine::inline detail {
 
 class ThreadTeam {
  public:
@@ -52,4 +52,4 @@ class ThreadTeam {
   bool stop_ = false;
 };
 
-}  // namespace vibro
+}  // namespace vibro::engine::detail
