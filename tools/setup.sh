@@ -29,4 +29,47 @@ cmake_args=(-DCMAKE_BUILD_TYPE="$build_type")
 [ "${CI:-}" = "true" ] && cmake_args+=(-DVIBRO_WERROR=ON)
 mkdir -p build
 cmake -S . -B build "${cmake_args[@]}" >build/.configure.log 2>&1 || { cat build/.configure.log; exit 1; }
-cmake --build build -j"$(nproc)" >build/.build.log 2>&1 || { tail -60 build/.build.log; exit 1; }
+
+# The build's full output goes to build/.build.log; on the terminal, one line as the build
+# passes each 10 % of its progress counter (make's "[ 42%]", Ninja's "[12/345]") with the time
+# since the build started, and a last line with the total; on failure, the log's last 60 lines
+# and exit 1. Nothing is printed when nothing needs building (no compile or link step).
+progress_lines() {
+  local log=$1 next=10 worked=0 pct line
+  : >"$log"
+  while IFS= read -r line; do
+    printf '%s\n' "$line" >>"$log"
+    case "$line" in *"Building "*|*"Linking "*) ;; *) continue;; esac
+    if [ $worked -eq 0 ]; then
+      worked=1
+      echo "setup: building vibro and its tests (full log: $log)"
+    fi
+    pct=
+    if [[ $line =~ ^\[\ *([0-9]+)%\] ]]; then
+      pct=${BASH_REMATCH[1]}
+    elif [[ $line =~ ^\[([0-9]+)/([0-9]+)\] ]] && [ "${BASH_REMATCH[2]}" -gt 0 ]; then
+      pct=$((100 * BASH_REMATCH[1] / BASH_REMATCH[2]))
+    fi
+    [ -n "$pct" ] || continue
+    if [ "$pct" -ge "$next" ] && [ "$next" -le 100 ]; then
+      echo "setup: build ${pct}% after $(elapsed)"
+      next=$(( (pct / 10 + 1) * 10 ))
+    fi
+  done
+}
+elapsed() {
+  local s=$((SECONDS - build_start))
+  if [ $s -ge 60 ]; then echo "$((s / 60)) min $((s % 60)) s"; else echo "$s s"; fi
+}
+build_start=$SECONDS
+status=(0 0)
+cmake --build build -j"$(nproc)" 2>&1 | progress_lines build/.build.log || status=("${PIPESTATUS[@]}")
+if [ "${status[0]}" -ne 0 ]; then
+  echo "setup: build failed (exit ${status[0]}) after $(elapsed); the last 60 lines of build/.build.log:" >&2
+  tail -60 build/.build.log >&2
+  exit 1
+fi
+[ "${status[1]}" -eq 0 ] || { echo "setup: could not write build/.build.log" >&2; exit 1; }
+if grep -qE '^\[.*\] (Building|Linking) ' build/.build.log; then
+  echo "setup: build finished in $(elapsed)"
+fi

@@ -1,7 +1,6 @@
-# Quick scale: the default main job, sized for one workstation (77 minutes on 2 cores measured
-# on the development machine with six frequencies up to 700 Hz; the seventh, 1000 Hz, raises
-# the DEM estimate of scale_cost.py from 1.65 to 1.90 core-hours, so about 89 minutes by
-# proportion). Two-block model: the example configs in workflow/config/twoblock/ as they are.
+# Quick scale: the default main job, sized for one workstation (its cost: the plan each run
+# prints, and workflow/README.md, "Cost of the scales", for what was measured when and where).
+# Two-block model: the example configs in workflow/config/twoblock/ as they are.
 # DEM (Figures 1-6): shortened windows, one seed, thinned grids.
 scale: quick
 vibro: build/vibro
@@ -47,8 +46,10 @@ dem:
   # solid fraction 0.57 against 0.54-0.55 without it). Chosen from the convergence study at the
   # seed's windows (reference/convergence/README.md): K differs by 15 % (26 um, 300 Hz) and
   # 7.5 % (26 um, 1000 Hz) between the two preparations after 46 s, and the seed
-  # compacts its bed by shaking while pouring. A compacted packing costs about 150-160 s of CPU
-  # (7-12 s without the shaking), measured on the 2-core Debian 12 VM (shared).
+  # compacts its bed by shaking while pouring. A compacted packing costs about 100 s of CPU
+  # (about 8 s without the shaking): the cost model's 925 000 preparation steps at 0.104 ms, and
+  # 65-86 s sampled (low by up to 30 s) by the sensitivity study's on 22 Dec 2026, on the 2-core
+  # Debian 12 VM (shared); 150-160 s before the engine changes of 18 Dec.
   pack_overrides:
     scene.prepare.pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 8.0}
   time: {dt: 1.0e-5, transient: 0.5, measure: 1.5}

@@ -3,17 +3,22 @@
     plan.py TARGET ... [--configfile CONFIG.yaml] [--cores N] [--config KEY=VALUE ...] [--forceall]
 
 runs `snakemake -n` for the targets (nothing is executed), counts the jobs per rule and
-estimates the CPU time of the DEM jobs (lib/plan.py: the costs, their sources and the summary,
-which the Snakefile's `onstart` prints too).
+estimates their cost (lib/plan.py: the cost model, its sources and the summary, which the
+Snakefile prints before a run too): the DEM jobs' CPU time and the wall time of all the jobs on
+--cores cores with their dependencies (the dry run's DAG, which rules/plan.smk writes to the
+file named by VIBRO_PLAN_JSON; from the job listing, without dependencies, if it did not).
 """
 import argparse
+import json
+import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import yaml
 
-from lib.plan import REPO, parse_dry_run, summary
+from lib.plan import REPO, load_costs, parse_dry_run, summary
 
 
 def main(argv=None):
@@ -28,19 +33,29 @@ def main(argv=None):
     p.add_argument("--snakemake", default="/usr/bin/snakemake")
     a = p.parse_args(argv)
     config = yaml.safe_load(Path(a.configfile).read_text())
-    run = subprocess.run([a.snakemake, "-s", "workflow/Snakefile", *a.targets, "-n", "--nolock",
-                          "--configfile", a.configfile]
-                         + (["--forceall"] if a.forceall else [])
-                         + (["--config", *a.config] if a.config else []),
-                         cwd=REPO, capture_output=True, text=True, timeout=600)
+    with tempfile.TemporaryDirectory() as tmp:
+        dump = Path(tmp) / "plan.json"
+        run = subprocess.run([a.snakemake, "-s", "workflow/Snakefile", *a.targets, "-n", "--nolock",
+                              "--configfile", a.configfile]
+                             + (["--forceall"] if a.forceall else [])
+                             + (["--config", *a.config] if a.config else []),
+                             cwd=REPO, capture_output=True, text=True, timeout=600,
+                             env=dict(os.environ, VIBRO_PLAN_JSON=str(dump)))
+        planned = json.loads(dump.read_text()) if dump.is_file() else None
     if run.returncode != 0:
         sys.stderr.write(run.stdout[-4000:] + run.stderr[-4000:])
         print(f"plan: snakemake -n {' '.join(a.targets)} failed (exit {run.returncode})",
               file=sys.stderr)
         return 1
-    jobs = parse_dry_run(run.stdout + run.stderr)
-    print("\n".join(summary(jobs, dict(config, results=config.get("results", "results")),
-                            a.cores)))
+    config = dict(config, results=config.get("results", "results"))
+    costs = load_costs(f"{config['results']}/{config['scale']}")
+    if planned is not None:
+        jobs = [(rule, wc) for rule, wc in planned["jobs"]]
+        deps = {int(i): ds for i, ds in planned["deps"].items()}
+        costs["norun"] = set(planned.get("norun", ()))
+    else:
+        jobs, deps = parse_dry_run(run.stdout + run.stderr), None
+    print("\n".join(summary(jobs, config, a.cores, costs, deps=deps)))
     return 0
 
 
