@@ -28,8 +28,17 @@ if ! grep -q "^Lints for" <<<"$out"; then
     fi
 else
     accepted=$(grep -v '^#' tests/lint/snakemake_lint_accepted.txt | sed '/^$/d')
-    new=$(sed -n 's/^ *\* \(.*\):$/\1/p' <<<"$out" | sort -u | grep -vxF "$accepted")
-    n=$(sed -n 's/^ *\* \(.*\):$/\1/p' <<<"$out" | wc -l)
+    # Each message as "KIND" and as "rule NAME: KIND" (an entry of the second form accepts it for
+    # that rule only).
+    messages=$(awk '/^Lints for rule /{rule=$4; next} /^Lints for /{rule=""; next}
+                    /^ *\* .*:$/{k=$0; sub(/^ *\* /, "", k); sub(/:$/, "", k);
+                                  print (rule == "" ? k : "rule " rule ": " k)}' <<<"$out")
+    new=$(while IFS= read -r m; do
+            [ -z "$m" ] && continue
+            kind=${m#rule *: }
+            grep -qxF -- "$m" <<<"$accepted" || grep -qxF -- "$kind" <<<"$accepted" || echo "$m"
+          done <<<"$messages" | sort -u)
+    n=$(grep -c . <<<"$messages")
     if [ -n "$new" ]; then
         echo "$out" >&2
         echo "python_lint: snakemake --lint messages not accepted in" \

@@ -17,6 +17,9 @@ pytestmark = pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7
 
 TARGETS = ["all", "deposit", "viewing", "convergence", "crosscheck", "verify", "publish",
            "figures"]
+# Targets without an output file: they run whenever asked for, which a `log:` would stop
+# (Snakemake 7.21 counts a log as a product), so their messages go to the terminal.
+OUTPUTLESS_TARGETS = {"verify", "publish"}
 STAMP = re.compile(r"\n\[[A-Z][a-z]{2} [A-Z][a-z]{2} [^\]\n]*\]\n")
 ENDS = ("Job stats", "This was a dry-run", "The run involves")
 
@@ -58,6 +61,10 @@ def test_every_job_that_runs_a_program_logs_its_stderr(scale, tmp_path):
     problems, seen = [], {}
     for rule, fields, shell in with_shell:
         log = fields.get("log")
+        if rule in OUTPUTLESS_TARGETS:
+            if log:
+                problems.append(f"{rule}: an output-less target with a log never reruns")
+            continue
         if not log:
             problems.append(f"{rule}: no log")
             continue
@@ -103,3 +110,17 @@ def test_an_unrecorded_param_formats_like_a_str_and_triggers_no_rerun(tmp_path):
     assert r.returncode == 0 and "Nothing to be done" in r.stdout + r.stderr, r.stdout
     r = smk("a b;c", "e", "-n")
     assert r.returncode == 0 and "rule a:" in r.stdout, r.stdout   # a plain param reruns
+
+
+@pytest.mark.parametrize("target", sorted(OUTPUTLESS_TARGETS))
+def test_an_outputless_target_runs_again_after_it_ran(target, tmp_path):
+    # Snakemake skips a rule whose only product is a log that exists, or, in 7.21, even one
+    # that does not: a dry run must still plan the target (verify's verdicts, publish's copy).
+    cfg = private_config(tmp_path, "smoke")
+    log = tmp_path / "results" / "smoke" / "logs" / f"{target}.log"
+    log.parent.mkdir(parents=True)
+    log.write_text("an earlier run\n")
+    r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", target, "-n", "--nolock",
+                        "--allowed-rules", target, "--configfile", str(cfg)], cwd=REPO,
+                       capture_output=True, text=True, timeout=300)
+    assert re.search(rf"^(local)?rule {target}:$", r.stdout, re.M), r.stdout[-2000:]

@@ -26,12 +26,11 @@ rule publish:
         tables=PUBLISH_TABLES if SCALE == "quick" else [],
         script="workflow/scripts/publish.py",
         lib=lib_modules("workflow/scripts/publish.py"),
-    log:
-        f"{RES}/logs/publish.log",
+    # No output file and no log (Snakemake 7.21 counts a log as a product: the target would not run
+    # again once it exists); its messages go to the terminal.
     params:
         py=unrecorded(PY),
         scale=unrecorded(SCALE),
         files=PUBLISH_FILES,
     shell:
         "{params.py:q} {input.script:q} --scale {params.scale:q} --to figures --file {params.files}"
-        " 2> {log:q}"

@@ -44,9 +44,8 @@ rule verify:
         lib=lib_modules("workflow/scripts/verify_existing.py"),
         # --config verify_runs=true arrives as the text "true".
         full=f"{RES}/verify/claims.csv" if str(config.get("verify_runs")).lower() == "true" else [],
-    # The verdicts go to the terminal (stdout), the script's messages to the log.
-    log:
-        f"{RES}/logs/verify/verify.log",
+    # The verdicts and the script's messages go to the terminal. No log: Snakemake 7.21 counts a
+    # log as a product, and this target must run whenever it is asked for.
     params:
         py=unrecorded(PY),
         results=unrecorded(RES),
@@ -57,4 +56,4 @@ rule verify:
     # No output file: the target always reevaluates what exists now.
     shell:
         "{params.py:q} {input.script:q} {input.claims:q} {params.results:q} {params.out:q}"
-        " --hint {params.hint:q} 2> {log:q}"
+        " --hint {params.hint:q}"
