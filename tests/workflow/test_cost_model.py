@@ -174,7 +174,10 @@ def test_plan_py_schedules_the_dry_runs_dag(tmp_path, capsys):
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
 def test_cost_measure_target_dry_run(tmp_path):
+    # --forcerun as documented: the committed measured.yaml may look newer than its inputs (a
+    # fresh checkout, or a commit after the run), and the target is meant to be asked for.
     r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "cost_measure", "-n", "--nolock",
+                        "--forcerun", "cost_measure",
                         "-c1", "--configfile", str(private_config(tmp_path))], cwd=REPO,
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
