@@ -10,9 +10,10 @@
 scale: sensitivity
 results: results            # everything under results/sensitivity/<variant>/
 base: workflow/config/quick.yaml   # windows 0.5 + 1.5 s, dt 1e-5 s, checkpoints, base config
-# The binary of every run: built in build-h4 (it has scene.prepare.insertion, which the lattice
-# bed needs; every other default is unchanged), not build/, which others rebuild.
-vibro: build-h4/vibro
+# The binary of every run: the checkout's build (scene.prepare.insertion, which the lattice bed
+# needs, is in it since c9b1901). The committed tables were made with a private build of the
+# same sources (build-h4), so that rebuilds of build/ by others could not change a running study.
+vibro: build/vibro
 threads: 1                  # one thread per job (one DEM job at a time on the shared 2 cores)
 
 # The runs of each variant, as two of its config's dem.studies: the Figure 4(d) set with the vane
