@@ -780,6 +780,10 @@ def target_concurrent(rng, case_dir, ctx):
                 return ["missed"], ["the first run did not stop within 5 s"], 0, b""
             mine = {n: file_state(os.path.join(case_dir, n)) for n in os.listdir(case_dir)
                     if n.startswith("out.h5")}
+            if "out.h5.lock" not in mine:
+                # Stopped in its exit path: out.h5 is in place and the lock already unlinked, so
+                # a second writer rightly gets the lock and a different refusal (out.h5 exists).
+                return ["missed"], ["the first run had released its lock when stopped"], 0, b""
             start = time.monotonic()
             p2 = subprocess.Popen([opts.vibro] + SECOND_WRITERS[second_kind], cwd=case_dir,
                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE,
