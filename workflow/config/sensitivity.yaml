@@ -38,10 +38,12 @@ beds:
   # vibro's default preparation: no shaking while pouring (0.541).
   loose:
     scene.prepare.pour_shake: {amplitude: 0.0, frequency: 50, duration: 0.0, taper: 0.0}
-  # The densest shaken pour found (reference/sensitivity/pour_scan.csv: longer tapers and a
-  # gentler start, seed 1 at 92 Pa, beside today's protocol).
+  # The densest shaken pour found (reference/sensitivity/pour_scan.csv, vane packings of seed 1
+  # at 92 Pa): today's 1 mm at 50 Hz for 0.5 s with the taper 8 -> 16 -> 32 s gives solid
+  # fractions 0.5696 -> 0.5762 -> 0.5779 (saturating); a gentler start (0.3 mm, Gamma 3, taper
+  # 16 s) gives 0.5694. So the longest taper, at about 325 s of CPU a packing.
   densest:
-    scene.prepare.pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 16.0}
+    scene.prepare.pour_shake: {amplitude: 1.0e-3, frequency: 50, duration: 0.5, taper: 32.0}
   # Born on a simple cubic lattice of 4.2 mm (1.05 grain diameters; LAMMPS `lattice sc` +
   # `create_atoms`) above the funnel and settled under gravity with the walls at rest, no
   # shaking at all (compact.time 0), then the lid as every bed. The whole scene.prepare section

@@ -47,10 +47,10 @@ rule sens_scale_config:
         study=SENS.path,
         script="workflow/scripts/make_sensitivity_config.py",
         digest=lambda w: SENS.config_digest(w.sv),
-        reference=lambda w: words(SENS.reference_args(w.sv)),
+        args=lambda w: words(SENS.reference_args(w.sv)),
     shell:
         "{params.py:q} {params.script:q} --study {params.study:q} --variant {wildcards.sv:q}"
-        " {params.reference} --out {output:q} 2> {log:q}"
+        " {params.args} --out {output:q} 2> {log:q}"
 
 
 rule sens_pack_config:
@@ -199,10 +199,10 @@ rule sensitivity_table:
         f"{SENS_ROOT}/logs/table_{{group}}.log",
     params:
         py=SENS_PY,
-        variants=lambda w: words(SENS.table_args(w.group)),
+        args=lambda w: words(SENS.table_args(w.group)),
         baseline=SENS.baseline,
     shell:
-        "{params.py:q} {input.script:q} {params.variants} --baseline {params.baseline:q}"
+        "{params.py:q} {input.script:q} {params.args} --baseline {params.baseline:q}"
         " --claims {input.claims:q} --out {output.table:q} --points-out {output.points:q}"
         " > {log:q} 2>&1"
 
