@@ -1,8 +1,9 @@
 """The sensitivity study (issue 21.4; lib/sensitivity.py, make_sensitivity_config.py,
 sensitivity_analysis.py, rules/sensitivity.smk): the analysis recovers a known alpha of
 eta ~ Kbar^alpha from a synthetic table (only the branch Gamma >= Gamma_m counts), the pressure
-ratios and their geometric mean, the blade placed under a packing's bed top, and each variant's
-config: valid for the workflow's schema, and its DEM job configs those of rules/dem.smk."""
+ratios and their geometric mean, the verdicts of the seed's claims on synthetic variants with
+known answers, the blade placed under a packing's bed top, and each variant's config: valid for
+the workflow's schema, and its DEM job configs those of rules/dem.smk."""
 import math
 import shlex
 import shutil
@@ -115,6 +116,8 @@ def test_the_analysis_script_on_a_synthetic_variant(tmp_path):
     for p in (31, 924):
         (root / "dem" / "packings" / f"vane_p{p}_s1.csv.geometry.yaml").write_text(yaml.safe_dump(
             {"packing": {"solid_fraction": 0.57, "bed_top": 0.0329, "bed_height": 0.0327}}))
+    (root / "dem" / "packings" / "novane_p92_s1.csv.geometry.yaml").write_text(yaml.safe_dump(
+        {"packing": {"solid_fraction": 0.55, "bed_top": 0.0336, "bed_height": 0.0334}}))
     scale = {"scale": "v1", "dem": {"base": "workflow/config/dem/rheometer.yaml",
                                     "overrides": {"scene.blade.center_z": 0.02},
                                     "pack_overrides": {"scene.prepare.pour_shake": {
@@ -135,9 +138,54 @@ def test_the_analysis_script_on_a_synthetic_variant(tmp_path):
     assert t.loc[0, "bed"] == "pour shake 1 mm 50 Hz 0.5 s taper 8 s"
     assert t.loc[0, "solid_fraction_p924"] == pytest.approx(0.57)
     assert t.loc[0, "claim_alpha_Kbar"] == "holds"      # -1.7 lies in [-2, -1.5]
+    assert t.loc[0, "claim_eta_rises_with_pressure"] == "holds"     # eta(924) = 3 eta(31)
+    assert t.loc[0, "claim_K_grows_with_amplitude"] == "insufficient data"   # K same at both A
+    assert t.loc[0, "solid_fraction_novane_p92"] == pytest.approx(0.55)
+    assert t.loc[0, "bed_height_m_novane_p92"] == pytest.approx(0.0334)
     assert t.loc[0, "eta_vs_baseline_p924_geomean"] == pytest.approx(1.0)   # its own baseline
     p = pd.read_csv(pts)
     assert len(p) == 20 + 4 and p["on_branch"].sum() == t.loc[0, "alpha_Kbar_n_points"]
+
+
+CLAIMS = yaml.safe_load((REPO / "reference/claims.yaml").read_text())["claims"]
+
+
+def k_table(k_of):
+    """A no-vane mean table at 92 Pa: K = k_of(A, f) at A_M x (100, 400, 1000) Hz, errors 1 %."""
+    return pd.DataFrame([{"variant": "novane", "A_m": a, "f_Hz": float(f), "p_Pa": 92.0,
+                          "K": k_of(a, f), "K_err": 0.01 * k_of(a, f)}
+                         for a in A_M for f in (100, 400, 1000)])
+
+
+def test_claim_verdicts_on_synthetic_variants():
+    """The seed's claims that a variant's tables test, with known answers: alpha -1.7 and eta
+    three times higher at 924 Pa hold; a bed whose eta falls with p, or whose K does not grow
+    with A, fails; a variant without no-vane runs has no K verdict."""
+    eta = synthetic_table(ratio=3.0)
+    fit = sens.fit_table(sens.variant_row("v", eta, None, 31.0, 924.0))
+    k_up = k_table(lambda a, f: 1e-8 * (a / 26e-6) ** 2 * 100.0 / f)
+    out = sens.claim_verdicts(CLAIMS, fit, eta, k_up)
+    assert set(out) == {c for cid in sens.STUDY_CLAIMS
+                        for c in (sens.claim_column(cid), sens.claim_column(cid) + "_measured")}
+    assert out["claim_alpha_Kbar"] == "holds"
+    assert out["claim_eta_rises_with_pressure"] == "holds"
+    assert out["claim_eta_rises_with_pressure_measured"].startswith("10 of 10 resolved")
+    assert out["claim_K_grows_with_amplitude"] == "holds"
+    # eta(924) = eta(31) / 3 at every (A, f); alpha is unchanged (Kbar moves with eta), and K
+    # at 58 um half of 26 um's at every f.
+    falling = synthetic_table(ratio=1.0 / 3.0)
+    fit = sens.fit_table(sens.variant_row("w", falling, None, 31.0, 924.0))
+    k_down = k_table(lambda a, f: 1e-8 * (26e-6 / a) * 100.0 / f)
+    out = sens.claim_verdicts(CLAIMS, fit, falling, k_down)
+    assert out["claim_alpha_Kbar"] == "holds"
+    assert out["claim_eta_rises_with_pressure"] == "fails"
+    assert out["claim_K_grows_with_amplitude"] == "fails"
+    # alpha -0.6 +- 0.05 lies 18 s.e. above [-2, -1.5]; no K table: insufficient.
+    fit = fit.assign(alpha=-0.6, alpha_err=0.05, alpha_unweighted=-0.6, alpha_unweighted_err=0.05)
+    out = sens.claim_verdicts(CLAIMS, fit, eta, None)
+    assert out["claim_alpha_Kbar"] == "fails"
+    assert out["claim_K_grows_with_amplitude"] == "insufficient data"
+    assert sens.claim_column("dem_K_grows_with_amplitude") == "claim_K_grows_with_amplitude"
 
 
 def test_against_the_baseline():

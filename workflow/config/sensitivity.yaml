@@ -83,4 +83,5 @@ variants:
 # `sensitivity` makes `all`).
 groups:
   depth: [compacted_z20, compacted_top]
+  beds: [compacted_z20, loose_z20, densest_z20, lattice_z20]
   all: [compacted_z20, compacted_top, loose_z20, densest_z20, lattice_z20]

@@ -16,10 +16,14 @@ branch points and of curves whose minimum lies on the grid's edge, eta(p_hi)/eta
 (A, f) with its error and their geometric mean, and K without the vane at each (A, f, p) of the
 no-vane table; `*_vs_baseline_se` columns give alpha's difference from the baseline's in
 combined standard errors, and `eta_vs_baseline_p<p>_geomean` (`K_...`) the geometric mean over
-the vane runs' (A, f) at pressure p of the variant's eta (K) over the baseline's;
-`claim_alpha_Kbar` is
-the verdict of reference/claims.yaml's dem_eta_power_law_in_Kbar (alpha in [-2, -1.5], both
-fits within 2 s.e.) on the variant's fit.
+the vane runs' (A, f) at pressure p of the variant's eta (K) over the baseline's. The
+no-vane packing's solid fraction, bed top and lid height (bed_height: the lid's underside) come
+with each no-vane pressure. `claim_*` (with `claim_*_measured`, the check's numbers) are the
+verdicts of the seed's claims that the variant's tables test (lib/sensitivity.STUDY_CLAIMS, the
+rules of reference/claims.yaml): `claim_alpha_Kbar` of dem_eta_power_law_in_Kbar (alpha in
+[-2, -1.5], both fits within 2 s.e.) on the variant's fit, `claim_eta_rises_with_pressure` on
+its vane table and `claim_K_grows_with_amplitude` on its no-vane table (the variant's
+fig1_K_map).
 POINTS.csv: every mean-table row of every variant (vane and no-vane), with `on_branch`.
 Errors are the tables' `_err` columns: the autocorrelation errors of docs/statistics.md.
 """
@@ -30,8 +34,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from lib.claims import power_law_both_fits
-from lib.sensitivity import against_baseline, alpha_kbar, blade_half_height, variant_row
+from lib.sensitivity import (against_baseline, alpha_kbar, blade_half_height, claim_verdicts,
+                             fit_table, variant_row)
 from lib.wfio import write_csv_atomic
 
 
@@ -55,8 +59,10 @@ def read_variant(name, root, k_root):
     for p in (sorted(set(k["p_Pa"])) if k is not None else []):
         side = k_root / "dem" / "packings" / f"novane_p{p:g}_s1.csv.geometry.yaml"
         if side.is_file():
-            extra[f"solid_fraction_novane_p{p:g}"] = float(
-                yaml.safe_load(side.read_text())["packing"]["solid_fraction"])
+            rec = yaml.safe_load(side.read_text())["packing"]
+            extra[f"solid_fraction_novane_p{p:g}"] = float(rec["solid_fraction"])
+            extra[f"bed_top_m_novane_p{p:g}"] = float(rec["bed_top"])
+            extra[f"bed_height_m_novane_p{p:g}"] = float(rec["bed_height"])
     row = variant_row(name, eta, k, p_lo, p_hi, extra)
     _, minima, branch = alpha_kbar(eta)
     pts = eta.assign(variant=name, study="fig4_eta_pressure",
@@ -64,7 +70,7 @@ def read_variant(name, root, k_root):
     if k is not None:
         pts = pd.concat([pts, k.assign(variant=name, study="fig5_K_pressure", on_branch=False)],
                         ignore_index=True)
-    return row, pts, eta
+    return row, pts, eta, k
 
 
 def describe_bed(pack_overrides):
@@ -94,9 +100,9 @@ def main():
     ap.add_argument("--points-out", required=True)
     ap.add_argument("--claims", default="reference/claims.yaml")
     a = ap.parse_args()
-    rows, points, etas = [], [], {}
+    rows, points, etas, ks = [], [], {}, {}
     for name, root, k_root in a.variant:
-        row, pts, etas[name] = read_variant(name, root, k_root)
+        row, pts, etas[name], ks[name] = read_variant(name, root, k_root)
         rows.append(row)
         points.append(pts)
     if a.baseline in etas:
@@ -108,14 +114,10 @@ def main():
                     tag = f"{col}_vs_baseline_p{p:g}_geomean"
                     row[tag], row[f"{tag}_err"] = against_baseline(
                         df[df["p_Pa"] == p], base[base["p_Pa"] == p], col)
-    claim = next(c for c in yaml.safe_load(Path(a.claims).read_text())["claims"]
-                 if c["id"] == "dem_eta_power_law_in_Kbar")
+    claims = yaml.safe_load(Path(a.claims).read_text())["claims"]
     for row in rows:
-        fit = pd.DataFrame([{"variable": "Kbar", "n_points": row["alpha_Kbar_n_points"],
-                             "alpha": row["alpha_Kbar"], "alpha_err": row["alpha_Kbar_err"],
-                             "alpha_unweighted": row["alpha_Kbar_unweighted"],
-                             "alpha_unweighted_err": row["alpha_Kbar_unweighted_err"]}])
-        row["claim_alpha_Kbar"] = power_law_both_fits(fit, claim)[0]
+        name = row["variant"]
+        row.update(claim_verdicts(claims, fit_table(row), etas[name], ks[name]))
     table = pd.DataFrame(rows)
     base = table[table["variant"] == a.baseline]
     if len(base):
@@ -129,7 +131,8 @@ def main():
     show = [c for c in ("variant", "blade_center_z_m", "solid_fraction_p31", "alpha_Kbar",
                         "alpha_Kbar_err", "alpha_Kbar_unweighted", "alpha_Kbar_unweighted_err",
                         "eta924_over_eta31_geomean", "eta924_over_eta31_geomean_err",
-                        "eta924_over_eta31_pooled", "eta924_over_eta31_pooled_err")
+                        "eta924_over_eta31_pooled", "eta924_over_eta31_pooled_err",
+                        "claim_alpha_Kbar")
             if c in table]
     print(table[show].to_string(index=False))
 

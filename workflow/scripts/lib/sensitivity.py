@@ -12,14 +12,16 @@ Per variant the table gives the seed's Figure 4(d) exponent alpha of eta ~ Kbar^
 branch Gamma >= Gamma_m of every (A, p) curve, fitted as the claims fit it
 (lib/dem_analysis.py: eta_min_table, fluid_branch, fit_row; weighted and unweighted), the ratio
 eta(p_hi) / eta(p_lo) at every (A, f), their geometric mean and the ratio of the pooled
-angular velocities (mean <Omega> over the (A, f) at each pressure), and K at the no-vane study's
-points.
+angular velocities (mean <Omega> over the (A, f) at each pressure), K at the no-vane study's
+points, and the verdicts of the seed's claims that the variant's own tables test.
 """
 import copy
 import math
 
 import numpy as np
+import pandas as pd
 
+from .claims import CHECKS, INSUFFICIENT
 from .dem_analysis import eta_min_table, fit_row, fluid_branch
 
 # The blade's shape where the base config does not set it (src/config/dem_config.hpp,
@@ -210,3 +212,56 @@ def variant_row(name, eta_df, k_df, p_lo, p_hi, extra=None):
             lab = f"K_p{r.p_Pa:g}_{point_label(r.A_m, r.f_Hz)}"
             row[lab], row[lab + "_err"] = float(r.K), float(r.K_err)
     return row
+
+
+# ----------------------------------------------------------------------------- the claims
+
+# The claims of reference/claims.yaml that a variant's own tables test, and which of them stands
+# for the claim's table: the Kbar fit of the vane set for tables/eta_K_fit.csv (row Kbar), the
+# vane set itself for tables/fig4_eta_pressure.csv, and the no-vane set for
+# tables/fig1_K_map.csv (the variant's config gives fig1_K_map the no-vane set's runs:
+# filled_studies). Left out: the claims that need a grid or a table the study does not make, and
+# two its grid cannot decide: dem_eta_minimum_beyond_gamma_1 (the grid starts at Gamma 1.05, so
+# every interior minimum lies beyond 1) and dem_K_interior_maximum_in_f (three frequencies from
+# 100 Hz: 58 um has its maximum at 100 Hz on the quick scale's grid, this grid's edge).
+STUDY_CLAIMS = {
+    "dem_eta_power_law_in_Kbar": "fit",
+    "dem_eta_rises_with_pressure": "eta",
+    "dem_K_grows_with_amplitude": "K",
+}
+
+
+def claim_column(claim_id):
+    """The table's column of a claim's verdict: claim_alpha_Kbar for the power law in Kbar (the
+    name the depth part committed), else claim_ and the id without its dem_ prefix."""
+    if claim_id == "dem_eta_power_law_in_Kbar":
+        return "claim_alpha_Kbar"
+    return "claim_" + claim_id.removeprefix("dem_")
+
+
+def fit_table(row):
+    """The Kbar fit of a variant row as lib/claims.power_law_both_fits reads eta_K_fit.csv."""
+    return pd.DataFrame([{"variable": "Kbar", "n_points": row["alpha_Kbar_n_points"],
+                          "alpha": row["alpha_Kbar"], "alpha_err": row["alpha_Kbar_err"],
+                          "alpha_unweighted": row["alpha_Kbar_unweighted"],
+                          "alpha_unweighted_err": row["alpha_Kbar_unweighted_err"]}])
+
+
+def claim_verdicts(claims, fit, eta_df, k_df):
+    """The verdict and the measured text of each STUDY_CLAIMS claim (claims: the list of
+    reference/claims.yaml) on a variant's tables: fit (fit_table), eta_df (its vane set's mean
+    table), k_df (its no-vane set's, or None). A claim the variant cannot test (no such table,
+    or the claim missing from the file) is "insufficient data"."""
+    by_id = {c["id"]: c for c in claims}
+    tables = {"fit": fit, "eta": eta_df, "K": k_df}
+    out = {}
+    for cid, which in STUDY_CLAIMS.items():
+        col, df, c = claim_column(cid), tables[which], by_id.get(cid)
+        if c is None:
+            verdict, measured = INSUFFICIENT, f"no claim {cid} in the claims file"
+        elif df is None:
+            verdict, measured = INSUFFICIENT, "not measured for this variant"
+        else:
+            verdict, measured, _, _ = CHECKS[c["check"]](df, dict(c))
+        out[col], out[f"{col}_measured"] = verdict, measured
+    return out
