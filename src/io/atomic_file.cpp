@@ -101,6 +101,25 @@ void check_output_is_regular_file(const std::string& path, const std::string& wh
                    "file; nothing was written)");
 }
 
+bool check_own_file_if_present(const std::string& path, const std::string& what) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return false;
+    throw InputError(what + " '" + path + "' cannot be examined (" + std::strerror(errno) + ")");
+  }
+  if (S_ISREG(st.st_mode)) return true;
+  std::string kind = file_kind(st.st_mode);
+  if (S_ISLNK(st.st_mode)) {
+    std::string target(4096, '\0');
+    const ssize_t n = ::readlink(path.c_str(), target.data(), target.size());
+    kind = "a symbolic link";
+    if (n >= 0) kind += " (to '" + target.substr(0, static_cast<std::size_t>(n)) + "')";
+  }
+  throw InputError(what + " '" + path + "' is " + kind +
+                   ", expected a regular file written by vibro (remove it; nothing was read or "
+                   "written)");
+}
+
 void check_names_apart(const std::vector<NamedFile>& outputs,
                        const std::vector<NamedFile>& inputs) {
   auto names = [](const NamedFile& f) {

@@ -26,6 +26,13 @@ void check_output_is_not_input(const std::string& output, const std::string& out
 // file is accepted (the rename replaces the link, not its target). Empty paths are ignored.
 void check_output_is_regular_file(const std::string& path, const std::string& what);
 
+// For a file vibro wrote and reads back (on --resume: the checkpoint, the spool): InputError
+// naming `what` and the path if something other than a regular file is at `path`: a FIFO (an
+// open would block), a device, a socket, a directory, or a symbolic link, dangling or not (vibro
+// never writes one, so one there was planted). lstat only: nothing is opened or followed.
+// Returns whether a regular file is there (false: nothing is).
+bool check_own_file_if_present(const std::string& path, const std::string& what);
+
 // One file a command reads or writes, for check_names_apart: the name, what it is ("--out",
 // "config file", "config key 'scene.save_packing'") and the other names it writes while working
 // (its .partial, a checkpoint, a spool, a lock file).

@@ -132,6 +132,9 @@ void DemRun::warn_packing_pressure() const {
 void DemRun::read_resume() {
   inputs_ = input_digests(config_);
   if (options_.resume) {
+    // lstat before anything opens them: a FIFO there would block the read, a link redirect it.
+    io::check_own_file_if_present(ckpt_path_, "--resume: checkpoint");
+    io::check_own_file_if_present(spool_path_, "--resume: output spool");
     if (std::filesystem::exists(ckpt_path_)) {
       restored_ = io::read_checkpoint_file(ckpt_path_);
       saved_ = decode_run_state(restored_->attachment, ckpt_path_);

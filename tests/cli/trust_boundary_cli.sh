@@ -3,7 +3,9 @@
 # (temporary names never followed, outputs that are not regular files refused, one writer per
 # output, output names apart from the inputs and from each other), work bounded and refused
 # early (YAML aliases, config size, grains that cannot fit, two-block frequencies and steps), and
-# the smaller ones (a full stdout, dump's checks before writing, a deep working directory).
+# the smaller ones (a full stdout, dump's checks before writing, a deep working directory); a
+# resume reads back only regular files (a FIFO, device, directory or link at RUN.h5.ckpt or
+# RUN.h5.spool is refused before the scene is built).
 # Usage: bash tests/cli/trust_boundary_cli.sh PATH_TO_VIBRO
 set -u
 vibro=$(realpath "${1:?usage: trust_boundary_cli.sh PATH_TO_VIBRO}")
@@ -192,6 +194,94 @@ printf '%s\n  packing: pk.csv\n  save_packing: pk2.csv\ntime: {dt: 1.0e-5, trans
   "$rheo_scene" >both.yaml
 run save_packing_with_packing 2 "config key 'scene.save_packing': is given together with 'scene.packing'" \
   refused.h5 pk2.csv -- "$vibro" dem both.yaml --out refused.h5
+
+# --- item 2e: --resume reads back only regular files, refused before the scene is built -------
+# Killed after step 120 (the test hook): its checkpoint and spool. The subshell keeps the shell's
+# "Killed" report off the log.
+("$vibro" dem two.yaml --out res.h5 --checkpoint-every 50 --test-stop-after-step 120 2>res.err
+  true) 2>res.shell
+[ -f res.h5.ckpt ] && [ -f res.h5.spool ] || fail "resume seed: no checkpoint/spool: $(cat res.err)"
+mv res.h5.ckpt good.ckpt
+mv res.h5.spool good.spool
+rm -f res.h5.lock
+mkfifo planted.fifo
+mkdir planted.dir
+# plant_resume NAME KIND: a valid checkpoint and spool of two.yaml, then KIND planted at NAME.
+plant_resume() {
+  rm -rf res.h5 res.h5.sha256 res.h5.ckpt res.h5.spool
+  cp good.ckpt res.h5.ckpt
+  cp good.spool res.h5.spool
+  rm -f "$1"
+  case $2 in
+    fifo) mkfifo "$1" ;;
+    device) mknod "$1" c 1 5 ;;
+    directory) mkdir "$1" ;;
+    link) ln -s "good.${1##*.}" "$1" ;;
+    dangling) ln -s nothing "$1" ;;
+    link_fifo) ln -s planted.fifo "$1" ;;
+    link_directory) ln -s planted.dir "$1" ;;
+  esac
+}
+expected=", expected a regular file written by vibro"
+declare -A resume_says=([fifo]="is a FIFO$expected" [device]="is a character device$expected"
+  [directory]="is a directory" [link]="is a symbolic link (to 'good."
+  [dangling]="is a symbolic link (to 'nothing')$expected"
+  [link_fifo]="is a symbolic link (to 'planted.fifo')$expected"
+  [link_directory]="is a symbolic link (to 'planted.dir')$expected")
+kinds=(fifo directory link dangling link_fifo link_directory)
+[ "$(id -u)" -eq 0 ] && kinds+=(device)
+for name in res.h5.ckpt res.h5.spool; do
+  for kind in "${kinds[@]}"; do
+    plant_resume "$name" "$kind"
+    # A FIFO's open blocked for ever before: run's timeout turns a regression into a failure.
+    run "resume_${name##*.}_$kind" 2 "'$name' ${resume_says[$kind]}" res.h5 -- \
+      "$vibro" dem two.yaml --out res.h5 --resume
+    [ -L "$name" ] || [ -p "$name" ] || [ -c "$name" ] || [ -d "$name" ] ||
+      fail "resume_${name##*.}_$kind: the planted $kind was replaced"
+  done
+done
+[ -p planted.fifo ] && [ -d planted.dir ] || fail "resume: a planted link's target was replaced"
+# Without a checkpoint a FIFO at the spool is refused too: --resume asked for these two files.
+plant_resume res.h5.spool fifo
+rm res.h5.ckpt
+run resume_spool_fifo_no_checkpoint 2 "'res.h5.spool' is a FIFO" res.h5 -- \
+  "$vibro" dem two.yaml --out res.h5 --resume
+# Before the scene is built: this one's preparation (20 s of settling) takes far longer.
+cat >slow_build.yaml <<'EOF'
+scene:
+  kind: shaken_box
+  count: 400
+  insert: {radius: 0.018, zmin: 0.0, zmax: 0.05}
+  settle_time: 20.0
+  walls:
+    - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], moving: true}
+    - {type: cylinder, radius: 0.02, moving: true}
+time: {dt: 1.0e-5, steps: 10}
+drive: {amplitude: 2.5e-4, frequency: 50}
+output: {every: 5, observe_every: 5}
+EOF
+rm -rf res.h5.*
+ln -s nothing res.h5.ckpt
+start=$(date +%s%N)
+run resume_refused_before_the_build 2 "'res.h5.ckpt' is a symbolic link" res.h5 -- \
+  "$vibro" dem slow_build.yaml --out res.h5 --resume
+elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+[ "$elapsed_ms" -lt 5000 ] || fail "resume_refused_before_the_build: refused after $elapsed_ms ms"
+# Regular files or none keep the behaviour they had: without either the run starts from scratch,
+# a checkpoint without its spool is refused, both resume.
+rm -rf res.h5.*
+run resume_nothing_to_resume 0 "" -- "$vibro" dem two.yaml --out res.h5 --resume
+grep -qF "no checkpoint 'res.h5.ckpt' exists; starting from scratch" \
+  resume_nothing_to_resume.stderr || fail "resume_nothing_to_resume: $(cat resume_nothing_to_resume.stderr)"
+rm -f res.h5 res.h5.sha256
+cp good.ckpt res.h5.ckpt
+run resume_checkpoint_without_spool 2 \
+  "output spool 'res.h5.spool' (the run's output up to its checkpoint) is missing" res.h5 -- \
+  "$vibro" dem two.yaml --out res.h5 --resume
+cp good.spool res.h5.spool
+run resume_regular_files 0 "" -- "$vibro" dem two.yaml --out res.h5 --resume
+[ -f res.h5 ] && [ ! -e res.h5.ckpt ] && [ ! -e res.h5.spool ] ||
+  fail "resume_regular_files: no res.h5, or its checkpoint/spool left"
 
 # --- item 3: bounded work, refused early -------------------------------------------------------
 {

@@ -221,6 +221,35 @@ TEST_F(AtomicFileTest, OutputThatIsNotARegularFileIsRefused) {
   EXPECT_EQ(refusal_of(path("new.csv")), "");
 }
 
+// Issue 24: what --resume reads back is only ever a regular file; nothing else is opened.
+TEST_F(AtomicFileTest, OwnFileThatIsNotARegularFileIsRefused) {
+  auto refusal_of = [](const std::string& file) {
+    try {
+      check_own_file_if_present(file, "checkpoint");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_FALSE(check_own_file_if_present(path("absent"), "checkpoint"));
+  std::ofstream(path("ckpt")) << "x";
+  EXPECT_TRUE(check_own_file_if_present(path("ckpt"), "checkpoint"));
+  const std::string expected = ", expected a regular file written by vibro";
+  // A FIFO without a writer: an open would block, so a return at all shows none was made.
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+  EXPECT_NE(refusal_of(path("fifo")).find("checkpoint '" + path("fifo") + "' is a FIFO" + expected),
+            std::string::npos);
+  EXPECT_NE(refusal_of(dir_.string()).find("is a directory" + expected), std::string::npos);
+  fs::create_symlink("ckpt", path("link"));
+  EXPECT_NE(refusal_of(path("link")).find("is a symbolic link (to 'ckpt')" + expected),
+            std::string::npos);
+  fs::create_symlink("nothing", path("dangling"));
+  EXPECT_NE(refusal_of(path("dangling")).find("is a symbolic link (to 'nothing')" + expected),
+            std::string::npos);
+  fs::create_symlink("fifo", path("link_to_fifo"));
+  EXPECT_NE(refusal_of(path("link_to_fifo")).find("is a symbolic link"), std::string::npos);
+}
+
 TEST_F(AtomicFileTest, NamesApartFromInputsAndEachOthersTemporaries) {
   auto refusal_of = [](const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& in) {
     try {
