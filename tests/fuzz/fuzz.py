@@ -49,12 +49,12 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 CORPUS = os.path.join(HERE, "corpus")
 OUTCOMES = ["exit0", "exit1", "exit2", "crash", "hang", "badexit", "nomsg", "nan", "leftover",
-            "through", "norefuse", "unnamed", "slow", "shell", "damaged", "missed", "known"]
+            "through", "norefuse", "unnamed", "slow", "shell", "damaged", "missed"]
 # Issue 24's (docs/robustness.md): written through a planted link or into a planted node;
 # not refused (or exit 1) where a refusal is due; a refusal naming not the path, key or line;
 # slower than "at once"; a shell ran a name; the first of two writers' files changed or its
 # output not its own. "missed" (the first writer ended before it could be stopped) is no
-# violation: that case tested nothing. "known": violations of an open defect (KNOWN_DEFECTS).
+# violation: that case tested nothing.
 VIOLATIONS = ["crash", "hang", "badexit", "nomsg", "nan", "leftover", "through", "norefuse",
               "unnamed", "slow", "shell", "damaged"]
 
@@ -425,29 +425,6 @@ PRECIOUS = b"precious: must not change\n"
 # Wall limit of a case of these targets (the seeds run in well under 1 s): a blocked open of a
 # FIFO is a hang after this long, or after half of --timeout where that is longer (sanitizers).
 NEW_WALL_S = 15.0
-# Open defects the issue 24 targets found (docs/robustness.md, "Open defects they found"): a case
-# whose violations are all explained by one is counted as "known", not failed; --fail-on-known
-# fails it again (for the fix). `dem --resume` reads RUN.h5.ckpt and RUN.h5.spool as they are:
-# a FIFO or a device there (or a link to one) is read for ever (a hang holding the lock), a link
-# to a directory fails with exit 1 naming no file, and a link at the spool is refused only after
-# the scene is built (exit 1: "cannot reopen output spool"); nothing is written through them.
-KNOWN_DEFECTS = {
-    "resume_reads_special_files": "dem --resume reads a FIFO, device, directory or link at "
-                                  "RUN.h5.ckpt / RUN.h5.spool (hang or exit 1) instead of "
-                                  "refusing it with exit 2",
-}
-
-
-def known_resume_defect(plants):
-    special = [p for p in plants if p.name in ("out.h5.ckpt", "out.h5.spool")
-               and p.kind not in ("plant_directory", "plant_dangling")]
-
-    def known(found):
-        bad = {f for f in found if f in VIOLATIONS}
-        if special and bad and bad <= {"hang", "norefuse"}:
-            return "resume_reads_special_files"
-        return None
-    return known
 
 
 class Case:
@@ -455,11 +432,9 @@ class Case:
     then `check(rc, err, wall)` returns the violations and their detail lines."""
 
     def __init__(self, args, classes, check=None, runner=None, wall_s=None, cwd=None,
-                 binary=None, known=None):
+                 binary=None):
         self.args, self.classes, self.check, self.runner = args, classes, check, runner
         self.wall_s, self.cwd, self.binary = wall_s, cwd, binary
-        # known(found): the name of an open defect (KNOWN_DEFECTS) these violations are, or None.
-        self.known = known
 
 
 def can_mknod():
@@ -608,6 +583,17 @@ def plant_oracle(plants, final_names, outputs, case_dir, fresh_outputs):
     return check
 
 
+def refusal_due(check, why):
+    """`check`, and "norefuse" for an exit 0 as well (plant_oracle already counts an exit 1)."""
+    def checked(rc, err, wall):
+        found, lines = check(rc, err, wall)
+        if rc == 0:
+            found.append("norefuse")
+            lines.append(f"exit 0 where {why}: expected a refusal (exit 2)")
+        return found, lines
+    return checked
+
+
 def planted_names(rng, names):
     """One name (three quarters of the cases) or two, each with a kind."""
     count = 1 if rng.random() < 0.75 else 2
@@ -639,8 +625,8 @@ def target_plant_dem(rng, case_dir, ctx):
             args += ["--checkpoint-every", str(rng.choice([7, 50, 200]))]
     plants = []
     for name, kind in planted_names(rng, ["out.h5"] + dem_temporaries("out.h5")):
-        # A link at the checkpoint or spool of a resume points to a valid copy: read it, but write
-        # nothing through it.
+        # A link at the checkpoint or spool of a resume points to a valid copy: refused even so
+        # (a resume reads back only regular files), and nothing is written through it.
         src = None
         if resume and kind == "plant_link" and name in ("out.h5.ckpt", "out.h5.spool"):
             src = ctx["ckpt"] if name.endswith(".ckpt") else ctx["spool"]
@@ -648,7 +634,10 @@ def target_plant_dem(rng, case_dir, ctx):
     classes = sorted({p.kind for p in plants}) + (["plant_resume"] if resume else [])
     fresh = [] if resume else ["out.h5.ckpt", "out.h5.spool", "out.h5.sha256"]
     check = plant_oracle(plants, {"out.h5", "out.h5.sha256"}, ["out.h5"], case_dir, fresh)
-    return Case(args, classes, check, known=known_resume_defect(plants) if resume else None)
+    if resume and any(p.name in ("out.h5.ckpt", "out.h5.spool") for p in plants):
+        check = refusal_due(check, "a resume found no regular file at a planted checkpoint or "
+                                   "spool")
+    return Case(args, classes, check)
 
 
 def target_plant_final_state(rng, case_dir, ctx):
@@ -1311,11 +1300,6 @@ def run_case(index, opts, ctx):
         if f not in found:
             found.append(f)
     violation = any(f in VIOLATIONS for f in found)
-    known = made.known(found) if isinstance(made, Case) and made.known and violation else None
-    if known and not opts.fail_on_known:
-        extra_lines.insert(0, f"known defect {known}: {KNOWN_DEFECTS[known]}")
-        found = [f for f in found if f not in VIOLATIONS] + ["known"]
-        violation = False
     detail = ""
     if violation:
         detail = (f"case {index} [{target}] {' '.join(classes)}: {' '.join(found)} rc={rc} "
@@ -1326,8 +1310,6 @@ def run_case(index, opts, ctx):
             detail += f"\n  left: {leftovers(case_dir, outputs)}"
         for line in extra_lines:
             detail += f"\n  {line}"
-    if known and not violation:
-        detail = f"case {index} [{target}] {' '.join(classes)}: " + "; ".join(extra_lines[:3])
     if not violation and not opts.keep:
         shutil.rmtree(case_dir, ignore_errors=True)
     first = err.decode(errors="replace").strip().splitlines()
@@ -1397,8 +1379,6 @@ def main():
                     help="the targets: issue12 (those of 15 Dec, their case numbers as then), "
                          "issue24 (planted names, two writers, shell characters, YAML aliases) "
                          "or all")
-    ap.add_argument("--fail-on-known", action="store_true",
-                    help="count the open defects of KNOWN_DEFECTS as violations (to check a fix)")
     ap.add_argument("--case", type=int, help="run only this case and keep its directory")
     ap.add_argument("--work", help="directory for the cases (default: a temporary one)")
     ap.add_argument("--keep", action="store_true", help="keep every case directory")
@@ -1422,7 +1402,7 @@ def main():
     ctx = prepare_context(opts)
     per_target = collections.defaultdict(collections.Counter)
     per_class = collections.defaultdict(collections.Counter)
-    details, knowns = [], []
+    details = []
     slowest = (0.0, None)
     log_file = open(opts.log, "w") if opts.log else None
     with concurrent.futures.ThreadPoolExecutor(max_workers=opts.jobs) as pool:
@@ -1440,8 +1420,6 @@ def main():
                     per_class[cls][f] += 1
             if violation:
                 details.append(detail)
-            elif "known" in found:
-                knowns.append(detail)
             slowest = max(slowest, (wall, index))
     elapsed = time.monotonic() - start
     total = sum(c["cases"] for c in per_target.values())
@@ -1451,17 +1429,12 @@ def main():
     table("target", per_target, total=True)
     print()
     table("mutation", per_class)
-    for d in knowns:
-        print("KNOWN " + d)
     for d in details:
         print("VIOLATION " + d)
     if details:
         print(f"vibro fuzz: {len(details)} violation(s); rerun one with --case N "
               f"(case directories kept under {opts.work})")
         return 1
-    if knowns:
-        print(f"vibro fuzz: {len(knowns)} case(s) of open defects (KNOWN_DEFECTS) counted as "
-              "known, not failed (--fail-on-known fails them)")
     if own_work and not opts.keep:
         shutil.rmtree(opts.work, ignore_errors=True)
     print("vibro fuzz: no crash, hang, bad exit code, silent failure, NaN output or leftover; "
