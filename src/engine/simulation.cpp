@@ -83,8 +83,8 @@ Simulation::Simulation(SimulationSetup s)
   wall_vz_now_.assign(walls_.size(), 0.0);
   wall_reaction_.assign(walls_.size(), 0.0);
   parts_.assign(1, ThreadPart{});
-  for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &v_prev_, &w_prev_, &f_pair_prev_,
-                  &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
+  for (auto* a : {&f_pair_, &t_pair_, &f_wall_, &t_wall_, &f_pair_prev_, &t_pair_prev_,
+                  &f_wall_prev_, &t_wall_prev_}) {
     a->assign(n, Vec3::Zero());
   }
 }
@@ -141,14 +141,22 @@ double Simulation::max_displacement_sq(std::size_t i_begin, std::size_t i_end,
 LedgerKickArrays Simulation::ledger_kick_arrays() {
   auto c = [](const std::vector<Vec3>& a) { return a.data()->data(); };
   auto m = [](std::vector<Vec3>& a) { return a.data()->data(); };
-  return LedgerKickArrays{m(p_.v),          m(p_.omega),
-                          m(p_.f),          m(p_.torque),
-                          c(v_prev_),       c(w_prev_),
-                          c(f_pair_),       c(f_pair_prev_),
-                          c(t_pair_),       c(t_pair_prev_),
-                          c(f_wall_),       c(f_wall_prev_),
-                          c(t_wall_),       c(t_wall_prev_),
-                          gravity3_.data(), ledger_free3_.empty() ? nullptr : ledger_free3_.data()};
+  LedgerKickArrays a{m(p_.v),
+                     m(p_.omega),
+                     m(p_.f),
+                     m(p_.torque),
+                     c(f_pair_),
+                     c(f_pair_prev_),
+                     c(t_pair_),
+                     c(t_pair_prev_),
+                     c(f_wall_),
+                     c(f_wall_prev_),
+                     c(t_wall_),
+                     c(t_wall_prev_),
+                     gravity_uniform_ ? nullptr : gravity3_.data(),
+                     ledger_free3_.empty() ? nullptr : ledger_free3_.data()};
+  if (gravity_uniform_) std::copy(gravity3_.begin(), gravity3_.begin() + 3, a.gravity3);
+  return a;
 }
 
 void Simulation::step() {

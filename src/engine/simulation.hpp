@@ -170,6 +170,8 @@ class Simulation {
   void wall_range(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                   OverlapStats& stats, double* reaction_z, WallTerms* terms);
   void sum_forces(std::size_t i_begin, std::size_t i_end);
+  // sum_forces() over the body members in [i_begin, i_end) only.
+  void sum_member_forces(std::size_t i_begin, std::size_t i_end);
   void check_pair_overlap(const OverlapStats& stats) const;
   void check_wall_overlap(const OverlapStats& stats) const;
   void update_wall_offsets();  // wall_shift_now_, wall_vz_now_ at the current state
@@ -307,10 +309,11 @@ class Simulation {
   // dt/(2m), dt/(2 * 0.4 m r^2) and m g, per component of the Vec3 arrays.
   std::vector<double> kick_v3_, kick_w3_, gravity3_;
   bool kick_uniform_ = false;
+  bool gravity_uniform_ = false;  // every kicked grain has the same m g (precompute_kicks)
   // Per-grain force parts (the ledger needs them separately) and the previous step's (swapped,
   // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
-  std::vector<Vec3> v_prev_, w_prev_, f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
+  std::vector<Vec3> f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
   double wall_power_prev_ = 0.0;
   struct BodyLedgerState {
     double velocity, load, external_power;

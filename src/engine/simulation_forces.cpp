@@ -50,9 +50,25 @@ void Simulation::compute_forces(bool update_history, bool sum_free) {
   pair_forces(update_history);
   wall_forces(update_history);
   if (direct_forces()) return;
-  // Members at the end: the ledger's kick forms the free grains' sums [0, kick_count_).
-  const bool members_last = kick_count_ + members_.size() == p_.size();
-  sum_forces(sum_free || !members_last ? 0 : kick_count_, p_.size());
+  if (sum_free) {
+    sum_forces(0, p_.size());
+  } else {
+    sum_member_forces(0, p_.size());
+  }
+}
+
+void Simulation::sum_member_forces(std::size_t i_begin, std::size_t i_end) {
+  // The bodies read their members' sums before the ledger's kick; the free grains' sums are
+  // formed by that kick, which first reads their force of the step before (it reconstructs
+  // the step's first velocity from it), so they must not be overwritten here.
+  if (kick_count_ + members_.size() == p_.size()) {
+    sum_forces(std::max(i_begin, kick_count_), std::max(i_end, kick_count_));
+    return;
+  }
+  const auto first = std::lower_bound(members_.begin(), members_.end(), static_cast<int>(i_begin));
+  for (auto m = first; m != members_.end() && *m < static_cast<int>(i_end); ++m) {
+    sum_forces(static_cast<std::size_t>(*m), static_cast<std::size_t>(*m) + 1);
+  }
 }
 
 void Simulation::add_gravity(std::size_t i_begin, std::size_t i_end) {

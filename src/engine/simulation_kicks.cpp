@@ -1,6 +1,7 @@
 // The velocity-Verlet kicks and drift of the free grains and the energy ledger's works per step.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "contact/hertz_history.hpp"
@@ -39,6 +40,12 @@ void Simulation::precompute_kicks() {
       ledger_free3_[c] = body_of_[c / 3] < 0 ? 1.0 : 0.0;
     }
   }
+  // The same m g for every kicked grain (compared bit for bit): the ledger's kick takes it as
+  // three scalars instead of a stream.
+  gravity_uniform_ = kick_count_ > 0 && kick_count_ + members_.size() == p_.size();
+  for (std::size_t c = 3; c < 3 * kick_count_ && gravity_uniform_; ++c) {
+    gravity_uniform_ = std::memcmp(&gravity3_[c], &gravity3_[c % 3], sizeof(double)) == 0;
+  }
   // One grain kind (the rheometer's): the kicks use the two factors as scalars.
   kick_uniform_ = kick_count_ > 0;
   for (std::size_t c = 0; c < 3 * kick_count_; ++c) {
@@ -47,12 +54,13 @@ void Simulation::precompute_kicks() {
 }
 
 bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_speed_sq) {
+  // The ledger needs this step's first v and omega, but reconstructs them from f and torque
+  // (ledger_kick_kernel.hpp) instead of a copy made here.
   const std::size_t c = 3 * i_begin, count = 3 * (i_end - i_begin);
-  const bool save = track_energy_;
-  const unsigned bad = kick_drift_flat(
-      count, p_.v.data()->data() + c, p_.omega.data()->data() + c, p_.f.data()->data() + c,
-      p_.torque.data()->data() + c, kick_factors(c), p_.x.data()->data() + c, dt_,
-      save ? v_prev_.data()->data() + c : nullptr, save ? w_prev_.data()->data() + c : nullptr);
+  const unsigned bad =
+      kick_drift_flat(count, p_.v.data()->data() + c, p_.omega.data()->data() + c,
+                      p_.f.data()->data() + c, p_.torque.data()->data() + c, kick_factors(c),
+                      p_.x.data()->data() + c, dt_, nullptr, nullptr);
   max_speed_sq = max_speed_sq_flat(i_end - i_begin, p_.v.data()->data() + c, max_speed_sq);
   return bad == 0;
 }

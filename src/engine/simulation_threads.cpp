@@ -258,7 +258,7 @@ double Simulation::forces_threaded(int r, bool update_history) {
   if (direct) {
     wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
   } else {
-    sum_forces(lo, hi);
+    sum_member_forces(lo, hi);
   }
   return waited_s;
 }

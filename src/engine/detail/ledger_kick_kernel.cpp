@@ -18,14 +18,29 @@ struct Uniform {
   double w(std::size_t) const { return kw; }
 };
 
+// m g of component c: streamed per component, or (one grain kind) the same three values for
+// every grain; a row of kLedgerLanes components starts at a multiple of 3, so its lane l is
+// component l mod 3.
+struct PerComponentGravity {
+  const double* __restrict g;
+  double at(std::size_t c) const { return g[c]; }
+  double in_row(std::size_t c, std::size_t l) const { return g[c + l]; }
+};
+struct UniformGravity {
+  double row[kLedgerLanes];
+  explicit UniformGravity(const double g3[3]) {
+    for (std::size_t l = 0; l < kLedgerLanes; ++l) row[l] = g3[l % 3];
+  }
+  double at(std::size_t c) const { return row[c % kLedgerLanes]; }
+  double in_row(std::size_t, std::size_t l) const { return row[l]; }
+};
+
 // The arrays as restrict pointers, so that the loops run as vector code.
 struct Streams {
   double* __restrict v;
   double* __restrict w;
   double* __restrict f;
   double* __restrict t;
-  const double* __restrict vp;
-  const double* __restrict wp;
   const double* __restrict fp;
   const double* __restrict fpp;
   const double* __restrict tp;
@@ -34,35 +49,40 @@ struct Streams {
   const double* __restrict fwp;
   const double* __restrict tw;
   const double* __restrict twp;
-  const double* __restrict g;
   const double* __restrict free;
 };
 
 Streams streams_of(const LedgerKickArrays& a) {
-  return Streams{a.v,      a.w,           a.f,       a.t,           a.v_prev, a.w_prev,
-                 a.f_pair, a.f_pair_prev, a.t_pair,  a.t_pair_prev, a.f_wall, a.f_wall_prev,
-                 a.t_wall, a.t_wall_prev, a.gravity, a.free};
+  return Streams{a.v,           a.w,           a.f,           a.t,      a.f_pair,
+                 a.f_pair_prev, a.t_pair,      a.t_pair_prev, a.f_wall, a.f_wall_prev,
+                 a.t_wall,      a.t_wall_prev, a.free};
 }
 
 // Component c: the force sum and the kick (as sum_force_parts_flat and half_kick_flat), then
-// the three products (as grain_ledger_terms forms them, component by component).
+// the three products (as grain_ledger_terms forms them, component by component). `gc` is m g
+// of the component. The step's first velocity v' is the first half kick undone, v - kv F',
+// from the force F' that kick used (still in f until this pass overwrites it): no stored copy
+// of v' to stream.
 template <class Factors, bool kMasked>
 [[gnu::always_inline]] inline void component(const Streams& s, const Factors& k, std::size_t c,
-                                             unsigned& bad, double& pair, double& wall,
+                                             double gc, unsigned& bad, double& pair, double& wall,
                                              double& gravity) {
-  const double fc = (s.fp[c] + s.fw[c]) + s.g[c];
+  const double kv = k.v(c), kw = k.w(c);
+  const double vh = s.v[c], wh = s.w[c];
+  const double vp = vh - kv * s.f[c], wp = wh - kw * s.t[c];
+  const double fc = (s.fp[c] + s.fw[c]) + gc;
   const double tc = s.tp[c] + s.tw[c];
   s.f[c] = fc;
   s.t[c] = tc;
-  const double vn = s.v[c] + k.v(c) * fc;
-  const double wn = s.w[c] + k.w(c) * tc;
+  const double vn = vh + kv * fc;
+  const double wn = wh + kw * tc;
   s.v[c] = vn;
   s.w[c] = wn;
   bad |= not_finite(vn) | not_finite(wn);
-  const double sv = s.vp[c] + vn, sw = s.wp[c] + wn;
+  const double sv = vp + vn, sw = wp + wn;
   pair = (s.fpp[c] + s.fp[c]) * sv + (s.tpp[c] + s.tp[c]) * sw;
   wall = (s.fwp[c] + s.fw[c]) * sv + (s.twp[c] + s.tw[c]) * sw;
-  gravity = s.g[c] * sv;
+  gravity = gc * sv;
   if (kMasked) {
     pair *= s.free[c];
     wall *= s.free[c];
@@ -70,10 +90,10 @@ template <class Factors, bool kMasked>
   }
 }
 
-template <class Factors, bool kMasked>
+template <class Factors, class Gravity, bool kMasked>
 [[gnu::always_inline]] inline unsigned accumulate(std::size_t c_begin, std::size_t c_end,
                                                   const Streams& s, const Factors& k,
-                                                  LedgerLanes& lanes) {
+                                                  const Gravity& gr, LedgerLanes& lanes) {
   constexpr std::size_t L = kLedgerLanes;
   unsigned bad = 0;
   double lp[L], lw[L], lg[L];
@@ -84,20 +104,20 @@ template <class Factors, bool kMasked>
   // then the rest: every component goes to lane c mod L in increasing c.
   for (; c < c_end && c % L != 0; ++c) {
     double p, w, g;
-    component<Factors, kMasked>(s, k, c, bad, p, w, g);
+    component<Factors, kMasked>(s, k, c, gr.at(c), bad, p, w, g);
     lp[c % L] += p, lw[c % L] += w, lg[c % L] += g;
   }
   for (; c + L <= c_end; c += L) {
 #pragma omp simd reduction(| : bad)
     for (std::size_t l = 0; l < L; ++l) {
       double p, w, g;
-      component<Factors, kMasked>(s, k, c + l, bad, p, w, g);
+      component<Factors, kMasked>(s, k, c + l, gr.in_row(c, l), bad, p, w, g);
       lp[l] += p, lw[l] += w, lg[l] += g;
     }
   }
   for (; c < c_end; ++c) {
     double p, w, g;
-    component<Factors, kMasked>(s, k, c, bad, p, w, g);
+    component<Factors, kMasked>(s, k, c, gr.at(c), bad, p, w, g);
     lp[c % L] += p, lw[c % L] += w, lg[c % L] += g;
   }
   for (std::size_t l = 0; l < L; ++l) lanes.pair[l] = lp[l], lanes.wall[l] = lw[l];
@@ -105,28 +125,38 @@ template <class Factors, bool kMasked>
   return bad;
 }
 
-template <class Factors, bool kMasked>
+template <class Factors, class Gravity, bool kMasked>
 [[gnu::always_inline]] inline unsigned store(std::size_t c_begin, std::size_t c_end,
-                                             const Streams& s, const Factors& k,
+                                             const Streams& s, const Factors& k, const Gravity& gr,
                                              double* __restrict products) {
   unsigned bad = 0;
   for (std::size_t c = c_begin; c < c_end; ++c) {
-    component<Factors, kMasked>(s, k, c, bad, products[3 * c], products[3 * c + 1],
+    component<Factors, kMasked>(s, k, c, gr.at(c), bad, products[3 * c], products[3 * c + 1],
                                 products[3 * c + 2]);
   }
   return bad;
 }
 
-template <class Factors>
+template <class Factors, class Gravity>
 [[gnu::always_inline]] inline unsigned dispatch(std::size_t c_begin, std::size_t c_end,
                                                 const Streams& s, const Factors& k,
-                                                LedgerLanes* lanes, double* products) {
+                                                const Gravity& gr, LedgerLanes* lanes,
+                                                double* products) {
   if (products) {
-    return s.free ? store<Factors, true>(c_begin, c_end, s, k, products)
-                  : store<Factors, false>(c_begin, c_end, s, k, products);
+    return s.free ? store<Factors, Gravity, true>(c_begin, c_end, s, k, gr, products)
+                  : store<Factors, Gravity, false>(c_begin, c_end, s, k, gr, products);
   }
-  return s.free ? accumulate<Factors, true>(c_begin, c_end, s, k, *lanes)
-                : accumulate<Factors, false>(c_begin, c_end, s, k, *lanes);
+  return s.free ? accumulate<Factors, Gravity, true>(c_begin, c_end, s, k, gr, *lanes)
+                : accumulate<Factors, Gravity, false>(c_begin, c_end, s, k, gr, *lanes);
+}
+
+template <class Gravity>
+[[gnu::always_inline]] inline unsigned dispatch_factors(std::size_t c_begin, std::size_t c_end,
+                                                        const Streams& s, const KickFactors& k,
+                                                        const Gravity& gr, LedgerLanes* lanes,
+                                                        double* products) {
+  if (!k.kv) return dispatch(c_begin, c_end, s, Uniform{k.kv_all, k.kw_all}, gr, lanes, products);
+  return dispatch(c_begin, c_end, s, PerComponent{k.kv, k.kw}, gr, lanes, products);
 }
 
 }  // namespace
@@ -135,8 +165,10 @@ template <class Factors>
     std::size_t c_begin, std::size_t c_end, const LedgerKickArrays& a, const KickFactors& k,
     LedgerLanes* lanes, double* products) {
   const Streams s = streams_of(a);
-  if (!k.kv) return dispatch(c_begin, c_end, s, Uniform{k.kv_all, k.kw_all}, lanes, products);
-  return dispatch(c_begin, c_end, s, PerComponent{k.kv, k.kw}, lanes, products);
+  if (!a.gravity) {
+    return dispatch_factors(c_begin, c_end, s, k, UniformGravity(a.gravity3), lanes, products);
+  }
+  return dispatch_factors(c_begin, c_end, s, k, PerComponentGravity{a.gravity}, lanes, products);
 }
 
 void ledger_lanes_of_products(std::size_t count, const double* products, LedgerLanes& lanes) {

@@ -9,8 +9,12 @@
 //   pair:    (F_pair'[k] + F_pair[k]) (v'[k] + v[k]) + (T_pair'[k] + T_pair[k]) (w'[k] + w[k])
 //   wall:    the same with the wall parts
 //   gravity: (m g)[k] (v'[k] + v[k])            (the work of gravity is twice this, times dt/4)
-// (' the previous step). The products are the ones the per-grain form computed; only the order
-// of the sum differs: each of kLedgerLanes lanes sums the components k = l mod kLedgerLanes in
+// (' the previous step). v' is not stored: it is the step's first half kick undone,
+// v^(n+1/2) - kv F', with F' the force that kick used (f, before this pass overwrites it), so
+// it may differ from the v' the step started with in its last bit; the work then differs from
+// the stored-v' form by about one rounding of its own size (relative 1e-16 per step, a random
+// sign). The products are the per-grain form's; the order of the sum differs: each of
+// kLedgerLanes lanes sums the components k = l mod kLedgerLanes in
 // increasing k, and the lanes are added in order at the end. The lanes are independent scalar
 // sums, so the result does not depend on the instruction set the loop is compiled for, nor (the
 // threads store the products and sum them with the same lanes) on the thread count.
@@ -32,12 +36,13 @@ struct LedgerLanes {
 // The arrays of one ledger kick (3 doubles per grain, flat; indices are components).
 struct LedgerKickArrays {
   double *v, *w;  // kicked in place
-  double *f, *t;  // written: (F_pair + F_wall) + m g, T_pair + T_wall
-  const double *v_prev, *w_prev;
+  double *f, *t;  // read (F', T' of the first kick), then written: (F_pair + F_wall) + m g,
+                  // T_pair + T_wall
   const double *f_pair, *f_pair_prev, *t_pair, *t_pair_prev;
   const double *f_wall, *f_wall_prev, *t_wall, *t_wall_prev;
-  const double* gravity;  // m g per component [N]
+  const double* gravity;  // m g per component [N]; null: gravity3[c mod 3] for every grain
   const double* free;     // 1 for a free grain's components, 0 for a body member's; null: all 1
+  double gravity3[3] = {0.0, 0.0, 0.0};
 };
 
 // Over components [c_begin, c_end): forms f and t, kicks v and w, and adds each component's

@@ -28,38 +28,61 @@ std::vector<double> random_flat(std::mt19937_64& rng, std::size_t count, double 
   return out;
 }
 
-// One step's arrays for n grains (the rheometer's scales: m/s, rad/s, N, N m).
+const KickFactors kUniform{nullptr, nullptr, 1e-5 / (2.0 * 2.7e-4), 2.5e-5 / (2.0 * 2.7e-4 * 4e-6)};
+const double kGravityZ = -2.7e-4 * 9.81;
+
+// One step's arrays for n grains (the rheometer's scales: m/s, rad/s, N, N m), as the second
+// kick finds them: vp, wp the step's first velocities, f, t the force and torque the first half
+// kick used (F', T'), v = vp + kv F' and w = wp + kw T' after it.
 struct Step {
   std::size_t n, count;
   std::vector<double> v, w, f, t, vp, wp, fp, fpp, tp, tpp, fw, fwp, tw, twp, g, free;
   Step(std::size_t n_grains, unsigned seed) : n(n_grains), count(3 * n_grains) {
     std::mt19937_64 rng(seed);
-    v = random_flat(rng, count, 0.1), w = random_flat(rng, count, 10.0);
     vp = random_flat(rng, count, 0.1), wp = random_flat(rng, count, 10.0);
+    f = random_flat(rng, count, 1e-2), t = random_flat(rng, count, 1e-5);
     fp = random_flat(rng, count, 1e-2), fpp = random_flat(rng, count, 1e-2);
     tp = random_flat(rng, count, 1e-5), tpp = random_flat(rng, count, 1e-5);
     fw = random_flat(rng, count, 1e-3), fwp = random_flat(rng, count, 1e-3);
     tw = random_flat(rng, count, 1e-6), twp = random_flat(rng, count, 1e-6);
-    f.assign(count, 0.0), t.assign(count, 0.0), g.assign(count, 0.0), free.assign(count, 1.0);
-    for (std::size_t i = 0; i < n; ++i) g[3 * i + 2] = -2.7e-4 * 9.81;
+    g.assign(count, 0.0), free.assign(count, 1.0);
+    for (std::size_t i = 0; i < n; ++i) g[3 * i + 2] = kGravityZ;
+    v.resize(count), w.resize(count);
+    for (std::size_t c = 0; c < count; ++c) {
+      v[c] = vp[c] + kUniform.kv_all * f[c];
+      w[c] = wp[c] + kUniform.kw_all * t[c];
+    }
   }
-  LedgerKickArrays arrays(bool masked) {
-    return LedgerKickArrays{v.data(),  w.data(),   f.data(),  t.data(),
-                            vp.data(), wp.data(),  fp.data(), fpp.data(),
-                            tp.data(), tpp.data(), fw.data(), fwp.data(),
-                            tw.data(), twp.data(), g.data(),  masked ? free.data() : nullptr};
+  // `uniform_gravity`: m g as three scalars (one grain kind) instead of the stream g.
+  LedgerKickArrays arrays(bool masked, bool uniform_gravity = false) {
+    LedgerKickArrays a{v.data(),
+                       w.data(),
+                       f.data(),
+                       t.data(),
+                       fp.data(),
+                       fpp.data(),
+                       tp.data(),
+                       tpp.data(),
+                       fw.data(),
+                       fwp.data(),
+                       tw.data(),
+                       twp.data(),
+                       uniform_gravity ? nullptr : g.data(),
+                       masked ? free.data() : nullptr};
+    a.gravity3[2] = kGravityZ;
+    return a;
   }
 };
 
-const KickFactors kUniform{nullptr, nullptr, 1e-5 / (2.0 * 2.7e-4), 2.5e-5 / (2.0 * 2.7e-4 * 4e-6)};
-
 TEST(LedgerKick, StateHasTheBitsOfTheSumAndTheKick) {
-  for (const bool per_component : {false, true}) {
+  for (const int variant : {0, 1, 2}) {
+    const bool per_component = variant == 1, uniform_gravity = variant == 2;
     Step a(101, 3), b(101, 3);
     const std::vector<double> kv(a.count, kUniform.kv_all), kw(a.count, kUniform.kw_all);
     const KickFactors k = per_component ? KickFactors{kv.data(), kw.data(), 0.0, 0.0} : kUniform;
     LedgerLanes lanes;
-    EXPECT_EQ(ledger_kick_flat(0, a.count, a.arrays(false), k, &lanes, nullptr), 0u);
+    EXPECT_EQ(ledger_kick_flat(0, a.count, a.arrays(false, uniform_gravity), k, &lanes, nullptr),
+              0u);
     sum_force_parts_flat(b.count, b.f.data(), b.t.data(), b.fp.data(), b.fw.data(), b.g.data(),
                          b.tp.data(), b.tw.data());
     EXPECT_EQ(half_kick_flat(b.count, b.v.data(), b.w.data(), b.f.data(), b.t.data(), k, nullptr),
@@ -72,19 +95,25 @@ TEST(LedgerKick, StateHasTheBitsOfTheSumAndTheKick) {
 }
 
 TEST(LedgerKick, WorksAreThePerGrainSumsWithinTheirRoundOff) {
-  // The reference: every product of the old per-grain form, summed in long double (64-bit
-  // mantissa on x86) over the free grains. A sum of m terms in double is within
-  // m eps sum|terms| of the exact sum (recursive summation: each lane adds <= count/24 terms,
-  // the 24 lanes are added, a component's two products are added: m <= count/24 + 26).
+  // The reference: every product of the old per-grain form, with the step's stored first
+  // velocities, summed in long double (64-bit mantissa on x86) over the free grains. A sum of
+  // m terms in double is within m eps sum|terms| of the exact sum (recursive summation: each
+  // lane adds <= count/24 terms, the 24 lanes are added, a component's two products are added:
+  // m <= count/24 + 26); the kernel's first velocity, v - kv F' rounded twice, is within
+  // 2 eps |v| of the stored one, which adds at most 2 eps to each term's relative error: m + 2.
   Step s(517, 5);  // not a multiple of 8 grains: the tail is visited too
   for (std::size_t i = 0; i < s.n; i += 7) {
     for (int d = 0; d < 3; ++d) s.free[3 * i + d] = 0.0;  // members: no work booked
   }
-  const std::vector<double> v0 = s.v, w0 = s.w;
-  LedgerLanes lanes;
+  LedgerLanes lanes, lanes_uniform_g;
+  Step copy = s;
   ledger_kick_flat(0, s.count, s.arrays(true), kUniform, &lanes, nullptr);
-  double works[3];
+  ledger_kick_flat(0, copy.count, copy.arrays(true, true), kUniform, &lanes_uniform_g, nullptr);
+  double works[3], works_uniform_g[3];
   ledger_lane_totals(lanes, works);
+  ledger_lane_totals(lanes_uniform_g, works_uniform_g);
+  // m g as three scalars gives the stream's bits (the same values, the same operations).
+  for (int q = 0; q < 3; ++q) EXPECT_TRUE(same_bits(works[q], works_uniform_g[q])) << q;
   long double want[3] = {0, 0, 0}, size[3] = {0, 0, 0};
   for (std::size_t c = 0; c < s.count; ++c) {
     if (s.free[c] == 0.0) continue;
@@ -101,7 +130,7 @@ TEST(LedgerKick, WorksAreThePerGrainSumsWithinTheirRoundOff) {
     }
   }
   const double eps = std::numeric_limits<double>::epsilon();
-  const double m = static_cast<double>(s.count) / 24.0 + 26.0;
+  const double m = static_cast<double>(s.count) / 24.0 + 28.0;
   for (int q = 0; q < 3; ++q) {
     EXPECT_GT(size[q], 0.0L);
     EXPECT_LE(std::fabs(works[q] - static_cast<double>(want[q])),
