@@ -107,8 +107,10 @@ template <class Factors, class Gravity, bool kMasked>
     component<Factors, kMasked>(s, k, c, gr.at(c), bad, p, w, g);
     lp[c % L] += p, lw[c % L] += w, lg[c % L] += g;
   }
+  // simdlen(8): without it GCC vectorises 16 of the 24 lanes and runs the other 8 as scalar
+  // code, which took most of the loop's time (perf); 24 = 3 x 8 leaves no remainder.
   for (; c + L <= c_end; c += L) {
-#pragma omp simd reduction(| : bad)
+#pragma omp simd simdlen(8) reduction(| : bad)
     for (std::size_t l = 0; l < L; ++l) {
       double p, w, g;
       component<Factors, kMasked>(s, k, c + l, gr.in_row(c, l), bad, p, w, g);
