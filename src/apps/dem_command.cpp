@@ -127,9 +127,14 @@ void register_dem_command(CLI::App& root) {
       };
       std::cerr << std::setprecision(4);
       std::ostringstream line;
-      line << std::setprecision(4) << "vibro dem: rheometer over [t0, t0 + T] = ["
-           << config.rheo.transient_s << ", " << config.rheo.transient_s + config.rheo.measure_s
-           << "] s:";
+      line << std::setprecision(4);
+      if (config.adaptive.enabled) {
+        line << "vibro dem: rheometer over the adaptive window [t0, t_stop] = ["
+             << get("adaptive_t0_s") << ", " << get("adaptive_stop_time_s") << "] s:";
+      } else {
+        line << "vibro dem: rheometer over [t0, t0 + T] = [" << config.rheo.transient_s << ", "
+             << config.rheo.transient_s + config.rheo.measure_s << "] s:";
+      }
       if (has("mean_omega_deg_s")) {
         line << " <Omega> = " << get("mean_omega_deg_s") << " +- " << get("mean_omega_stderr_deg_s")
              << " deg/s, eta = " << get("eta") << " +- " << get("eta_stderr") << " N m s/deg,";

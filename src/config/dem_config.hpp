@@ -93,6 +93,23 @@ struct RheometerSpec {
   double measure_s = 33.0;    // T
 };
 
+// time.adaptive: the adaptive measuring window (docs/statistics.md, "Adaptive windows"). The
+// run stops at the first check that every target passes, at the latest at cap_s, which replaces
+// a fixed run length (time.transient + time.measure, time.steps or time.duration). Times are
+// seconds of simulated time from t = 0, the drive switched on; the defaults are the rule's.
+struct AdaptiveWindowSpec {
+  bool enabled = false;
+  double min_time_s = 2.0;
+  double check_every_s = 1.0;
+  double cap_s = 46.0;  // the seed's 13 + 33 s
+  double min_n_eff = 50.0;
+  double max_transient_fraction = 0.5;
+  // The targets' relative standard errors |s.e. / mean| (0: not a target): K, the granular
+  // temperature in the lab frame, and omega, the vane's rate (none in a scene without a vane).
+  double target_k = 0.05;
+  double target_omega = 0.10;
+};
+
 struct DemConfig {
   SceneKind kind = SceneKind::kParticles;
   std::vector<ParticleSpec> particles;
@@ -110,6 +127,7 @@ struct DemConfig {
   double dt_s = 1e-5;
   std::int64_t steps = 0;
   double max_impact_velocity_m_s = 1.0;  // for the time-step check
+  AdaptiveWindowSpec adaptive;           // off unless time.adaptive is given; then steps = cap
 
   double skin_m = 1e-3;
   double prune_margin_m = 0.0;  // neighbor.prune_margin; 0: automatic (prune_margin_for(dt))

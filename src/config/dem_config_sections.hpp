@@ -19,6 +19,9 @@ void parse_scene(YamlMap scene, const std::string& base_dir, DemConfig& c);
 // The other sections (config/parse_sections.cpp).
 void parse_material(YamlMap& top, DemConfig& c);
 void parse_time(YamlMap& top, DemConfig& c);
+// time.adaptive (config/parse_adaptive.cpp), from parse_time: the rule's parameters and the run's
+// length (steps of its cap); the fixed lengths beside it are refused.
+void parse_adaptive(YamlMap& time, DemConfig& c);
 // dt is checked against impacts at time.max_impact_velocity: a listed grain may not start faster.
 void check_grain_speeds(const DemConfig& c);
 void parse_gravity(YamlMap& top, DemConfig& c);

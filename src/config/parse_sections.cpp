@@ -87,12 +87,15 @@ void parse_material(YamlMap& top, DemConfig& c) {
   mat.finish();
 }
 
-// time: dt and the run's length (steps or duration; a rheometer's transient + measure), each
-// phase bounded by kMaxRunSteps.
+// time: dt and the run's length (steps or duration; a rheometer's transient + measure; with
+// time.adaptive its cap), each phase bounded by kMaxRunSteps.
 void parse_time(YamlMap& top, DemConfig& c) {
   YamlMap time = top.map("time");
   c.dt_s = time.positive("dt", 1e-5);
-  if (c.kind == SceneKind::kRheometer) {
+  const bool adaptive = time.has("adaptive");
+  if (adaptive) {
+    parse_adaptive(time, c);
+  } else if (c.kind == SceneKind::kRheometer) {
     // The run is the transient t0 followed by the measurement window T.
     if (time.has("steps") || time.has("duration")) {
       time.fail(time.has("steps") ? "steps" : "duration",
@@ -104,6 +107,8 @@ void parse_time(YamlMap& top, DemConfig& c) {
     bounded_steps("time.measure", c.rheo.measure_s, c.dt_s);
     c.steps = bounded_steps("time.transient + time.measure", c.rheo.transient_s + c.rheo.measure_s,
                             c.dt_s);
+  }
+  if (c.kind == SceneKind::kRheometer) {
     // The preparation phases run at the same dt (scenes/rheometer.cpp); the compaction lasts a
     // whole number of drive periods, at most one period more than its time.
     const RheometerSpec& r = c.rheo;
@@ -115,7 +120,7 @@ void parse_time(YamlMap& top, DemConfig& c) {
   }
   if (c.kind == SceneKind::kShakenBox)
     bounded_steps("scene.settle_time", c.box.settle_time_s, c.dt_s);
-  if (c.kind != SceneKind::kRheometer) {
+  if (!adaptive && c.kind != SceneKind::kRheometer) {
     const bool has_steps = time.has("steps"), has_duration = time.has("duration");
     if (has_steps == has_duration) {
       time.fail("steps", "give exactly one of 'steps' or 'duration'");

@@ -35,7 +35,9 @@ RunObservables::RunObservables(const config::DemConfig& config, const scenes::Sc
     if (sim.body_of(i) < 0) grains_.push_back(i);
   }
   n_ = static_cast<double>(grains_.size());
-  t_measure_start_s_ = config.kind == config::SceneKind::kRheometer ? config.rheo.transient_s : 0.0;
+  adaptive_ = config.adaptive.enabled;
+  t_measure_start_s_ =
+      config.kind == config::SceneKind::kRheometer && !adaptive_ ? config.rheo.transient_s : 0.0;
   sanity_ = sanity_limits(config, p, grains_, sim.time());
   if (vane_) {
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -46,8 +48,9 @@ RunObservables::RunObservables(const config::DemConfig& config, const scenes::Sc
       }
     }
   }
-  // A resumed run past t0 was checked by the process that crossed it.
-  lid_load_checked_ = sim.time() >= t_measure_start_s_ - 0.5 * sim.dt();
+  // A resumed run past t0 was checked by the process that crossed it; an adaptive run is checked
+  // at its end, when its t0 is known (start_window_at).
+  lid_load_checked_ = adaptive_ || sim.time() >= t_measure_start_s_ - 0.5 * sim.dt();
 }
 
 void RunObservables::sample(ObservableSink& out) {
@@ -70,7 +73,7 @@ void RunObservables::sample(ObservableSink& out) {
     check_lid_load(
         lid_force_samples_ > 0 ? lid_force_sum_ / static_cast<double>(lid_force_samples_) : 0.0,
         -lid_->weight_z(), static_cast<std::size_t>(lid_force_samples_), lid_->z(), lid_->vz(),
-        t_measure_start_s_);
+        t_measure_start_s_, "time.transient");
   }
   double ke_t = 0.0, ke_r = 0.0;
   for (std::size_t i : grains_) {
@@ -190,6 +193,34 @@ void RunObservables::restore(const std::vector<std::vector<double>>& samples,
               << "' was written by an older vibro (run state version 2, without the lid's load "
                  "over the transient so far): the check that the lid carries its weight at t0 "
                  "sees only the resumed part of the transient\n";
+  }
+}
+
+std::span<const double> RunObservables::adaptive_series(const std::string& quantity) const {
+  if (quantity == "K") return averages_[kKLab].samples();
+  if (quantity == "omega" && vane_) return averages_[kOmegaDeg].samples();
+  throw InputError("adaptive window: this run records no series for the target '" + quantity + "'");
+}
+
+void RunObservables::start_window_at(std::size_t first_sample) {
+  if (lid_ && first_sample > 0) {
+    // The fixed window's check at t0, over the detected transient [0, t0).
+    const std::vector<double>& f = averages_[kLidForce].samples();
+    const std::size_t n = std::min(first_sample, f.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += f[i];
+    const double t0_s =
+        static_cast<double>(static_cast<std::int64_t>(n) * config_.observe_every) * sim_.dt();
+    // The lid's height at t0 (its velocity is not kept).
+    const std::vector<double>& z = averages_[kLidZ].samples();
+    const double z_t0 = n < z.size() ? z[n] : lid_->z();
+    check_lid_load(n > 0 ? sum / static_cast<double>(n) : 0.0, -lid_->weight_z(), n, z_t0,
+                   std::nan(""), t0_s, "the adaptive window's detected transient");
+  }
+  for (TimeAverage& a : averages_) {
+    const std::vector<double>& x = a.samples();
+    a = TimeAverage(std::vector<double>(
+        x.begin() + static_cast<std::ptrdiff_t>(std::min(first_sample, x.size())), x.end()));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,15 @@ class RunObservables {
   void restore(const std::vector<std::vector<double>>& samples, double max_ledger_residual,
                const std::string& ckpt_path, const std::optional<LidLoad>& lid_load);
 
+  // With time.adaptive the averages take every sample from t = 0 (the window's start is known
+  // only when the run stops): the series of the rule's target `quantity` ("K": the granular
+  // temperature, lab frame; "omega": the vane's rate, deg/s) so far, the values of its
+  // /observables series (granular_temperature, vane_omega). A checkpoint carries them.
+  std::span<const double> adaptive_series(const std::string& quantity) const;
+  // At the adaptive run's end: the averages keep the samples from `first_sample` (the detected
+  // t0) on, and the lid's load over the transient before it is checked (check_lid_load).
+  void start_window_at(std::size_t first_sample);
+
   // The summary physics over the window into `v` (a value without enough samples is NaN and is
   // dropped by the caller).
   void add_summary(std::map<std::string, double>& v) const;
@@ -75,7 +85,9 @@ class RunObservables {
   // Grains are the particles that belong to no body (vane and lid members are not grains).
   std::vector<std::size_t> grains_;
   double n_ = 0.0;
-  // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run.
+  // Averages run over the measurement window [t0, t0 + T] for the rheometer, else the whole run
+  // (and with time.adaptive from t = 0 until start_window_at).
+  bool adaptive_ = false;
   double t_measure_start_s_ = 0.0;
   SanityLimits sanity_;
   // The vane's tip radius (its outermost member's distance from the axis plus its radius) [m].

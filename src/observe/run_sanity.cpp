@@ -89,20 +89,21 @@ void check_vane_speed(double omega_rad_s, double tip_radius_m, double max_impact
 }
 
 void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, double lid_z_m,
-                    double lid_vz_m_s, double t0_s) {
+                    double lid_vz_m_s, double t0_s, const std::string& t0_what) {
   if (samples == 0 || !(weight_n > 0.0)) return;
   const double ratio = mean_force_n / weight_n;
   if (!(ratio >= kLidLoadMinRatio)) {
+    const bool fixed = t0_what == "time.transient";
     std::ostringstream s;
-    s << "the lid does not rest on the grains when the measuring window starts (t0 = "
-      << "time.transient = " << t0_s << " s): over the transient the grains carried a mean force "
-      << mean_force_n << " N of its weight " << weight_n << " N (" << ratio
-      << ", expected at least " << kLidLoadMinRatio << "; the mean of " << samples
-      << " samples from t = 0 s on); the lid is at z = " << lid_z_m
-      << " m moving at vz = " << lid_vz_m_s
-      << " m/s, still falling or bouncing, so the window would measure no confined bed: use a "
-         "longer time.transient or scene.prepare.lid_settle_time (or a packing whose lid has "
-         "settled)";
+    s << "the lid does not rest on the grains when the measuring window starts (t0 = " << t0_what
+      << " = " << t0_s << " s): over the transient the grains carried a mean force " << mean_force_n
+      << " N of its weight " << weight_n << " N (" << ratio << ", expected at least "
+      << kLidLoadMinRatio << "; the mean of " << samples
+      << " samples from t = 0 s on); the lid is at z = " << lid_z_m << " m";
+    if (std::isfinite(lid_vz_m_s)) s << " moving at vz = " << lid_vz_m_s << " m/s";
+    s << ", still falling or bouncing, so the window would measure no confined bed: use a longer "
+      << (fixed ? "time.transient" : "time.adaptive.min_time")
+      << " or scene.prepare.lid_settle_time (or a packing whose lid has settled)";
     throw RuntimeFailure(s.str());
   }
 }

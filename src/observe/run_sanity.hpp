@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "config/dem_config.hpp"
@@ -50,8 +51,10 @@ void check_vane_speed(double omega_rad_s, double tip_radius_m, double max_impact
 // vane runs of workflow/config/smoke.yaml: A 14/58 um, f 50/150/400 Hz, p 31/92 Pa, transient 0.02
 // s), so 0.5 leaves a wide margin both ways: a falling lid carries 0.
 constexpr double kLidLoadMinRatio = 0.5;
+// `t0_what` names where t0 comes from ("time.transient", or the adaptive window's detected
+// transient); a NaN `lid_vz_m_s` is not reported.
 void check_lid_load(double mean_force_n, double weight_n, std::size_t samples, double lid_z_m,
-                    double lid_vz_m_s, double t0_s);
+                    double lid_vz_m_s, double t0_s, const std::string& t0_what);
 
 // RuntimeFailure naming the grain (or the lid), its value and the limit, if a check fails.
 void check_sanity(const SanityLimits& limits, const ParticleState& p,

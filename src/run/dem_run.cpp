@@ -19,6 +19,7 @@
 #include "io/output_spool.hpp"
 #include "io/particles_csv.hpp"
 #include "io/sha256.hpp"
+#include "observe/adaptive_window.hpp"
 #include "observe/output_units.hpp"
 #include "observe/run_observables.hpp"
 #include "run/input_digests.hpp"
@@ -74,6 +75,7 @@ class DemRun {
   void frame();
   void snapshot();
   void write_checkpoint();
+  bool adaptive_stop(std::int64_t step);
   void loop();
   DemRunSummary summarize() const;
   void write_file(const DemRunSummary& summary);
@@ -101,6 +103,7 @@ class DemRun {
   std::optional<io::H5mdWriter> writer_;
   std::optional<RunOutput> output_;
   std::optional<observe::RunObservables> observables_;
+  std::optional<observe::AdaptiveWindow> adaptive_;  // with time.adaptive
   std::int64_t first_step_ = 0;
   double loop_s_ = 0.0, loop_cpu_s_ = 0.0;
 };
@@ -218,6 +221,7 @@ void DemRun::start_output() {
   }
   output_.emplace(writer_ ? &*writer_ : nullptr, spool_ ? &*spool_ : nullptr);
   observables_.emplace(config_, scene_);
+  if (config_.adaptive.enabled) adaptive_.emplace(config_);
   if (saved_) {
     std::optional<observe::RunObservables::LidLoad> lid_load;
     if (saved_->has_lid_load) {
@@ -261,19 +265,31 @@ void DemRun::write_checkpoint() {
                        encode_run_state(r));
 }
 
+// The adaptive window's check, if `step` is a check step; true: the run stops there.
+bool DemRun::adaptive_stop(std::int64_t step) {
+  if (!adaptive_ || !adaptive_->due(step) || !adaptive_->check(step, *observables_)) return false;
+  // The progress line ends with its own newline only at the cap's step.
+  if (options_.progress_to_terminal && step != config_.steps) std::cerr << "\n";
+  std::cerr << "vibro dem: " << adaptive_->stop_line() << "\n";
+  return true;
+}
+
 void DemRun::loop() {
   first_step_ = sim_->step_count();
   if (!restored_) {
     observables_->sample(*output_);
     frame();
   }
+  // A run resumed from the checkpoint of its stopping step (killed while its file was written)
+  // stops again at once: the check sees the series it saw then.
+  bool stop = restored_ && adaptive_stop(first_step_);
   const std::vector<std::int64_t>& snaps = config_.snapshot_steps;
   std::size_t next_snapshot = static_cast<std::size_t>(
       std::upper_bound(snaps.begin(), snaps.end(), first_step_) - snaps.begin());
   ProgressLine progress(options_.progress_to_terminal, config_.steps);
   const auto loop_start = Clock::now();
   const std::clock_t loop_start_cpu = std::clock();
-  for (std::int64_t k = first_step_ + 1; k <= config_.steps; ++k) {
+  for (std::int64_t k = first_step_ + 1; !stop && k <= config_.steps; ++k) {
     sim_->step();
     if (k % config_.observe_every == 0) observables_->sample(*output_);
     if (k % config_.output_every == 0) frame();
@@ -281,8 +297,9 @@ void DemRun::loop() {
       snapshot();
       ++next_snapshot;
     }
+    stop = adaptive_stop(k);
     // The last step's checkpoint lets a run killed while the file is assembled finish at once.
-    if (checkpoint_every_ > 0 && (k % checkpoint_every_ == 0 || k == config_.steps)) {
+    if (checkpoint_every_ > 0 && (k % checkpoint_every_ == 0 || k == config_.steps || stop)) {
       write_checkpoint();
     }
     if ((k & 255) == 0 || k == config_.steps) progress.update(k, sim_->time(), loop_start);
@@ -290,14 +307,18 @@ void DemRun::loop() {
   }
   loop_s_ = std::chrono::duration<double>(Clock::now() - loop_start).count();
   loop_cpu_s_ = cpu_seconds_since(loop_start_cpu);
+  // The window's averages over [t0, t_stop]; the checkpoints above kept every sample.
+  if (adaptive_) observables_->start_window_at(adaptive_->window_start());
 }
 
 DemRunSummary DemRun::summarize() const {
   DemRunSummary summary;
   auto& v = summary.values;
   const double n = observables_->grain_count();
-  const double steps_here = static_cast<double>(config_.steps - first_step_);
-  v["steps"] = static_cast<double>(config_.steps);
+  // The last step: config_.steps, or an adaptive run's stopping step.
+  const std::int64_t last_step = sim_->step_count();
+  const double steps_here = static_cast<double>(last_step - first_step_);
+  v["steps"] = static_cast<double>(last_step);
   v["time_s"] = sim_->time();
   v["particles"] = n;
   v["neighbor_builds"] = static_cast<double>(sim_->neighbor_builds());
@@ -311,6 +332,7 @@ DemRunSummary DemRun::summarize() const {
   // the engine's timing found faster, or the preparation's own steps).
   v["multithreaded_steps"] = static_cast<double>(sim_->multithreaded_steps());
   observables_->add_summary(v);
+  if (adaptive_) adaptive_->add_summary(v, summary.strings);
   // The packing's density and preparation, recorded before a resume overwrote the state.
   for (const auto& [key, value] : scene_.packing_record) v[key] = value;
   // A value without enough samples (a standard error from fewer than 4, a mean of none) is
@@ -333,8 +355,9 @@ void DemRun::write_file(const DemRunSummary& summary) {
       summary_units[key] = unit;
     }
   }
-  writer_->write_summary(summary.values, {{"scene", config::scene_kind_name(config_.kind)}},
-                         summary_units);
+  std::map<std::string, std::string> strings = summary.strings;
+  strings["scene"] = config::scene_kind_name(config_.kind);
+  writer_->write_summary(summary.values, strings, summary_units);
   io::Provenance provenance =
       run_provenance(options_.threads, start_, start_utc_, restored_ ? first_step_ : -1);
   for (const InputDigest& d : inputs_) provenance.input_digests[d.attribute] = d.sha256;

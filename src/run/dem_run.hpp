@@ -33,6 +33,8 @@ std::string spool_path_for(const std::string& out_path);
 
 struct DemRunSummary {
   std::map<std::string, double> values;  // also written as /summary attributes
+  // /summary's string attributes beside "scene" (an adaptive run's adaptive_stopped_by).
+  std::map<std::string, std::string> strings;
 };
 
 // Throws InputError for bad input (before anything is written) and RuntimeFailure for runtime

@@ -36,6 +36,18 @@ ResolvedParameters resolved_parameters(const config::DemConfig& c) {
       {"seed", static_cast<std::int64_t>(c.seed)},
       {"material.tangential_damping", c.material.tangential_damping ? 1 : 0},
       {"walls", static_cast<std::int64_t>(c.walls.size())}};
+  if (c.adaptive.enabled) {
+    // Only with time.adaptive: a fixed-window run's /parameters stay as they were.
+    const config::AdaptiveWindowSpec& a = c.adaptive;
+    d["time.adaptive.min_time"] = a.min_time_s;
+    d["time.adaptive.check_every"] = a.check_every_s;
+    d["time.adaptive.cap"] = a.cap_s;
+    d["time.adaptive.min_n_eff"] = a.min_n_eff;
+    d["time.adaptive.max_transient_fraction"] = a.max_transient_fraction;
+    // The run's targets (a quantity it does not record is none).
+    if (a.target_k > 0.0) d["time.adaptive.targets.K"] = a.target_k;
+    if (a.target_omega > 0.0) d["time.adaptive.targets.omega"] = a.target_omega;
+  }
   if (c.kind == config::SceneKind::kShakenBox) {
     d["scene.radius"] = c.box.radius_m;
     d["scene.density"] = c.box.density_kg_m3;
@@ -74,8 +86,10 @@ ResolvedParameters resolved_parameters(const config::DemConfig& c) {
     d["scene.prepare.compact.time"] = r.compact_time_s;
     d["scene.prepare.rest_time"] = r.rest_time_s;
     d["scene.prepare.lid_settle_time"] = r.lid_settle_time_s;
-    d["time.transient"] = r.transient_s;
-    d["time.measure"] = r.measure_s;
+    if (!c.adaptive.enabled) {
+      d["time.transient"] = r.transient_s;
+      d["time.measure"] = r.measure_s;
+    }
     i["scene.count"] = r.count;
     i["scene.vane"] = r.vane ? 1 : 0;
     i["scene.blade.long"] = r.vane_long;
