@@ -168,6 +168,21 @@ def test_run_file_series_over_the_window(tmp_path):
     assert math.isnan(m["omega_deg_s"].mean) and math.isnan(m["eta"].mean)
 
 
+def test_adaptive_run_window_from_its_summary(tmp_path):
+    """A run with time.adaptive has no time.transient / time.measure: its window is /summary's
+    [adaptive_t0_s, adaptive_stop_time_s]."""
+    t, s = write_run(tmp_path / "run.h5")
+    with h5py.File(tmp_path / "run.h5", "a") as f:
+        for key in ("time.transient", "time.measure"):
+            del f["parameters"].attrs[key]
+        f["summary"].attrs.update({"adaptive_window": 1.0, "adaptive_t0_s": 0.05,
+                                   "adaptive_stop_time_s": 0.3})
+    m = series_means(tmp_path / "run.h5")
+    k = s["granular_temperature"][window_mask(t, 0.05, 0.3)]
+    assert k.size == 251
+    assert m["K"].mean == pytest.approx(k.mean(), rel=1e-12)
+
+
 def test_dem_summarize_uses_the_series_errors_and_weights_the_seeds(tmp_path):
     runs = []
     for seed in (1, 2, 3):

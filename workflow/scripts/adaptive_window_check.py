@@ -10,8 +10,8 @@ answer agree with the full window's?
 Each run is read through lib.runfile (its digest checked) and lib.run_errors: the targets'
 series from t = 0 (their /observables), and the full window [t0, t0 + T] of /parameters with
 its autocorrelation errors (run_errors.series_means, the tables' numbers). The rule is applied
-to the series' first parts as the run loop would have applied it; the cap is the run's own
-t0 + T unless --cap is given (and never later). One row per run:
+to the series' first parts as the run loop applies it to a run with time.adaptive; the cap is
+the run's own t0 + T unless --cap is given (and never later). One row per run:
 
   run, stopped_by (targets | cap), t_stop_s, t0_s (the detected transient), fraction_steps
   (t_stop / the run's t0 + T), and per target quantity Q: Q_adaptive, Q_adaptive_err,

@@ -19,7 +19,7 @@ import math
 
 import pandas as pd
 
-from lib.run_errors import acf_columns
+from lib.run_errors import acf_columns, measuring_window
 from lib.runfile import read_observable, read_parameters, read_summary
 from lib.stats import block_mean_stderr, combine_seeds, mean_over_seeds
 from lib.wfio import write_csv_atomic
@@ -40,7 +40,7 @@ PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
 def read_run(path):
     s = read_summary(path)
     par = read_parameters(path)
-    t0 = float(par["time.transient"]) if "time.transient" in par else math.nan
+    t0 = measuring_window(par, s)[0]
     row = {"Gamma": float(s["gamma"]), "Kp": float(s["Kp"]), "particles": int(s["particles"]),
            "loop_wall_time_s": float(s["loop_wall_time_s"]), "steps": int(s["steps"])}
     acf = acf_columns(path)

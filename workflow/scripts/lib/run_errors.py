@@ -3,7 +3,8 @@ series' autocorrelation (stats.autocorrelated_mean, pymbar.timeseries; docs/stat
 
 The run is read through runfile.py's public readers only (read_parameters, read_summary,
 read_observable): the window is [t0, t0 + T] with t0 = /parameters time.transient and
-T = time.measure, the samples the engine's /summary averages (t0 <= t <= t0 + T).
+T = time.measure, the samples the engine's /summary averages (t0 <= t <= t0 + T); an adaptive
+run's is [adaptive_t0_s, adaptive_stop_time_s] of its /summary.
 
   table column    series (/observables/NAME)         scale
   omega_deg_s     vane_omega                         1
@@ -36,9 +37,12 @@ SUFFIXES = ("_se_acf", "_g", "_n_eff", "_t_eq_s")
 NAN_MEAN = SeriesMean(math.nan, math.nan, math.nan, 0.0, 0)
 
 
-def measuring_window(parameters):
+def measuring_window(parameters, summary=None):
     """(t0, t1) of a run from its /parameters: time.transient and time.transient +
-    time.measure; nan where the run does not record them."""
+    time.measure; nan where the run does not record them. An adaptive run's (time.adaptive,
+    /summary adaptive_window) is its /summary's [adaptive_t0_s, adaptive_stop_time_s]."""
+    if summary is not None and "adaptive_window" in summary:
+        return float(summary["adaptive_t0_s"]), float(summary["adaptive_stop_time_s"])
     t0 = float(parameters.get("time.transient", math.nan))
     return t0, t0 + float(parameters.get("time.measure", math.nan))
 
@@ -64,7 +68,7 @@ def _scale(kind, summary):
 def series_means(path):
     """{column: SeriesMean} of a run file over its measuring window (SERIES, plus eta)."""
     par, summary = read_parameters(path), read_summary(path)
-    t0, t1 = measuring_window(par)
+    t0, t1 = measuring_window(par, summary)
     out, cache = {}, {}
     for col, name, kind in SERIES:
         if name not in cache:
