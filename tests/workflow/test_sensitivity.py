@@ -275,12 +275,12 @@ def test_a_variants_jobs_are_the_workflows_jobs(tmp_path):
 
 @pytest.mark.skipif(not shutil.which(SNAKEMAKE), reason="Snakemake 7 not installed")
 def test_the_target_dry_runs():
+    # --forceall: the whole plan whatever the checkout's results/sensitivity holds (a checkout
+    # that has run the study would otherwise plan only the tables, or nothing).
     r = subprocess.run([SNAKEMAKE, "-s", "workflow/Snakefile", "sensitivity", "-n", "-p",
-                        "--nolock", "-c1"], cwd=REPO, capture_output=True, text=True,
-                       timeout=300)
+                        "--nolock", "-c1", "--forceall"], cwd=REPO, capture_output=True,
+                       text=True, timeout=300)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     text = r.stdout + r.stderr
-    done = "Nothing to be done" in text
-    assert done or "sensitivity_table" in text, text[-3000:]
-    if not done:
-        assert "make_dem_config.py" in text and shlex.quote("results/sensitivity") in text
+    assert "sensitivity_table" in text, text[-3000:]
+    assert "make_dem_config.py" in text and shlex.quote("results/sensitivity") in text
