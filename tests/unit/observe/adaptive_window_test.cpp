@@ -14,43 +14,13 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "unit/observe/reference_data.hpp"
 
 namespace vibro::observe {
 namespace {
 
-const std::string kData = std::string(VIBRO_SOURCE_DIR) + "/tests/unit/observe/data/";
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
-
-// {column: values} of a CSV with a header, or {key: value} of the reference's two columns.
-std::map<std::string, std::vector<double>> read_columns(const std::string& file) {
-  std::ifstream in(kData + file);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> names = split(line);
-  std::map<std::string, std::vector<double>> s;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    for (std::size_t i = 0; i < names.size(); ++i) s[names[i]].push_back(std::stod(cells[i]));
-  }
-  return s;
-}
-std::map<std::string, double> read_reference() {
-  std::ifstream in(kData + "autocorrelation_reference.csv");
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, double> r;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    r[cells.at(0)] = std::strtod(cells.at(1).c_str(), nullptr);
-  }
-  return r;
-}
+using reference_data::read_columns;
+using reference_data::read_reference;
 
 // The reference script's RULE (make_autocorrelation_reference.py): two of the stored series,
 // sampled every 0.01 s.

@@ -24,45 +24,15 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "unit/observe/reference_data.hpp"
 
 namespace vibro::observe {
 namespace {
 
 constexpr double kRel = 1e-10;
-const std::string kData = std::string(VIBRO_SOURCE_DIR) + "/tests/unit/observe/data/";
 const std::vector<std::string> kSeries = {"ar05", "ar09", "ar099", "transient"};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
-  return out;
-}
-
-std::map<std::string, std::vector<double>> read_series() {
-  std::ifstream in(kData + "autocorrelation_series.csv");
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> names = split(line);
-  std::map<std::string, std::vector<double>> s;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    for (std::size_t i = 0; i < names.size(); ++i) s[names[i]].push_back(std::stod(cells[i]));
-  }
-  return s;
-}
-
-std::map<std::string, double> read_reference() {
-  std::ifstream in(kData + "autocorrelation_reference.csv");
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, double> r;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split(line);
-    r[cells.at(0)] = std::strtod(cells.at(1).c_str(), nullptr);
-  }
-  return r;
-}
+using reference_data::read_reference;
+using reference_data::read_series;
 
 class PymbarReference : public ::testing::Test {
  protected:
