@@ -57,10 +57,9 @@ bool Simulation::kick_drift(std::size_t i_begin, std::size_t i_end, double& max_
   // The ledger needs this step's first v and omega, but reconstructs them from f and torque
   // (ledger_kick_kernel.hpp) instead of a copy made here.
   const std::size_t c = 3 * i_begin, count = 3 * (i_end - i_begin);
-  const unsigned bad =
-      kick_drift_flat(count, p_.v.data()->data() + c, p_.omega.data()->data() + c,
-                      p_.f.data()->data() + c, p_.torque.data()->data() + c, kick_factors(c),
-                      p_.x.data()->data() + c, dt_, nullptr, nullptr);
+  const unsigned bad = kick_drift_flat(count, p_.v.data()->data() + c, p_.omega.data()->data() + c,
+                                       p_.f.data()->data() + c, p_.torque.data()->data() + c,
+                                       kick_factors(c), p_.x.data()->data() + c, dt_);
   max_speed_sq = max_speed_sq_flat(i_end - i_begin, p_.v.data()->data() + c, max_speed_sq);
   return bad == 0;
 }

@@ -39,24 +39,12 @@ template <class Factors>
 }
 
 template <class Factors>
-[[gnu::always_inline]] inline unsigned kick_drift_body(
-    std::size_t count, double* __restrict v, double* __restrict w, const double* __restrict f,
-    const double* __restrict t, Factors k, double* __restrict x, double dt,
-    double* __restrict v_prev, double* __restrict w_prev) {
+[[gnu::always_inline]] inline unsigned kick_drift_body(std::size_t count, double* __restrict v,
+                                                       double* __restrict w,
+                                                       const double* __restrict f,
+                                                       const double* __restrict t, Factors k,
+                                                       double* __restrict x, double dt) {
   unsigned bad = 0;
-  // The ledger's copy of v^n in the same pass as the kick (one read of v and w, not two).
-  if (v_prev) {
-    for (std::size_t c = 0; c < count; ++c) {
-      const double vc = v[c], wc = w[c];
-      v_prev[c] = vc;
-      w_prev[c] = wc;
-      v[c] = vc + k.v(c) * f[c];
-      w[c] = wc + k.w(c) * t[c];
-      x[c] += dt * v[c];
-      bad |= not_finite(v[c]) | not_finite(w[c]);
-    }
-    return bad;
-  }
   for (std::size_t c = 0; c < count; ++c) {
     v[c] += k.v(c) * f[c];
     w[c] += k.w(c) * t[c];
@@ -75,15 +63,11 @@ template <class Factors>
   return half_kick_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, gravity);
 }
 
-// Not split into a memcpy and a kick (GCC's loop distribution would read v and w twice).
-[[gnu::target_clones("avx512f", "avx2", "default"),
-  gnu::optimize("no-tree-loop-distribute-patterns")]] unsigned
-kick_drift_flat(std::size_t count, double* v, double* w, const double* f, const double* t,
-                const KickFactors& k, double* x, double dt, double* v_prev, double* w_prev) {
-  if (!k.kv) {
-    return kick_drift_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, x, dt, v_prev, w_prev);
-  }
-  return kick_drift_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, x, dt, v_prev, w_prev);
+[[gnu::target_clones("avx512f", "avx2", "default")]] unsigned kick_drift_flat(
+    std::size_t count, double* v, double* w, const double* f, const double* t, const KickFactors& k,
+    double* x, double dt) {
+  if (!k.kv) return kick_drift_body(count, v, w, f, t, Uniform{k.kv_all, k.kw_all}, x, dt);
+  return kick_drift_body(count, v, w, f, t, PerComponent{k.kv, k.kw}, x, dt);
 }
 
 [[gnu::target_clones("avx512f", "avx2", "default")]] double max_speed_sq_flat(

@@ -22,11 +22,9 @@ struct KickFactors {
 unsigned half_kick_flat(std::size_t count, double* v, double* w, double* f, const double* t,
                         const KickFactors& k, const double* gravity);
 
-// v_prev, w_prev (if not null) get v, w; then v += kv f, w += kw t, x += dt v.
-// Returns non-zero if a velocity became non-finite.
+// v += kv f, w += kw t, x += dt v. Returns non-zero if a velocity became non-finite.
 unsigned kick_drift_flat(std::size_t count, double* v, double* w, const double* f, const double* t,
-                         const KickFactors& k, double* x, double dt, double* v_prev,
-                         double* w_prev);
+                         const KickFactors& k, double* x, double dt);
 
 // The largest (vx^2 + vy^2) + vz^2 of `n` particles (v: 3 doubles each), or `floor` if larger.
 double max_speed_sq_flat(std::size_t n, const double* v, double floor);

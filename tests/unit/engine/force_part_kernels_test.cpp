@@ -109,7 +109,7 @@ TEST(KickKernels, ScalarFactorsEqualPerComponentFactors) {
   auto run = [&](const KickFactors& k) {
     std::vector<Vec3> v = v0, w = w0, f = f0, x = x0;
     const unsigned bad1 = kick_drift_flat(count, v.data()->data(), w.data()->data(), flat(f),
-                                          flat(t0), k, x.data()->data(), 1e-5, nullptr, nullptr);
+                                          flat(t0), k, x.data()->data(), 1e-5);
     const unsigned bad2 = half_kick_flat(count, v.data()->data(), w.data()->data(),
                                          f.data()->data(), flat(t0), k, gravity.data());
     EXPECT_EQ(bad1 | bad2, 0u);
