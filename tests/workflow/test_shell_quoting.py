@@ -17,6 +17,7 @@ RULES = sorted((REPO / "workflow/rules").glob("*.smk")) + [REPO / "workflow/Snak
 WORDS = {"params.overrides", "params.checkpoint", "params.runs", "params.args", "params.points",
          "params.modes", "params.packs", "params.seed_window", "params.section", "params.speed",
          "params.cost", "params.figures", "params.packings", "params.convergence",
+         "params.seed_windows",
          "params.twoblock", "params.files", "params.mode", "params.override", "params.dts",
          "params.speeds", "params.reference", "params.variants", "CONV_SECTION"}
 
@@ -24,7 +25,8 @@ WORDS = {"params.overrides", "params.checkpoint", "params.runs", "params.args", 
 PATH_KEYS = ["results", "vibro", "lmp", "dem.base", "convergence.base", "twoblock.fig7.base",
              "twoblock.fig8_hertz.base", "twoblock.fig8_hooke.base",
              "twoblock.one_particle_energy.base", "crosscheck.tests.two_body",
-             "crosscheck.tests.shaken_bed", "experiment.fig3a", "report.convergence"]
+             "crosscheck.tests.shaken_bed", "experiment.fig3a", "report.convergence",
+             "report.seed_windows"]
 NAME_KEYS = ["scale", "slurm.account", "slurm.partition"]
 BAD = {"semicolon": "x;touch {mark}", "subshell": "$(touch {mark})", "backquote": "`touch {mark}`",
        "space": "my results", "quote": "it's", "dquote": 'a"b', "dash": "-rf"}

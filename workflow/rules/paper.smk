@@ -9,6 +9,9 @@
 # generated/macros.tex.
 import os
 
+from lib.seed_windows import study_runs as sw_study_runs
+from lib.seed_windows_report import FILES as SW_REPORT_FILES
+
 SPEED_TABLE = config.get("report", {}).get("speed_table", False)
 # REPORT_CONVERGENCE (rules/common.smk): the study at the seed's windows the report shows.
 SPEED_CSV = f"{RES}/speed/speed_vs_error.csv"
@@ -91,7 +94,7 @@ REPORT_FIGURE_SIDECARS = [f"{FIG}/{n}.json" for n in REPORT_ACTIVE]
 REPORT_GENERATED = expand(f"{REPORT}/generated/{{part}}.tex",
                           part=["macros", "parameters", "preparation", "grids", "claims",
                                 "crosscheck", "speed", "cost", "figures", "packings",
-                                "convergence"])
+                                "convergence", "seed_windows"])
 REPORT_RUN_TABLES = ([f"{RES}/tables/{s}_runs.csv" for s in sorted(config["dem"]["studies"])]
                      if config["dem"]["enabled"] else [])
 # What ran, for the parameters of the text and of Table 1 (lib/ran_parameters.py): every study
@@ -106,6 +109,20 @@ REPORT_PACKING_RECORDS = ([f"{RES}/dem/packings/{k}_p{p}_s{s}.csv.geometry.yaml"
                            for k, p, s in packings(DEM)] if config["dem"]["enabled"] else [])
 REPORT_CONVERGENCE_USED = (REPORT_CONVERGENCE_FILES if config["dem"]["enabled"]
                            and REPORT_HAS_CONVERGENCE else {})
+# The study at the seed's windows whose verdicts the report states (reference/seed_windows/
+# README.md; config report.seed_windows, null leaves it out; every scale, as it is a committed
+# study of its own, not this scale's runs). Its tables and reasons.yaml are inputs where they
+# exist, so a recommitted table regenerates the report, and a missing folder or file is a
+# sentence in the report (lib/seed_windows_report.py), not a missing input. The study's number
+# of runs comes from the config's seed_windows section, else from the paper config's, with which
+# the committed tables were made.
+REPORT_SEED_WINDOWS = config.get("report", {}).get("seed_windows", "reference/seed_windows")
+REPORT_SEED_WINDOWS_INPUTS = [f"{REPORT_SEED_WINDOWS}/{n}" for n in SW_REPORT_FILES
+                              if REPORT_SEED_WINDOWS
+                              and os.path.exists(f"{REPORT_SEED_WINDOWS}/{n}")]
+_sw_section = config.get("seed_windows") or yaml.safe_load(
+    Path("workflow/config/paper.yaml").read_text()).get("seed_windows")
+REPORT_SEED_WINDOWS_PLANNED = len(sw_study_runs(_sw_section)) if _sw_section else 0
 # Every figure of the list, for report_inputs.py (one shell word of JSON).
 REPORT_FIGURES_JSON = json_arg([dict(name=n, active=n in REPORT_ACTIVE, caption=c,
                                      pdf=f"{FIG}/{n}.pdf", sidecar=f"{FIG}/{n}.json",
@@ -125,6 +142,7 @@ rule report_inputs:
         cost=f"{RES}/cost/scales.csv" if config["dem"]["enabled"] else [],
         runs=REPORT_RUN_TABLES,
         convergence=[f for files in REPORT_CONVERGENCE_USED.values() for f in files],
+        seed_windows=REPORT_SEED_WINDOWS_INPUTS,
         parameters="reference/parameters.yaml",
         dem_runs=REPORT_RUNS,
         dem_configs=REPORT_RUN_CONFIGS,
@@ -155,13 +173,17 @@ rule report_inputs:
         convergence=(f"--convergence-table {words(REPORT_CONVERGENCE_USED['table'])}"
                      f" --convergence-answers {words(REPORT_CONVERGENCE_USED['answers'])}"
                      if REPORT_CONVERGENCE_USED else ""),
+        seed_windows=(f"--seed-windows {shlex.quote(REPORT_SEED_WINDOWS)}"
+                      + (f" --seed-windows-planned {REPORT_SEED_WINDOWS_PLANNED}"
+                         if REPORT_SEED_WINDOWS_PLANNED else "")
+                      if REPORT_SEED_WINDOWS else ""),
     shell:
         "{params.py:q} {input.script:q} --outdir {params.report:q}/generated"
         " --tex-dir {params.report:q} --claims {input.claims:q} --crosscheck {input.crosscheck:q}"
         " {params.speed} {params.cost} --parameters {input.parameters:q}"
         " --figures {params.figures} --section {params.section} {params.packings}"
         " {params.convergence} --twoblock {params.twoblock} {params.runs} {params.packs}"
-        " 2> {log:q}"
+        " {params.seed_windows} 2> {log:q}"
 
 
 rule paper:

@@ -182,6 +182,16 @@ properties:
           seed's windows (table.csv, answers.csv, running_means.csv of the target
           `convergence`): the report shows it and Figures 1 and 3 mark its points; null, or a
           folder without those files, leaves it out
+      seed_windows:
+        oneOf:
+          - {$ref: "#/definitions/path"}
+          - {type: "null"}
+        default: reference/seed_windows
+        description: >-
+          folder of the seed-window study's committed tables (runs.csv, points.csv,
+          seeds_vs_stderr.csv, fits.csv, claims.csv of the target `seed_windows`, and
+          reasons.yaml): the report's section "At the seed's windows" states their verdicts;
+          a folder without those tables gives a sentence saying so; null leaves the section out
     default: {}
 
   dem:

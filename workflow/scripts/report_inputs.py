@@ -6,10 +6,12 @@ the workflow's tables, so that every number in the report comes from a file the 
         --parameters reference/parameters.yaml --figures FIGURES.json --section SECTION.json
         --twoblock JOB=CONFIG.yaml ... [--runs VARIANT=RUN.h5 ...]
         [--packing-records PACKING.csv.geometry.yaml ...]
+        [--seed-windows reference/seed_windows [--seed-windows-planned N]]
 
 Writes macros.tex (\\vbdef{name}{value} lines and the \\ifvb... switches), parameters.tex,
 preparation.tex, grids.tex, claims.tex, crosscheck.tex, speed.tex, cost.tex, packings.tex,
-convergence.tex and figures.tex (\\vbfigdef{name}{...}).
+convergence.tex, seed_windows.tex (the study at the seed's windows, lib/seed_windows_report.py)
+and figures.tex (\\vbfigdef{name}{...}).
 The parameters of the text and of Table 1 are the ones that ran (lib/ran_parameters.py: the
 study runs' /parameters and job configs, the packings' records, the two-block job configs);
 reference/parameters.yaml gives each row's meaning, unit, source and the reference value shown
@@ -26,7 +28,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from lib import parameters, ran_parameters, runfile
+from lib import parameters, ran_parameters, runfile, seed_windows_report, verdict_reasons
 from lib.latex import escape, number
 from lib.report import (CLAIMS_COLUMNS, CONV_ANSWER_COLUMNS, CONV_TABLE_COLUMNS,
                         CROSSCHECK_COLUMNS, SPEED_COLUMNS, check_scales, claims_tex,
@@ -64,6 +66,11 @@ def parse_args(argv):
                    help="the study runs (their /parameters and job configs RUN.yaml)")
     p.add_argument("--packing-records", nargs="*", default=[], metavar="PACKING.geometry.yaml",
                    help="the records of the packings the runs started from")
+    p.add_argument("--seed-windows", default=None, metavar="DIR",
+                   help="the committed tables of the seed-window study (reference/seed_windows); "
+                        "without it the report says the study is left out")
+    p.add_argument("--seed-windows-planned", type=int, default=None, metavar="N",
+                   help="the study's number of distinct runs (lib.seed_windows.study_runs)")
     return p.parse_args(argv)
 
 
@@ -79,8 +86,8 @@ def _pairs(items, what):
 
 def read_inputs(a, section):
     """The report's inputs as tables: {rows (parameters), claims, xc (cross-check), xs (its
-    summary), speed, cost, twoblock {job: config}, packs, conv, conv_answers}; None for the
-    optional ones not given."""
+    summary), speed, cost, twoblock {job: config}, packs, conv, conv_answers, sw (the
+    seed-window study)}; None for the optional ones not given."""
     d = {"rows": parameters.load(a.parameters),
          "claims": read_table(a.claims, CLAIMS_COLUMNS, "claims"),
          "xc": read_table(a.crosscheck, CROSSCHECK_COLUMNS, "LAMMPS cross-check")}
@@ -105,7 +112,26 @@ def read_inputs(a, section):
                                for t in a.convergence_table], ignore_index=True)
         d["conv_answers"] = pd.concat([read_table(t, CONV_ANSWER_COLUMNS, "convergence answers")
                                        for t in a.convergence_answers], ignore_index=True)
+    d["sw"] = read_seed_windows(a.seed_windows, a.seed_windows_planned)
     return d
+
+
+def read_seed_windows(folder, planned):
+    """The seed-window study (seed_windows_report.read), None when not requested; a reason given
+    for a claim that does not fail is a warning on stderr as in the report."""
+    if folder is None:
+        return None
+    try:
+        study = seed_windows_report.read(folder, planned)
+    except verdict_reasons.ReasonError as e:
+        raise SystemExit(f"report_inputs: {e}")
+    for claim, verdict in study["stale"]:
+        print(f"report_inputs: warning: {folder}/reasons.yaml gives a reason for {claim}, whose "
+              f"verdict is {verdict!r}, not 'fails'; the report does not show it", file=sys.stderr)
+    if study["missing"]:
+        print(f"report_inputs: {folder} lacks {', '.join(study['missing'])}; the report says so",
+              file=sys.stderr)
+    return study
 
 
 def cost_macros(cost):
@@ -178,6 +204,7 @@ def report_files(d, scale, dem, figures, tex_dir):
         "packings.tex": packings_tex(packs) if packs is not None else "% no DEM runs\n",
         "convergence.tex": (convergence_tex(conv, d["conv_answers"]) if conv is not None
                             else "% no convergence study\n"),
+        "seed_windows.tex": seed_windows_report.section_tex(d["sw"]),
     }
 
 
