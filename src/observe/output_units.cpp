@@ -184,6 +184,8 @@ std::string parameter_unit(const std::string& key) {
       {"scene.prepare.compact.time", "s"},
       {"scene.prepare.rest_time", "s"},
       {"scene.prepare.lid_settle_time", "s"},
+      {"scene.prepare.insertion.spacing", "m"},
+      {"scene.container.friction", "1"},
   };
   return lookup(units, key);
 }

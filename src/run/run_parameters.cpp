@@ -86,6 +86,10 @@ ResolvedParameters resolved_parameters(const config::DemConfig& c) {
     d["scene.prepare.compact.time"] = r.compact_time_s;
     d["scene.prepare.rest_time"] = r.rest_time_s;
     d["scene.prepare.lid_settle_time"] = r.lid_settle_time_s;
+    // How the bed was made and what its walls do: a run's file says it, not only its YAML.
+    i["scene.container.friction"] = r.wall_friction ? 1 : 0;
+    s["scene.prepare.insertion.kind"] = r.lattice_insertion ? "lattice" : "random";
+    if (r.lattice_insertion) d["scene.prepare.insertion.spacing"] = r.lattice_spacing_m;
     if (!c.adaptive.enabled) {
       d["time.transient"] = r.transient_s;
       d["time.measure"] = r.measure_s;

@@ -333,3 +333,18 @@ def test_the_report_rule_reads_the_runs_and_the_packing_records(tmp_path):
     inputs = block[:block.index("\n    output:")]
     assert f"{res}/dem/runs/vane/p92_s1/A58um_f150Hz.yaml" in inputs   # the job configs
     assert f"{res}/dem/packings/vane_p92_s1.csv.geometry.yaml" in inputs
+
+
+def test_wall_friction_is_read_from_the_run_file_before_its_yaml():
+    # A run that records scene.container.friction is reported by it even where its YAML says
+    # otherwise or nothing; a run from before vibro recorded it falls back to the YAML, where an
+    # absent key is vibro's default (on).
+    from lib import ran_parameters as rp
+    on, off = rp._onoff(True), rp._onoff(False)
+    assert on != off
+    yaml_on = {"scene": {"container": {"friction": True}}}
+    assert rp._friction({"params": {"scene.container.friction": 0}, "config": yaml_on}) == off
+    assert rp._friction({"params": {"scene.container.friction": 1}, "config": {}}) == on
+    assert rp._friction({"params": {}, "config": {"scene": {"container": {"friction": False}}}}) \
+        == off
+    assert rp._friction({"params": {}, "config": {}}) == on

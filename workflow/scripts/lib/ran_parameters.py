@@ -144,8 +144,12 @@ def _param(key, when=None, fn=None):
 
 
 def _friction(run):
+    # vibro records it in /parameters; a run made before it did has only its YAML, where an
+    # absent key is vibro's default, true (docs/rheometer.md).
+    if "scene.container.friction" in run["params"]:
+        return _onoff(bool(run["params"]["scene.container.friction"]))
     cont = (run["config"].get("scene") or {}).get("container") or {}
-    return _onoff(cont.get("friction", True))   # vibro's default: true (docs/rheometer.md)
+    return _onoff(cont.get("friction", True))
 
 
 def _blade(run):
