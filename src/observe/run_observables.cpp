@@ -23,7 +23,15 @@ enum Average : std::size_t {
   kOmegaDeg,
   kLidZ,
   kLidForce,
+  kWallPowerGrains,
 };
+
+// The /observables series of each average (its interval means: NAME_interval_mean).
+constexpr const char* kAverageSeries[RunObservables::kAverages] = {
+    "granular_temperature", "granular_temperature_container",
+    "wall_power",           "contact_count",
+    "vane_omega",           "lid_z",
+    "lid_contact_force",    "wall_power_grains"};
 
 }  // namespace
 
@@ -35,6 +43,7 @@ RunObservables::RunObservables(const config::DemConfig& config, const scenes::Sc
     if (sim.body_of(i) < 0) grains_.push_back(i);
   }
   n_ = static_cast<double>(grains_.size());
+  for (std::size_t i : grains_) grain_mass_kg_ += p.mass[i];
   adaptive_ = config.adaptive.enabled;
   t_measure_start_s_ =
       config.kind == config::SceneKind::kRheometer && !adaptive_ ? config.rheo.transient_s : 0.0;
@@ -90,18 +99,7 @@ void RunObservables::sample(ObservableSink& out) {
     ke_c += 0.5 * p.mass[i] * rel.squaredNorm();
   }
   const double k_inst = ke_t / n_;
-  // Half a step of slack so that the sample at t0 counts despite the clock's rounding.
-  if (in_window) {
-    averages_[kKLab].add(k_inst);
-    averages_[kKContainer].add(ke_c / n_);
-    averages_[kWallPower].add(sim.wall_power());
-    averages_[kContacts].add(sim.contact_count());
-    if (vane_) averages_[kOmegaDeg].add(kDegPerRad * vane_->angular_velocity());
-    if (lid_) {
-      averages_[kLidZ].add(lid_->z());
-      averages_[kLidForce].add(lid_->contact_force_z());
-    }
-  }
+  sample_interval_means(out, s, t);
   out.observable("kinetic_energy", s, t, ke_t + ke_r);
   out.observable("kinetic_energy_translational", s, t, ke_t);
   out.observable("kinetic_energy_rotational", s, t, ke_r);
@@ -124,6 +122,63 @@ void RunObservables::sample(ObservableSink& out) {
     out.observable("lid_contact_force", s, t, lid_->contact_force_z());
   }
   if (config_.track_energy) sample_energy_terms(out, s, t);
+}
+
+std::array<double, RunObservables::kAverages> RunObservables::averaged_values_now() const {
+  const Simulation& sim = sim_;
+  const ParticleState& p = sim.particles();
+  // Four partial sums each: one chain of dependent additions would cost more than the loads.
+  double e2[4] = {0.0, 0.0, 0.0, 0.0}, mvz[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < grains_.size(); ++k) {
+    const std::size_t i = grains_[k];
+    const Vec3& v = p.v[i];
+    e2[k & 3] += p.mass[i] * v.squaredNorm();
+    mvz[k & 3] += p.mass[i] * v.z();
+  }
+  const double ke_t = 0.5 * ((e2[0] + e2[1]) + (e2[2] + e2[3]));
+  // Container frame, sum (m/2) |v - v_w e_z|^2 expanded: the walls move along z only.
+  const double vw = sim.wall_velocity();
+  const double ke_c =
+      ke_t - vw * ((mvz[0] + mvz[1]) + (mvz[2] + mvz[3])) + 0.5 * vw * vw * grain_mass_kg_;
+  std::array<double, kAverages> a{};
+  a[kKLab] = ke_t / n_;
+  a[kKContainer] = ke_c / n_;
+  a[kWallPower] = sim.wall_power();
+  a[kContacts] = sim.contact_count();
+  a[kWallPowerGrains] = sim.wall_power_on_grains();
+  if (vane_) a[kOmegaDeg] = kDegPerRad * vane_->angular_velocity();
+  if (lid_) {
+    a[kLidZ] = lid_->z();
+    a[kLidForce] = lid_->contact_force_z();
+  }
+  return a;
+}
+
+void RunObservables::accumulate_step() {
+  const std::array<double, kAverages> now = averaged_values_now();
+  for (std::size_t a = 0; a < kAverages; ++a) interval_.sum[a] += now[a];
+  ++interval_.steps;
+}
+
+void RunObservables::sample_interval_means(ObservableSink& out, std::int64_t s, double t) {
+  std::array<double, kAverages> mean{};
+  if (interval_.steps > 0) {
+    for (std::size_t a = 0; a < kAverages; ++a) {
+      mean[a] = interval_.sum[a] / static_cast<double>(interval_.steps);
+    }
+  } else {
+    mean = averaged_values_now();  // the run's first sample: no interval before it
+  }
+  // The interval (t - steps dt, t] counts if it starts inside the window (half a step of slack
+  // for the clock's rounding): the window's average is then over its own steps only.
+  const double start = t - static_cast<double>(interval_.steps) * sim_.dt();
+  const bool in_window = start >= t_measure_start_s_ - 0.5 * sim_.dt();
+  for (std::size_t a = 0; a < kAverages; ++a) {
+    if ((a == kOmegaDeg && !vane_) || ((a == kLidZ || a == kLidForce) && !lid_)) continue;
+    out.observable(std::string(kAverageSeries[a]) + "_interval_mean", s, t, mean[a]);
+    if (in_window) averages_[a].add(mean[a]);
+  }
+  interval_ = IntervalSums{};
 }
 
 void RunObservables::sample_energy_terms(ObservableSink& out, std::int64_t s, double t) {
@@ -173,13 +228,25 @@ std::vector<std::vector<double>> RunObservables::accumulator_samples() const {
 
 void RunObservables::restore(const std::vector<std::vector<double>>& samples,
                              double max_ledger_residual, const std::string& ckpt_path,
-                             const std::optional<LidLoad>& lid_load) {
+                             const std::optional<LidLoad>& lid_load, const IntervalSums& interval) {
   if (samples.size() != kAverages) {
     throw InputError("checkpoint '" + ckpt_path + "' is corrupt: it has " +
                      std::to_string(samples.size()) + " accumulators, expected " +
                      std::to_string(kAverages));
   }
   for (std::size_t a = 0; a < kAverages; ++a) averages_[a] = TimeAverage(samples[a]);
+  for (double v : interval.sum) {
+    if (!std::isfinite(v)) {
+      throw InputError("checkpoint '" + ckpt_path +
+                       "' is corrupt: a sum of the current observing interval is not finite");
+    }
+  }
+  if (interval.steps < 0 || interval.steps > config_.observe_every) {
+    throw InputError("checkpoint '" + ckpt_path + "' is corrupt: its observing interval has " +
+                     std::to_string(interval.steps) + " steps, expected 0 to " +
+                     std::to_string(config_.observe_every));
+  }
+  interval_ = interval;
   max_ledger_residual_ = max_ledger_residual;
   if (lid_load) {
     if (!std::isfinite(lid_load->force_sum_n)) {
@@ -262,6 +329,7 @@ void RunObservables::add_summary(std::map<std::string, double>& v) const {
   v["K_container"] = averages_[kKContainer].mean();
   v["K_container_stderr"] = averages_[kKContainer].standard_error();
   v["wall_power_mean"] = averages_[kWallPower].mean();
+  v["wall_power_grains_mean"] = averages_[kWallPowerGrains].mean();
   v["contacts_mean"] = averages_[kContacts].mean();
   if (config_.track_energy) {
     v["work_walls_injected"] = sim_.ledger().work_walls_injected;

@@ -33,12 +33,28 @@ class ObservableSink {
 class RunObservables {
  public:
   // The averages, in the fixed order a checkpoint stores their samples in.
-  static constexpr std::size_t kAverages = 7;
+  static constexpr std::size_t kAverages = 8;
+
+  // The averaged quantities summed over every step since the last sample (a checkpoint carries
+  // them: checkpoints need not fall on a sampling step).
+  struct IntervalSums {
+    std::array<double, kAverages> sum{};
+    std::int64_t steps = 0;
+  };
 
   RunObservables(const config::DemConfig& config, const scenes::Scene& scene);
 
-  // One sample of every series at the simulation's current step (sanity checks first); inside
-  // the measuring window the averages take it too.
+  // After every step: the averaged quantities' values (K, K in the container frame, the walls'
+  // powers, the contact count, the vane's rate, the lid's height and load) are added to the
+  // interval's sums. A sampled series sees a periodic drive at the phases of its sampling steps
+  // only (sampled every 1 ms, a 1000 Hz drive is seen at one phase: K 34 % low, <Omega> 17 % low
+  // in a rheometer run), so the averages are of the interval means, every step counted: the
+  // seed's time integrals (docs/statistics.md, "Interval means").
+  void accumulate_step();
+  // One sample of every series at the simulation's current step (sanity checks first), and of
+  // each averaged quantity its mean over the interval since the last sample (series
+  // NAME_interval_mean; at step 0, its value then); the averages take the interval means of the
+  // intervals inside the measuring window.
   void sample(ObservableSink& out);
   // The bodies' coordinates written beside a full snapshot (vane angle and rate in degrees).
   std::vector<io::SnapshotScalar> snapshot_scalars() const;
@@ -58,12 +74,15 @@ class RunObservables {
   // `lid_load` absent (a checkpoint of an older vibro): the check at t0 sees only the resumed
   // part of the transient, and a warning says so where that check is still to come.
   void restore(const std::vector<std::vector<double>>& samples, double max_ledger_residual,
-               const std::string& ckpt_path, const std::optional<LidLoad>& lid_load);
+               const std::string& ckpt_path, const std::optional<LidLoad>& lid_load,
+               const IntervalSums& interval);
+  const IntervalSums& interval_sums() const { return interval_; }
 
   // With time.adaptive the averages take every sample from t = 0 (the window's start is known
   // only when the run stops): the series of the rule's target `quantity` ("K": the granular
   // temperature, lab frame; "omega": the vane's rate, deg/s) so far, the values of its
-  // /observables series (granular_temperature, vane_omega). A checkpoint carries them.
+  // /observables series (granular_temperature_interval_mean, vane_omega_interval_mean). A
+  // checkpoint carries them.
   std::span<const double> adaptive_series(const std::string& quantity) const;
   // At the adaptive run's end: the averages keep the samples from `first_sample` (the detected
   // t0) on, and the lid's load over the transient before it is checked (check_lid_load).
@@ -77,6 +96,10 @@ class RunObservables {
 
  private:
   void sample_energy_terms(ObservableSink& out, std::int64_t s, double t);
+  // The averaged quantities now, in the order of kAverages (K and K_container from one pass).
+  std::array<double, kAverages> averaged_values_now() const;
+  // The series NAME_interval_mean at this sample, the averages fed, the interval reset.
+  void sample_interval_means(ObservableSink& out, std::int64_t s, double t);
 
   const config::DemConfig& config_;
   const Simulation& sim_;
@@ -99,6 +122,8 @@ class RunObservables {
   std::uint64_t lid_force_samples_ = 0;
   bool lid_load_checked_ = false;
   std::array<TimeAverage, kAverages> averages_;
+  IntervalSums interval_;
+  double grain_mass_kg_ = 0.0;  // of all grains (K_container from sum m v_z)
   double max_ledger_residual_ = 0.0;
 };
 

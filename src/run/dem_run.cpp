@@ -228,7 +228,16 @@ void DemRun::start_output() {
       lid_load =
           observe::RunObservables::LidLoad{saved_->lid_force_sum_n, saved_->lid_force_samples};
     }
-    observables_->restore(saved_->averages, saved_->max_ledger_residual, ckpt_path_, lid_load);
+    observe::RunObservables::IntervalSums interval;
+    if (saved_->interval_sums.size() != interval.sum.size()) {
+      throw InputError("checkpoint '" + ckpt_path_ + "' is corrupt: it has " +
+                       std::to_string(saved_->interval_sums.size()) + " interval sums, expected " +
+                       std::to_string(interval.sum.size()));
+    }
+    std::copy(saved_->interval_sums.begin(), saved_->interval_sums.end(), interval.sum.begin());
+    interval.steps = saved_->interval_steps;
+    observables_->restore(saved_->averages, saved_->max_ledger_residual, ckpt_path_, lid_load,
+                          interval);
   }
 }
 
@@ -259,6 +268,9 @@ void DemRun::write_checkpoint() {
   const observe::RunObservables::LidLoad lid_load = observables_->lid_load();
   r.lid_force_sum_n = lid_load.force_sum_n;
   r.lid_force_samples = lid_load.samples;
+  const observe::RunObservables::IntervalSums& interval = observables_->interval_sums();
+  r.interval_sums.assign(interval.sum.begin(), interval.sum.end());
+  r.interval_steps = interval.steps;
   r.git_describe = kGitDescribe;
   r.inputs = inputs_;
   io::write_checkpoint(ckpt_path_, sim_->save_checkpoint(), io::fingerprint(config_.yaml_text),
@@ -291,6 +303,7 @@ void DemRun::loop() {
   const std::clock_t loop_start_cpu = std::clock();
   for (std::int64_t k = first_step_ + 1; !stop && k <= config_.steps; ++k) {
     sim_->step();
+    observables_->accumulate_step();
     if (k % config_.observe_every == 0) observables_->sample(*output_);
     if (k % config_.output_every == 0) frame();
     if (next_snapshot < snaps.size() && snaps[next_snapshot] == k) {

@@ -94,6 +94,8 @@ std::vector<unsigned char> encode_run_state(const RunState& r) {
   }
   b.pod(r.lid_force_sum_n);
   b.pod(r.lid_force_samples);
+  b.doubles(r.interval_sums);
+  b.pod(r.interval_steps);
   return std::move(b.data);
 }
 
@@ -102,10 +104,12 @@ RunState decode_run_state(const std::vector<unsigned char>& data, const std::str
   const auto version = b.pod<std::uint32_t>();
   if (version < kOldestRunStateVersion || version > kRunStateVersion) {
     // Version 1 (before the inputs' digests) and anything newer than this build.
+    const std::string expected =
+        kOldestRunStateVersion == kRunStateVersion
+            ? std::to_string(kRunStateVersion)
+            : std::to_string(kOldestRunStateVersion) + " to " + std::to_string(kRunStateVersion);
     throw InputError("checkpoint '" + path + "' holds a run state of version " +
-                     std::to_string(version) + ", expected " +
-                     std::to_string(kOldestRunStateVersion) + " to " +
-                     std::to_string(kRunStateVersion) +
+                     std::to_string(version) + ", expected " + expected +
                      " (written by another vibro, or corrupt): start afresh without --resume");
   }
   RunState r;
@@ -138,6 +142,10 @@ RunState decode_run_state(const std::vector<unsigned char>& data, const std::str
     r.has_lid_load = true;
     r.lid_force_sum_n = b.pod<double>();
     r.lid_force_samples = b.pod<std::uint64_t>();
+  }
+  if (version >= 4) {
+    r.interval_sums = b.doubles();
+    r.interval_steps = b.pod<std::int64_t>();
   }
   if (!b.done()) b.fail();
   return r;

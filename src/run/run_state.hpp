@@ -15,8 +15,12 @@ namespace vibro::run {
 // 3: the lid's load over the transient so far (observe::RunObservables::LidLoad) follows them,
 //    so that a resumed run checks the lid over the whole transient (issue 24). A version 2
 //    checkpoint is still read: its run resumes, with that check on the resumed part only.
-constexpr std::uint32_t kRunStateVersion = 3;
-constexpr std::uint32_t kOldestRunStateVersion = 2;
+// 4: the sums of the current observing interval (observe::RunObservables::IntervalSums) follow:
+//    the averages are of interval means since then, so an older checkpoint's averages (of single
+//    samples) and its spool (without the NAME_interval_mean series) cannot be continued, and
+//    versions 2 and 3 are refused.
+constexpr std::uint32_t kRunStateVersion = 4;
+constexpr std::uint32_t kOldestRunStateVersion = 4;
 
 // What the DEM run adds to the engine's checkpoint: how to check that a resume continues the
 // same run, where its output stands, and the accumulators of /summary.
@@ -36,6 +40,10 @@ struct RunState {
   bool has_lid_load = false;
   double lid_force_sum_n = 0.0;
   std::uint64_t lid_force_samples = 0;
+  // Version 4: the averaged quantities summed over the steps since the last sample, and their
+  // count.
+  std::vector<double> interval_sums;
+  std::int64_t interval_steps = 0;
 };
 
 std::vector<unsigned char> encode_run_state(const RunState& r);

@@ -79,7 +79,9 @@ def close(name, got, want, rel=1e-10):
         problems.append(f"{name}: {got!r} in /summary, {want!r} from the stored series")
 assert "time.transient" not in par and "time.measure" not in par, "fixed window in /parameters"
 a = {k[len("time.adaptive."):]: v for k, v in par.items() if k.startswith("time.adaptive.")}
-series = {"K": ("granular_temperature", "K"), "omega": ("vane_omega", "mean_omega_deg_s")}
+# The engine averages each quantity's interval means (NAME_interval_mean).
+series = {"K": ("granular_temperature_interval_mean", "K"),
+          "omega": ("vane_omega_interval_mean", "mean_omega_deg_s")}
 targets = tuple((q, a[f"targets.{q}"]) for q in series if f"targets.{q}" in a)
 rule = Rule(min_time=a["min_time"], check_every=a["check_every"], cap=a["cap"],
             min_n_eff=a["min_n_eff"], targets=targets,
@@ -137,8 +139,8 @@ cp box.h5 swapped.h5
 /usr/bin/python3 - <<'PY' || fail "could not swap the series"
 import h5py
 with h5py.File("seed6.h5", "r") as a, h5py.File("swapped.h5", "r+") as b:
-    k = b["observables/granular_temperature/value"]
-    k[...] = a["observables/granular_temperature/value"][:k.shape[0]]
+    k = b["observables/granular_temperature_interval_mean/value"]
+    k[...] = a["observables/granular_temperature_interval_mean/value"][:k.shape[0]]
 PY
 check_run swapped.h5 targets >/dev/null && fail "check_run found no difference with another run's series"
 

@@ -8,8 +8,8 @@
 #   not only the resumed part (the run state of the checkpoint carries the lid's load so far):
 #   killed mid-transient and resumed, the run ends with the uninterrupted run's verdict, message
 #   for message. Before, a run killed after the transient's last observation resumed with no
-#   sample of its own and exited 0 with a lid in free fall. A version 2 checkpoint (without that
-#   load) still resumes, with a warning.
+#   sample of its own and exited 0 with a lid in free fall. A checkpoint of an older run state
+#   (version 3: without the observing interval's sums) is refused, naming its version.
 # Usage: bash tests/cli/pour_lid_resume_cli.sh PATH_TO_VIBRO
 set -u
 vibro=$(realpath "${1:?usage: pour_lid_resume_cli.sh PATH_TO_VIBRO}")
@@ -108,30 +108,26 @@ for stop in 500 900; do
   resumed: $(cat "resume$stop.line")"
 done
 
-# A version 2 checkpoint (vibro before the lid's load was carried: the same bytes without it)
-# still resumes, with a warning; its check then sees the resumed part only (4 samples).
-"$vibro" dem lid.yaml --out v2.h5 --checkpoint-every 500 --test-stop-after-step 500 \
-  >/dev/null 2>kill_v2.stderr
-/usr/bin/python3 - v2.h5.ckpt <<'PY' || fail "v2_checkpoint: could not rewrite the checkpoint"
+# A version 3 checkpoint (vibro before the observing interval's sums were carried: its averages
+# are of single samples) is refused before anything runs, naming the version.
+"$vibro" dem lid.yaml --out v3.h5 --checkpoint-every 500 --test-stop-after-step 500 \
+  >/dev/null 2>kill_v3.stderr
+/usr/bin/python3 - v3.h5.ckpt <<'PY' || fail "v3_checkpoint: could not rewrite the checkpoint"
 import struct, sys
 path = sys.argv[1]
 b = bytearray(open(path, "rb").read())
 end = len(b) - 8  # the FNV-1a checksum of everything before it closes the file
-# The run state is the last vector (u64 length, bytes): version 3 ends with the lid's load.
+# The run state is the last vector (u64 length, bytes), its first 4 bytes the version (4).
 k = next(k for k in range(end - 12, 0, -1)
-         if struct.unpack_from("<Q", b, k)[0] == end - k - 8 and b[k + 8:k + 12] == b"\x03\0\0\0")
-state = b[k + 8:end - 16]
-state[0] = 2
-body = b[:k] + struct.pack("<Q", len(state)) + state
+         if struct.unpack_from("<Q", b, k)[0] == end - k - 8 and b[k + 8:k + 12] == b"\x04\0\0\0")
+b[k + 8] = 3
 h = 1469598103934665603
-for x in body:
+for x in b[:end]:
     h = ((h ^ x) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
-open(path, "wb").write(body + struct.pack("<Q", h))
+open(path, "wb").write(b[:end] + struct.pack("<Q", h))
 PY
-run v2_checkpoint 1 "the mean of 4 samples from t = 0 s on" v2.h5 -- \
-  "$vibro" dem lid.yaml --out v2.h5 --resume
-grep -qF "(run state version 2, without the lid's load over the transient so far): the check that the lid carries its weight at t0 sees only the resumed part of the transient" \
-  v2_checkpoint.stderr || fail "v2_checkpoint: no warning: $(cat v2_checkpoint.stderr)"
+run v3_checkpoint 2 "holds a run state of version 3, expected 4" v3.h5 -- \
+  "$vibro" dem lid.yaml --out v3.h5 --resume
 
 [ "$failures" -eq 0 ] && echo "pour_lid_resume_cli: all checks passed"
 exit $((failures > 0))

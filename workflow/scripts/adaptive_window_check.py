@@ -8,7 +8,8 @@ answer agree with the full window's?
       [--out CSV] RUN.h5 ...
 
 Each run is read through lib.runfile (its digest checked) and lib.run_errors: the targets'
-series from t = 0 (their /observables), and the full window [t0, t0 + T] of /parameters with
+series from t = 0 (their /observables interval means, as the engine averages them; a run
+without them: the samples), and the full window [t0, t0 + T] of /parameters with
 its autocorrelation errors (run_errors.series_means, the tables' numbers). The rule is applied
 to the series' first parts as the run loop applies it to a run with time.adaptive; the cap is
 the run's own t0 + T unless --cap is given (and never later). One row per run:
@@ -31,7 +32,7 @@ import pandas as pd
 
 from lib import run_errors
 from lib.adaptive_window import DEFAULT_RULE, DEFAULT_TARGETS, apply_rule, parse_targets
-from lib.runfile import read_observable, read_parameters
+from lib.runfile import read_parameters
 
 # target quantity -> its /observables series: run_errors.SERIES' columns of scale 1 (the
 # relative error of a scaled column is its series' own).
@@ -51,7 +52,7 @@ def run_series(path, targets):
         if name not in OBSERVABLE:
             raise SystemExit(f"adaptive_window_check: target {name!r} is not one of "
                              f"{sorted(OBSERVABLE)}")
-        got = read_observable(path, OBSERVABLE[name], required=False)
+        got = run_errors.read_series(path, OBSERVABLE[name])  # the interval means, if any
         if got is not None:
             out[name] = got
     return out

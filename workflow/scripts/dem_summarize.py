@@ -19,8 +19,8 @@ import math
 
 import pandas as pd
 
-from lib.run_errors import acf_columns, measuring_window
-from lib.runfile import read_observable, read_parameters, read_summary
+from lib.run_errors import acf_columns, measuring_window, window_values
+from lib.runfile import read_parameters, read_summary
 from lib.stats import block_mean_stderr, combine_seeds, mean_over_seeds
 from lib.wfio import write_csv_atomic
 
@@ -40,7 +40,7 @@ PACKING = [("packing_solid_fraction", "packing_solid_fraction"),
 def read_run(path):
     s = read_summary(path)
     par = read_parameters(path)
-    t0 = measuring_window(par, s)[0]
+    t0, t1 = measuring_window(par, s)
     row = {"Gamma": float(s["gamma"]), "Kp": float(s["Kp"]), "particles": int(s["particles"]),
            "loop_wall_time_s": float(s["loop_wall_time_s"]), "steps": int(s["steps"])}
     acf = acf_columns(path)
@@ -51,9 +51,8 @@ def read_run(path):
         row[col] = float(s.get(key, math.nan))
     # The drive's input F . v_wall per grain over the window, and the seed's Appendix B w_d =
     # (N dt)^-1 sum_i F_i^wall . dS_i of the grains (vibro's /observables/wall_power_grains).
-    t, value = read_observable(path, "wall_power")
-    sel = t >= (t0 if math.isfinite(t0) else t[0])
-    row["w_drive"], row["w_drive_err_block"] = block_mean_stderr(value[sel] / row["particles"])
+    value = window_values(path, "wall_power", t0, t1, par)  # its interval means, if any
+    row["w_drive"], row["w_drive_err_block"] = block_mean_stderr(value / row["particles"])
     row["w_d"] = acf["w_d_acf_mean"]  # nan for a run that does not record it
     row["w_d_err_block"] = math.nan
     for col in [c for c in ERROR_COLUMNS if c in row]:

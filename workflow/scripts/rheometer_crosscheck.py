@@ -30,7 +30,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from lib.runfile import read_observable, read_summary
+from lib.runfile import read_observable
 from lib.stats import truncated_block_stats
 
 DT = 1.0e-5
@@ -122,12 +122,10 @@ def reduce_vibro(d, t0, tm):
     tk, k = read_observable(run, "granular_temperature")
     assert np.allclose(tk, t)
     k = k[w]
-    s = read_summary(run)
+    # The samples at the sampling steps, as LAMMPS' output: both sides reduced alike. (vibro's
+    # /summary averages every step's values, its interval means, which LAMMPS does not write.)
     mo, so = block_stats(omega)
     mk, sk = block_stats(k)
-    # Our reduction is vibro's own (/summary); check it.
-    assert abs(mk - float(s["K"])) <= 1e-9 * abs(mk), (mk, s["K"])
-    assert abs(mo - float(s["mean_omega_deg_s"])) <= 1e-9 * max(abs(mo), 1e-30), (mo, s)
     return mo, so, mk, sk, int(w.sum())
 
 

@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from .runfile import read_observable, read_parameters, read_summary
+from . import run_errors
+from .runfile import read_parameters, read_summary
 from .stats import autocorrelated_mean
 
 # quantity -> (observable series, target key in the section's `targets`, which variants have it)
@@ -85,9 +86,13 @@ def difference_in_se(a, ea, b, eb):
 
 
 def read_series(path, name):
-    """Time and value of a run's series /observables/NAME, as floats."""
-    t, y = read_observable(path, name)
-    return t.astype(float), y.astype(float)
+    """Time and value of a run's series NAME as the engine averages it (its interval means,
+    /observables/NAME_interval_mean, where the run has them; else its samples), as floats."""
+    got = run_errors.read_series(path, name)
+    if got is None:
+        raise KeyError(f"{path}: no series {name} or {name}{run_errors.INTERVAL_SUFFIX}")
+    t, y = got
+    return np.asarray(t, dtype=float), np.asarray(y, dtype=float)
 
 
 def read_numbers(path):

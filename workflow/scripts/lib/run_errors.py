@@ -3,8 +3,8 @@ series' autocorrelation (stats.autocorrelated_mean, pymbar.timeseries; docs/stat
 
 The run is read through runfile.py's public readers only (read_parameters, read_summary,
 read_observable): the window is [t0, t0 + T] with t0 = /parameters time.transient and
-T = time.measure, the samples the engine's /summary averages (t0 <= t <= t0 + T); an adaptive
-run's is [adaptive_t0_s, adaptive_stop_time_s] of its /summary.
+T = time.measure, the values the engine's /summary averages; an adaptive run's is
+[adaptive_t0_s, adaptive_stop_time_s] of its /summary.
 
   table column    series (/observables/NAME)         scale
   omega_deg_s     vane_omega                         1
@@ -17,11 +17,20 @@ run's is [adaptive_t0_s, adaptive_stop_time_s] of its /summary.
                                                                     1 / particles (per grain)
   eta             torque / |<Omega>|, its error by first-order propagation from <Omega>'s
 
+Each series is read as its interval means, NAME_interval_mean (the mean over every step since
+the previous sample, which the engine averages), where the run has them: the samples whose
+interval lies inside the window (t0 < t <= t0 + T). A run of a vibro that wrote no interval
+means is read from its samples of NAME (t0 <= t <= t0 + T); where their spacing sees a periodic
+drive at fewer than 5 phases (1000 Hz sampled every 1 ms: one phase), the mean is not the time
+average, and a warning on stderr names the run (docs/statistics.md, "Interval means").
+
 Each column gets `_se_acf` (standard error), `_g` (statistical inefficiency, in samples),
 `_n_eff` (effective samples) and `_t_eq_s` (the detected end of equilibration after t0, s).
 A series the run lacks (no vane, no lid) gives nan.
 """
 import math
+import sys
+from fractions import Fraction
 
 import numpy as np
 
@@ -57,6 +66,49 @@ def window_mask(t, t0, t1):
     return lo & hi
 
 
+INTERVAL_SUFFIX = "_interval_mean"
+MIN_PHASES = 5   # 200-700 Hz every 1 ms (5-10 phases): K and <Omega> within 1 % of the time mean
+
+
+def drive_phases(frequency_hz, spacing_s):
+    """How many distinct phases of a drive of `frequency_hz` samples `spacing_s` apart see: the
+    denominator of f * spacing as a fraction (1000 Hz every 1 ms: 1; 400 Hz: 5; 30 Hz: 100)."""
+    if not (math.isfinite(frequency_hz) and math.isfinite(spacing_s)) or frequency_hz <= 0:
+        return math.inf
+    return Fraction(frequency_hz * spacing_s).limit_denominator(1000).denominator
+
+
+def read_series(path, name):
+    """(t, values) of series `name` as the engine averages it: its interval means where the run
+    has them, else its samples; None if the run has neither."""
+    got = read_observable(path, name + INTERVAL_SUFFIX, required=False)
+    return got if got is not None else read_observable(path, name, required=False)
+
+
+def window_values(path, name, t0, t1, parameters=None):
+    """The values of series `name` a time mean over [t0, t1] is formed from: its interval means
+    inside the window where the run has them, else its samples (a warning where they see the
+    drive at fewer than MIN_PHASES phases); None if the run has neither."""
+    got = read_observable(path, name + INTERVAL_SUFFIX, required=False)
+    if got is not None:
+        t = np.asarray(got[0], dtype=float)
+        spacing = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+        # An interval (t - spacing, t] inside [t0, t1]: t0 + spacing <= t <= t1.
+        return np.asarray(got[1])[window_mask(t, t0 + spacing, t1)]
+    got = read_observable(path, name, required=False)
+    if got is None:
+        return None
+    t = np.asarray(got[0], dtype=float)
+    par = parameters if parameters is not None else read_parameters(path)
+    spacing = float(np.median(np.diff(t))) if t.size > 1 else math.nan
+    phases = drive_phases(float(par.get("drive.frequency", math.nan)), spacing)
+    if phases < MIN_PHASES:
+        print(f"warning: {path}: series {name} has no interval means (an older vibro) and its "
+              f"samples, {spacing:g} s apart, see the {par.get('drive.frequency')} Hz drive at "
+              f"{phases} phase(s) only: its mean is not the time average", file=sys.stderr)
+    return np.asarray(got[1])[window_mask(t, t0, t1)]
+
+
 def _scale(kind, summary):
     if kind == "Kp":
         return 1.0 / float(summary.get("Kp", math.nan))
@@ -72,9 +124,8 @@ def series_means(path):
     out, cache = {}, {}
     for col, name, kind in SERIES:
         if name not in cache:
-            got = read_observable(path, name, required=False)
-            cache[name] = None if got is None else autocorrelated_mean(
-                got[1][window_mask(got[0], t0, t1)])
+            values = window_values(path, name, t0, t1, par)
+            cache[name] = None if values is None else autocorrelated_mean(values)
         m = cache[name]
         if m is None:
             out[col] = NAN_MEAN
