@@ -12,35 +12,40 @@ std::string lookup(const std::map<std::string, std::string>& table, const std::s
 }  // namespace
 
 const std::map<std::string, std::string>& observable_units() {
-  static const std::map<std::string, std::string> units{
-      {"kinetic_energy", "J"},
-      {"kinetic_energy_translational", "J"},
-      {"kinetic_energy_rotational", "J"},
-      // K = (m / 2N) sum |v|^2: an energy per grain.
-      {"granular_temperature", "J"},
-      {"granular_temperature_container", "J"},
-      {"wall_power", "W"},
-      {"wall_power_grains", "W"},
-      {"wall_displacement", "m"},
-      {"contact_count", "1"},
-      {"wall_contact_count", "1"},
-      {"vane_omega", "deg s-1"},
-      {"vane_angle", "deg"},
-      {"vane_contact_torque", "N m"},
-      {"lid_z", "m"},
-      {"lid_velocity", "m s-1"},
-      {"lid_contact_force", "N"},
-      {"gravitational_energy", "J"},
-      {"elastic_energy", "J"},
-      {"work_gravity", "J"},
-      {"work_pair_contacts", "J"},
-      {"work_wall_contacts", "J"},
-      {"work_walls_injected", "J"},
-      {"dissipated_energy", "J"},
-      {"work_body_contacts", "J"},
-      {"work_body_external", "J"},
-      {"ledger_residual", "J"},
-  };
+  static const std::map<std::string, std::string> units = [] {
+    std::map<std::string, std::string> u{
+        {"kinetic_energy", "J"},
+        {"kinetic_energy_translational", "J"},
+        {"kinetic_energy_rotational", "J"},
+        // K = (m / 2N) sum |v|^2: an energy per grain.
+        {"granular_temperature", "J"},
+        {"granular_temperature_container", "J"},
+        {"wall_power", "W"},
+        {"wall_power_grains", "W"},
+        {"wall_displacement", "m"},
+        {"contact_count", "1"},
+        {"wall_contact_count", "1"},
+        {"vane_omega", "deg s-1"},
+        {"vane_angle", "deg"},
+        {"vane_contact_torque", "N m"},
+        {"lid_z", "m"},
+        {"lid_velocity", "m s-1"},
+        {"lid_contact_force", "N"},
+        {"gravitational_energy", "J"},
+        {"elastic_energy", "J"},
+        {"work_gravity", "J"},
+        {"work_pair_contacts", "J"},
+        {"work_wall_contacts", "J"},
+        {"work_walls_injected", "J"},
+        {"dissipated_energy", "J"},
+        {"work_body_contacts", "J"},
+        {"work_body_external", "J"},
+        {"ledger_residual", "J"},
+    };
+    // The averaged quantities' interval means (RunObservables::accumulate_step) in their units.
+    for (const char* name : kAveragedSeries) u[std::string(name) + "_interval_mean"] = u.at(name);
+    return u;
+  }();
   return units;
 }
 
@@ -54,6 +59,7 @@ std::string summary_unit(const std::string& key) {
       {"K_container", "J"},
       {"K_container_stderr", "J"},
       {"wall_power_mean", "W"},
+      {"wall_power_grains_mean", "W"},
       {"contacts_mean", "1"},
       {"neighbor_builds", "1"},
       {"loop_wall_time_s", "s"},

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "observe/output_units.hpp"
 
 namespace vibro::observe {
 
@@ -26,12 +27,7 @@ enum Average : std::size_t {
   kWallPowerGrains,
 };
 
-// The /observables series of each average (its interval means: NAME_interval_mean).
-constexpr const char* kAverageSeries[RunObservables::kAverages] = {
-    "granular_temperature", "granular_temperature_container",
-    "wall_power",           "contact_count",
-    "vane_omega",           "lid_z",
-    "lid_contact_force",    "wall_power_grains"};
+static_assert(kAveragedSeries.size() == RunObservables::kAverages);
 
 }  // namespace
 
@@ -175,7 +171,7 @@ void RunObservables::sample_interval_means(ObservableSink& out, std::int64_t s, 
   const bool in_window = start >= t_measure_start_s_ - 0.5 * sim_.dt();
   for (std::size_t a = 0; a < kAverages; ++a) {
     if ((a == kOmegaDeg && !vane_) || ((a == kLidZ || a == kLidForce) && !lid_)) continue;
-    out.observable(std::string(kAverageSeries[a]) + "_interval_mean", s, t, mean[a]);
+    out.observable(std::string(kAveragedSeries[a]) + "_interval_mean", s, t, mean[a]);
     if (in_window) averages_[a].add(mean[a]);
   }
   interval_ = IntervalSums{};
