@@ -172,6 +172,18 @@ class Simulation {
   void sum_forces(std::size_t i_begin, std::size_t i_end);
   // sum_forces() over the body members in [i_begin, i_end) only.
   void sum_member_forces(std::size_t i_begin, std::size_t i_end);
+  // The same where the members are [kick_count_, n): their wall parts added to p_.f, p_.torque.
+  void add_member_wall_parts(std::size_t i_begin, std::size_t i_end);
+  // Where the pair pass sums particle i's forces and torques: f, t below `split`, f_high,
+  // t_high from it (with the ledger on: the free grains' pair parts, the members' p_.f).
+  struct PairTargets {
+    Vec3 *f, *t, *f_high, *t_high;
+    int split;
+    Vec3& force(int i) const { return (i < split ? f : f_high)[i]; }
+    Vec3& torque(int i) const { return (i < split ? t : t_high)[i]; }
+  };
+  PairTargets pair_targets();
+  void zero_pair_targets(std::size_t i_begin, std::size_t i_end);  // of particles [i_begin, i_end)
   void check_pair_overlap(const OverlapStats& stats) const;
   void check_wall_overlap(const OverlapStats& stats) const;
   void update_wall_offsets();  // wall_shift_now_, wall_vz_now_ at the current state

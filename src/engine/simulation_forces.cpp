@@ -46,15 +46,13 @@ void Simulation::compute_forces(bool update_history, bool sum_free) {
   // Pair and wall parts are kept apart when the ledger needs them, and summed in one fixed
   // order, (pair + wall) + gravity; without the ledger the same sums are formed in place (the
   // wall part is one per-grain sum added to the pair part) and the kick adds gravity, so a
-  // run's bits do not depend on whether the ledger is on.
+  // run's bits do not depend on whether the ledger is on. Members after the free grains get
+  // their pair parts in place even with the ledger (pair_targets()).
   pair_forces(update_history);
   wall_forces(update_history);
   if (direct_forces()) return;
-  if (sum_free) {
-    sum_forces(0, p_.size());
-  } else {
-    sum_member_forces(0, p_.size());
-  }
+  if (sum_free) sum_forces(0, kick_count_);
+  sum_member_forces(0, p_.size());
 }
 
 void Simulation::sum_member_forces(std::size_t i_begin, std::size_t i_end) {
@@ -62,13 +60,49 @@ void Simulation::sum_member_forces(std::size_t i_begin, std::size_t i_end) {
   // formed by that kick, which first reads their force of the step before (it reconstructs
   // the step's first velocity from it), so they must not be overwritten here.
   if (kick_count_ + members_.size() == p_.size()) {
-    sum_forces(std::max(i_begin, kick_count_), std::max(i_end, kick_count_));
+    add_member_wall_parts(std::max(i_begin, kick_count_), std::max(i_end, kick_count_));
     return;
   }
   const auto first = std::lower_bound(members_.begin(), members_.end(), static_cast<int>(i_begin));
   for (auto m = first; m != members_.end() && *m < static_cast<int>(i_end); ++m) {
     sum_forces(static_cast<std::size_t>(*m), static_cast<std::size_t>(*m) + 1);
   }
+}
+
+void Simulation::add_member_wall_parts(std::size_t i_begin, std::size_t i_end) {
+  // The members after the free grains have their pair parts in p_.f and p_.torque already
+  // (pair_targets()); sum_forces()' (pair + wall) + m g is that plus the wall part, bit for
+  // bit: m g is +-0 for a member (bodies apply their own gravity), the wall part +0 off the
+  // wall list (cleared at a list build, never written after), a part summed from +0 is never
+  // -0, and x + (+-0) == x for every other x.
+  const std::vector<int>& grains = wall_list_.grains();
+  const auto g_begin = std::lower_bound(grains.begin(), grains.end(), static_cast<int>(i_begin));
+  for (auto g = g_begin; g != grains.end() && *g < static_cast<int>(i_end); ++g) {
+    const std::size_t i = static_cast<std::size_t>(*g);
+    p_.f[i] += f_wall_[i];
+    p_.torque[i] += t_wall_[i];
+  }
+}
+
+Simulation::PairTargets Simulation::pair_targets() {
+  if (direct_forces()) {
+    return PairTargets{p_.f.data(), p_.torque.data(), p_.f.data(), p_.torque.data(),
+                       static_cast<int>(p_.size())};
+  }
+  // Members after the free grains (kick_count_ < n only then): the ledger does not need their
+  // pair parts apart, and summed straight into p_.f they need no pass to copy them there.
+  return PairTargets{f_pair_.data(), t_pair_.data(), p_.f.data(), p_.torque.data(),
+                     static_cast<int>(kick_count_)};
+}
+
+void Simulation::zero_pair_targets(std::size_t i_begin, std::size_t i_end) {
+  const PairTargets pt = pair_targets();
+  const std::size_t split = std::clamp(static_cast<std::size_t>(pt.split), i_begin, i_end);
+  const std::size_t low = (split - i_begin) * sizeof(Vec3), high = (i_end - split) * sizeof(Vec3);
+  std::memset(static_cast<void*>(pt.f + i_begin), 0, low);
+  std::memset(static_cast<void*>(pt.t + i_begin), 0, low);
+  std::memset(static_cast<void*>(pt.f_high + split), 0, high);
+  std::memset(static_cast<void*>(pt.t_high + split), 0, high);
 }
 
 void Simulation::add_gravity(std::size_t i_begin, std::size_t i_end) {
@@ -86,8 +120,7 @@ void Simulation::sum_forces(std::size_t i_begin, std::size_t i_end) {
 
 void Simulation::pair_forces(bool update_history) {
   OverlapStats stats;
-  zero(direct_forces() ? p_.f : f_pair_);
-  zero(direct_forces() ? p_.torque : t_pair_);
+  zero_pair_targets(0, p_.size());
   pair_range(0, p_.size(), update_history, *block_, stats);
   pair_contacts_ = stats.touching;
   check_pair_overlap(stats);
@@ -142,8 +175,7 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   // history zeroed. Cross entries (kCross) skip the law: their force, computed once by
   // cross_pair_pass(), is added to the owner at its place in the order.
   constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
-  Vec3* __restrict f = direct_forces() ? p_.f.data() : f_pair_.data();
-  Vec3* __restrict t = direct_forces() ? p_.torque.data() : t_pair_.data();
+  const PairTargets pt = pair_targets();
   const double* __restrict radius = p_.radius.data();
   const Vec3* __restrict x = p_.x.data();
   const Vec3* __restrict v = p_.v.data();
@@ -179,17 +211,17 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
       const int i = owner[e], j = partner[e];
       if (kCross && j >= cross_from) {
         const std::size_t c = next_cross++;
-        f[i] += cross->force[c];
-        t[i] -= radius[i] * cross->ncft[c];
+        pt.force(i) += cross->force[c];
+        pt.torque(i) -= radius[i] * cross->ncft[c];
         note_overlap(stats, cross->overlap[c], std::min(radius[i], radius[j]), i, j, -1);
         continue;
       }
       const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
       const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
-      f[i] += force;
-      f[j] -= force;
-      t[i] -= radius[i] * g;
-      t[j] -= radius[j] * g;
+      pt.force(i) += force;
+      pt.force(j) -= force;
+      pt.torque(i) -= radius[i] * g;
+      pt.torque(j) -= radius[j] * g;
       shear[e] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
       ++m;
@@ -292,15 +324,14 @@ void Simulation::add_incoming_cross(int r) {
   // owner, as the earlier ranges' cross contacts are listed), as -F and -r (n x F_t).
   const int lo = range_cut_[static_cast<std::size_t>(r)];
   const int hi = range_cut_[static_cast<std::size_t>(r) + 1];
-  Vec3* f = direct_forces() ? p_.f.data() : f_pair_.data();
-  Vec3* t = direct_forces() ? p_.torque.data() : t_pair_.data();
+  const PairTargets pt = pair_targets();
   for (int q = 0; q < r; ++q) {
     const CrossContacts& in = parts_[static_cast<std::size_t>(q)].cross;
     for (std::size_t c = 0; c < in.partner.size(); ++c) {
       const int j = in.partner[c];
       if (j < lo || j >= hi) continue;
-      f[j] -= in.force[c];
-      t[j] -= p_.radius[j] * in.ncft[c];
+      pt.force(j) -= in.force[c];
+      pt.torque(j) -= p_.radius[j] * in.ncft[c];
     }
   }
 }

@@ -244,12 +244,7 @@ double Simulation::forces_threaded(int r, bool update_history) {
   // their cross entries; formed in place it is added after the pairs, as in one pass.
   const bool direct = direct_forces();
   if (!direct) wall_range(lo, hi, update_history, block, part.walls, nullptr, &part.wall_terms);
-  std::vector<Vec3>& f = direct ? p_.f : f_pair_;
-  std::vector<Vec3>& t = direct ? p_.torque : t_pair_;
-  std::fill(f.begin() + static_cast<std::ptrdiff_t>(lo),
-            f.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
-  std::fill(t.begin() + static_cast<std::ptrdiff_t>(lo),
-            t.begin() + static_cast<std::ptrdiff_t>(hi), Vec3::Zero());
+  zero_pair_targets(lo, hi);
   const double wait_start_s = r > 0 ? now_s() : 0.0;
   for (int q = 0; q < r; ++q) team_->await(q);
   const double waited_s = r > 0 ? now_s() - wait_start_s : 0.0;
