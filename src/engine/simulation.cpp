@@ -146,9 +146,9 @@ LedgerKickArrays Simulation::ledger_kick_arrays() {
                      m(p_.f),
                      m(p_.torque),
                      c(f_pair_),
-                     c(f_pair_prev_),
+                     m(f_pair_prev_),
                      c(t_pair_),
-                     c(t_pair_prev_),
+                     m(t_pair_prev_),
                      c(f_wall_),
                      c(f_wall_prev_),
                      c(t_wall_),
@@ -178,6 +178,7 @@ void Simulation::step() {
   LedgerLanes lanes;
   if (!kick_ledger(0, kick_count_, lanes)) check_finite();
   if (track_energy_) add_ledger_works(lanes);
+  pair_prev_clear_ = track_energy_;
 }
 
 void Simulation::run(std::int64_t n) {

@@ -161,6 +161,10 @@ class Simulation {
   template <bool kCross>
   void pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
                        OverlapStats& stats, const CrossContacts* cross);
+  // Its body; kSplit: the sums go to two targets (PairTargets), else all to PairTargets::f.
+  template <bool kCross, bool kSplit>
+  void pair_range_sums(std::size_t i_begin, std::size_t i_end, bool update_history, ContactBlock& b,
+                       OverlapStats& stats, const CrossContacts* cross);
   // Threads: the contacts of range r's cross entries (owner in r, partner in a later range),
   // with history update, to its dense cross list; then the partner sides that range r's
   // particles get from the cross entries of earlier ranges, in list order.
@@ -326,6 +330,10 @@ class Simulation {
   // not copied).
   std::vector<Vec3> f_pair_, t_pair_, f_wall_, t_wall_;
   std::vector<Vec3> f_pair_prev_, t_pair_prev_, f_wall_prev_, t_wall_prev_;
+  // f_pair_, t_pair_ (pair_clear_) and f_pair_prev_, t_pair_prev_ (pair_prev_clear_) hold +0
+  // over the free grains [0, kick_count_): the ledger's kick clears the previous parts after
+  // reading them and the swap hands that buffer to the next pair pass, which skips clearing it.
+  bool pair_clear_ = false, pair_prev_clear_ = false;
   double wall_power_prev_ = 0.0;
   struct BodyLedgerState {
     double velocity, load, external_power;

@@ -96,9 +96,11 @@ Simulation::PairTargets Simulation::pair_targets() {
 }
 
 void Simulation::zero_pair_targets(std::size_t i_begin, std::size_t i_end) {
+  // Below the split the ledger's kick may have cleared them already (pair_clear_).
   const PairTargets pt = pair_targets();
   const std::size_t split = std::clamp(static_cast<std::size_t>(pt.split), i_begin, i_end);
-  const std::size_t low = (split - i_begin) * sizeof(Vec3), high = (i_end - split) * sizeof(Vec3);
+  const std::size_t low = pair_clear_ ? 0 : (split - i_begin) * sizeof(Vec3);
+  const std::size_t high = (i_end - split) * sizeof(Vec3);
   std::memset(static_cast<void*>(pt.f + i_begin), 0, low);
   std::memset(static_cast<void*>(pt.t + i_begin), 0, low);
   std::memset(static_cast<void*>(pt.f_high + split), 0, high);
@@ -122,6 +124,7 @@ void Simulation::pair_forces(bool update_history) {
   OverlapStats stats;
   zero_pair_targets(0, p_.size());
   pair_range(0, p_.size(), update_history, *block_, stats);
+  pair_clear_ = false;
   pair_contacts_ = stats.touching;
   check_pair_overlap(stats);
 }
@@ -165,8 +168,8 @@ inline void pack_pair(ContactBlock& b, int q, int e, const Vec3& xi, const Vec3&
 
 }  // namespace
 
-template <bool kCross>
-void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
+template <bool kCross, bool kSplit>
+void Simulation::pair_range_sums(std::size_t i_begin, std::size_t i_end, bool update_history,
                                  ContactBlock& b, OverlapStats& stats, const CrossContacts* cross) {
   // The candidates are tested in chunks (split_touching: branch-free), the touching ones are
   // gathered into blocks of arrays, the contact law runs vectorised over a block, and the
@@ -176,6 +179,10 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   // cross_pair_pass(), is added to the owner at its place in the order.
   constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
   const PairTargets pt = pair_targets();
+  Vec3* __restrict f = pt.f;
+  Vec3* __restrict t = pt.t;
+  auto force = [&](int i) -> Vec3& { return kSplit ? pt.force(i) : f[i]; };
+  auto torque = [&](int i) -> Vec3& { return kSplit ? pt.torque(i) : t[i]; };
   const double* __restrict radius = p_.radius.data();
   const Vec3* __restrict x = p_.x.data();
   const Vec3* __restrict v = p_.v.data();
@@ -211,17 +218,17 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
       const int i = owner[e], j = partner[e];
       if (kCross && j >= cross_from) {
         const std::size_t c = next_cross++;
-        pt.force(i) += cross->force[c];
-        pt.torque(i) -= radius[i] * cross->ncft[c];
+        force(i) += cross->force[c];
+        torque(i) -= radius[i] * cross->ncft[c];
         note_overlap(stats, cross->overlap[c], std::min(radius[i], radius[j]), i, j, -1);
         continue;
       }
-      const Vec3 force(b.fx[m], b.fy[m], b.fz[m]);
+      const Vec3 fij(b.fx[m], b.fy[m], b.fz[m]);
       const Vec3 g(b.gx[m], b.gy[m], b.gz[m]);
-      pt.force(i) += force;
-      pt.force(j) -= force;
-      pt.torque(i) -= radius[i] * g;
-      pt.torque(j) -= radius[j] * g;
+      force(i) += fij;
+      force(j) -= fij;
+      torque(i) -= radius[i] * g;
+      torque(j) -= radius[j] * g;
       shear[e] = Vec3(b.sx[m], b.sy[m], b.sz[m]);
       note_overlap(stats, b.overlap[m], std::min(radius[i], radius[j]), i, j, -1);
       ++m;
@@ -244,6 +251,18 @@ void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool up
   }
   if (listed > 0) gather_and_flush(listed);
   stats.touching += touching;
+}
+
+template <bool kCross>
+void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
+                                 ContactBlock& b, OverlapStats& stats, const CrossContacts* cross) {
+  // Two targets only where the ledger splits them: a select per sum cost the ledger-off run
+  // about 1 % (farm-bench).
+  if (pair_targets().split < static_cast<int>(p_.size())) {
+    pair_range_sums<kCross, true>(i_begin, i_end, update_history, b, stats, cross);
+  } else {
+    pair_range_sums<kCross, false>(i_begin, i_end, update_history, b, stats, cross);
+  }
 }
 
 template void Simulation::pair_range_impl<false>(std::size_t, std::size_t, bool, ContactBlock&,

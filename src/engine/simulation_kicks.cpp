@@ -81,11 +81,13 @@ bool Simulation::kick_ledger(std::size_t i_begin, std::size_t i_end, LedgerLanes
 
 void Simulation::begin_ledger_step() {
   if (!track_energy_) return;
-  // The last step's parts become the previous ones; the force pass overwrites the others.
+  // The last step's parts become the previous ones; the force pass overwrites the others (the
+  // pair parts' buffer already cleared over the free grains by the last ledger kick).
   std::swap(f_pair_prev_, f_pair_);
   std::swap(t_pair_prev_, t_pair_);
   std::swap(f_wall_prev_, f_wall_);
   std::swap(t_wall_prev_, t_wall_);
+  std::swap(pair_clear_, pair_prev_clear_);
   wall_power_prev_ = wall_power_;
   save_body_ledger_state();
 }

@@ -87,6 +87,7 @@ void Simulation::restore_checkpoint(const CheckpointState& c) {
   prune_pairs();
   moved_since_build_ = std::numeric_limits<double>::infinity();  // unknown: test exactly
   wall_zero_pending_ = 2;
+  pair_clear_ = pair_prev_clear_ = false;
   for (auto* a : {&f_pair_prev_, &t_pair_prev_, &f_wall_prev_, &t_wall_prev_}) {
     a->assign(n, Vec3::Zero());
   }

@@ -377,6 +377,8 @@ void Simulation::step_threaded() {
     ++part.busy_steps;
   });
   if (error) std::rethrow_exception(error);
+  pair_clear_ = false;  // the ranges' pair passes have summed into it
+  pair_prev_clear_ = track_energy_;
   for (const ThreadPart& q : parts_) {
     if (!q.finite) check_finite();
   }

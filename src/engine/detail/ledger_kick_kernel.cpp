@@ -4,7 +4,12 @@ namespace vibro::inline engine::inline detail {
 
 namespace {
 
-inline unsigned not_finite(double s) { return static_cast<unsigned>(!(s * 0.0 == 0.0)); }
+// v * 0 is +-0 for a finite v and NaN otherwise: summed over the components, these probes
+// are 0 exactly when every velocity is finite. A sum of doubles vectorises as the lanes do;
+// an unsigned flag per component cost the vector loop a quarter of its samples in packing
+// the compares' 64-bit masks (perf).
+inline double finite_probe(double v, double w) { return v * 0.0 + w * 0.0; }
+inline unsigned not_finite(double probe_sum) { return static_cast<unsigned>(!(probe_sum == 0.0)); }
 
 struct PerComponent {
   const double* __restrict kv;
@@ -42,9 +47,9 @@ struct Streams {
   double* __restrict f;
   double* __restrict t;
   const double* __restrict fp;
-  const double* __restrict fpp;
+  double* __restrict fpp;
   const double* __restrict tp;
-  const double* __restrict tpp;
+  double* __restrict tpp;
   const double* __restrict fw;
   const double* __restrict fwp;
   const double* __restrict tw;
@@ -59,13 +64,14 @@ Streams streams_of(const LedgerKickArrays& a) {
 }
 
 // Component c: the force sum and the kick (as sum_force_parts_flat and half_kick_flat), then
-// the three products (as grain_ledger_terms forms them, component by component). `gc` is m g
-// of the component. The step's first velocity v' is the first half kick undone, v - kv F',
-// from the force F' that kick used (still in f until this pass overwrites it): no stored copy
-// of v' to stream.
+// the three products (as grain_ledger_terms forms them, component by component), and the
+// previous pair parts cleared (LedgerKickArrays). `gc` is m g of the component. The step's
+// first velocity v' is the first half kick undone, v - kv F', from the force F' that kick used
+// (still in f until this pass overwrites it): no stored copy of v' to stream. `probe` gets
+// finite_probe() of the new velocities.
 template <class Factors, bool kMasked>
 [[gnu::always_inline]] inline void component(const Streams& s, const Factors& k, std::size_t c,
-                                             double gc, unsigned& bad, double& pair, double& wall,
+                                             double gc, double& probe, double& pair, double& wall,
                                              double& gravity) {
   const double kv = k.v(c), kw = k.w(c);
   const double vh = s.v[c], wh = s.w[c];
@@ -78,9 +84,11 @@ template <class Factors, bool kMasked>
   const double wn = wh + kw * tc;
   s.v[c] = vn;
   s.w[c] = wn;
-  bad |= not_finite(vn) | not_finite(wn);
+  probe += finite_probe(vn, wn);
   const double sv = vp + vn, sw = wp + wn;
   pair = (s.fpp[c] + s.fp[c]) * sv + (s.tpp[c] + s.tp[c]) * sw;
+  s.fpp[c] = 0.0;
+  s.tpp[c] = 0.0;
   wall = (s.fwp[c] + s.fw[c]) * sv + (s.twp[c] + s.tw[c]) * sw;
   gravity = gc * sv;
   if (kMasked) {
@@ -95,7 +103,7 @@ template <class Factors, class Gravity, bool kMasked>
                                                   const Streams& s, const Factors& k,
                                                   const Gravity& gr, LedgerLanes& lanes) {
   constexpr std::size_t L = kLedgerLanes;
-  unsigned bad = 0;
+  double probe[L] = {};
   double lp[L], lw[L], lg[L];
   for (std::size_t l = 0; l < L; ++l) lp[l] = lanes.pair[l], lw[l] = lanes.wall[l];
   for (std::size_t l = 0; l < L; ++l) lg[l] = lanes.gravity[l];
@@ -104,39 +112,41 @@ template <class Factors, class Gravity, bool kMasked>
   // then the rest: every component goes to lane c mod L in increasing c.
   for (; c < c_end && c % L != 0; ++c) {
     double p, w, g;
-    component<Factors, kMasked>(s, k, c, gr.at(c), bad, p, w, g);
+    component<Factors, kMasked>(s, k, c, gr.at(c), probe[c % L], p, w, g);
     lp[c % L] += p, lw[c % L] += w, lg[c % L] += g;
   }
   // simdlen(8): without it GCC vectorises 16 of the 24 lanes and runs the other 8 as scalar
   // code, which took most of the loop's time (perf); 24 = 3 x 8 leaves no remainder.
   for (; c + L <= c_end; c += L) {
-#pragma omp simd simdlen(8) reduction(| : bad)
+#pragma omp simd simdlen(8)
     for (std::size_t l = 0; l < L; ++l) {
       double p, w, g;
-      component<Factors, kMasked>(s, k, c + l, gr.in_row(c, l), bad, p, w, g);
+      component<Factors, kMasked>(s, k, c + l, gr.in_row(c, l), probe[l], p, w, g);
       lp[l] += p, lw[l] += w, lg[l] += g;
     }
   }
   for (; c < c_end; ++c) {
     double p, w, g;
-    component<Factors, kMasked>(s, k, c, gr.at(c), bad, p, w, g);
+    component<Factors, kMasked>(s, k, c, gr.at(c), probe[c % L], p, w, g);
     lp[c % L] += p, lw[c % L] += w, lg[c % L] += g;
   }
+  double probes = 0.0;
+  for (std::size_t l = 0; l < L; ++l) probes += probe[l];
   for (std::size_t l = 0; l < L; ++l) lanes.pair[l] = lp[l], lanes.wall[l] = lw[l];
   for (std::size_t l = 0; l < L; ++l) lanes.gravity[l] = lg[l];
-  return bad;
+  return not_finite(probes);
 }
 
 template <class Factors, class Gravity, bool kMasked>
 [[gnu::always_inline]] inline unsigned store(std::size_t c_begin, std::size_t c_end,
                                              const Streams& s, const Factors& k, const Gravity& gr,
                                              double* __restrict products) {
-  unsigned bad = 0;
+  double probe = 0.0;
   for (std::size_t c = c_begin; c < c_end; ++c) {
-    component<Factors, kMasked>(s, k, c, gr.at(c), bad, products[3 * c], products[3 * c + 1],
+    component<Factors, kMasked>(s, k, c, gr.at(c), probe, products[3 * c], products[3 * c + 1],
                                 products[3 * c + 2]);
   }
-  return bad;
+  return not_finite(probe);
 }
 
 template <class Factors, class Gravity>

@@ -38,16 +38,23 @@ struct LedgerKickArrays {
   double *v, *w;  // kicked in place
   double *f, *t;  // read (F', T' of the first kick), then written: (F_pair + F_wall) + m g,
                   // T_pair + T_wall
-  const double *f_pair, *f_pair_prev, *t_pair, *t_pair_prev;
+  // The previous parts are read, then set to +0: after the step's swap they are the buffers
+  // the next pair pass sums into, which then need no clearing pass of their own (the pass
+  // would read them again).
+  const double* f_pair;
+  double* f_pair_prev;
+  const double* t_pair;
+  double* t_pair_prev;
   const double *f_wall, *f_wall_prev, *t_wall, *t_wall_prev;
   const double* gravity;  // m g per component [N]; null: gravity3[c mod 3] for every grain
   const double* free;     // 1 for a free grain's components, 0 for a body member's; null: all 1
   double gravity3[3] = {0.0, 0.0, 0.0};
 };
 
-// Over components [c_begin, c_end): forms f and t, kicks v and w, and adds each component's
-// products to lane c mod kLedgerLanes of `lanes` (products null) or stores them at
-// products[3 c + {0, 1, 2}] (pair, wall, gravity) for ledger_lanes_of_products().
+// Over components [c_begin, c_end): forms f and t, kicks v and w, clears f_pair_prev and
+// t_pair_prev, and adds each component's products to lane c mod kLedgerLanes of `lanes`
+// (products null) or stores them at products[3 c + {0, 1, 2}] (pair, wall, gravity) for
+// ledger_lanes_of_products().
 // Returns non-zero if a velocity became non-finite.
 unsigned ledger_kick_flat(std::size_t c_begin, std::size_t c_end, const LedgerKickArrays& a,
                           const KickFactors& k, LedgerLanes* lanes, double* products);

@@ -90,6 +90,8 @@ TEST(LedgerKick, StateHasTheBitsOfTheSumAndTheKick) {
     for (std::size_t c = 0; c < a.count; ++c) {
       ASSERT_TRUE(same_bits(a.f[c], b.f[c]) && same_bits(a.t[c], b.t[c])) << c;
       ASSERT_TRUE(same_bits(a.v[c], b.v[c]) && same_bits(a.w[c], b.w[c])) << c;
+      // The previous pair parts are cleared (+0) for the next pair pass to sum into.
+      ASSERT_TRUE(same_bits(a.fpp[c], 0.0) && same_bits(a.tpp[c], 0.0)) << c;
     }
   }
 }
@@ -107,6 +109,7 @@ TEST(LedgerKick, WorksAreThePerGrainSumsWithinTheirRoundOff) {
   }
   LedgerLanes lanes, lanes_uniform_g;
   Step copy = s;
+  const Step before = s;  // the kick clears the previous pair parts
   ledger_kick_flat(0, s.count, s.arrays(true), kUniform, &lanes, nullptr);
   ledger_kick_flat(0, copy.count, copy.arrays(true, true), kUniform, &lanes_uniform_g, nullptr);
   double works[3], works_uniform_g[3];
@@ -119,8 +122,8 @@ TEST(LedgerKick, WorksAreThePerGrainSumsWithinTheirRoundOff) {
     if (s.free[c] == 0.0) continue;
     const long double sv = static_cast<long double>(s.vp[c]) + s.v[c];
     const long double sw = static_cast<long double>(s.wp[c]) + s.w[c];
-    const long double terms[3][2] = {{(static_cast<long double>(s.fpp[c]) + s.fp[c]) * sv,
-                                      (static_cast<long double>(s.tpp[c]) + s.tp[c]) * sw},
+    const long double terms[3][2] = {{(static_cast<long double>(before.fpp[c]) + s.fp[c]) * sv,
+                                      (static_cast<long double>(before.tpp[c]) + s.tp[c]) * sw},
                                      {(static_cast<long double>(s.fwp[c]) + s.fw[c]) * sv,
                                       (static_cast<long double>(s.twp[c]) + s.tw[c]) * sw},
                                      {s.g[c] * sv, 0.0L}};
