@@ -171,12 +171,7 @@ inline void pack_pair(ContactBlock& b, int q, int e, const Vec3& xi, const Vec3&
 template <bool kCross, bool kSplit>
 void Simulation::pair_range_sums(std::size_t i_begin, std::size_t i_end, bool update_history,
                                  ContactBlock& b, OverlapStats& stats, const CrossContacts* cross) {
-  // The candidates are tested in chunks (split_touching: branch-free), the touching ones are
-  // gathered into blocks of arrays, the contact law runs vectorised over a block, and the
-  // forces are scattered back in list order: the same sums in the same order as a
-  // contact-by-contact loop, so the results are identical. A pair that does not touch gets its
-  // history zeroed. Cross entries (kCross) skip the law: their force, computed once by
-  // cross_pair_pass(), is added to the owner at its place in the order.
+  // pair_range_impl() says how.
   constexpr int kBlock = static_cast<int>(ContactBlock::kSize);
   const PairTargets pt = pair_targets();
   Vec3* __restrict f = pt.f;
@@ -256,6 +251,12 @@ void Simulation::pair_range_sums(std::size_t i_begin, std::size_t i_end, bool up
 template <bool kCross>
 void Simulation::pair_range_impl(std::size_t i_begin, std::size_t i_end, bool update_history,
                                  ContactBlock& b, OverlapStats& stats, const CrossContacts* cross) {
+  // The candidates are tested in chunks (split_touching: branch-free), the touching ones are
+  // gathered into blocks of arrays, the contact law runs vectorised over a block, and the
+  // forces are scattered back in list order: the same sums in the same order as a
+  // contact-by-contact loop, so the results are identical. A pair that does not touch gets its
+  // history zeroed. Cross entries (kCross) skip the law: their force, computed once by
+  // cross_pair_pass(), is added to the owner at its place in the order.
   // Two targets only where the ledger splits them: a select per sum cost the ledger-off run
   // about 1 % (farm-bench).
   if (pair_targets().split < static_cast<int>(p_.size())) {
