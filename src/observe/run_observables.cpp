@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "observe/kinetic_sums.hpp"
 #include "observe/output_units.hpp"
 
 namespace vibro::observe {
@@ -40,6 +41,7 @@ RunObservables::RunObservables(const config::DemConfig& config, const scenes::Sc
   }
   n_ = static_cast<double>(grains_.size());
   for (std::size_t i : grains_) grain_mass_kg_ += p.mass[i];
+  grains_contiguous_ = grains_.empty() || grains_.back() - grains_.front() + 1 == grains_.size();
   adaptive_ = config.adaptive.enabled;
   t_measure_start_s_ =
       config.kind == config::SceneKind::kRheometer && !adaptive_ ? config.rheo.transient_s : 0.0;
@@ -123,19 +125,21 @@ void RunObservables::sample(ObservableSink& out) {
 std::array<double, RunObservables::kAverages> RunObservables::averaged_values_now() const {
   const Simulation& sim = sim_;
   const ParticleState& p = sim.particles();
-  // Four partial sums each: one chain of dependent additions would cost more than the loads.
-  double e2[4] = {0.0, 0.0, 0.0, 0.0}, mvz[4] = {0.0, 0.0, 0.0, 0.0};
-  for (std::size_t k = 0; k < grains_.size(); ++k) {
-    const std::size_t i = grains_[k];
-    const Vec3& v = p.v[i];
-    e2[k & 3] += p.mass[i] * v.squaredNorm();
-    mvz[k & 3] += p.mass[i] * v.z();
+  KineticSums sums;
+  if (grains_contiguous_) {
+    // The grains are one block of the arrays (the rheometer's: the bodies' members follow them).
+    const std::size_t first = grains_.empty() ? 0 : grains_.front();
+    sums = kinetic_sums(p.v.data()->data() + 3 * first, p.mass.data() + first, grains_.size());
+  } else {
+    for (std::size_t i : grains_) {
+      sums.m_v2 += p.mass[i] * p.v[i].squaredNorm();
+      sums.m_vz += p.mass[i] * p.v[i].z();
+    }
   }
-  const double ke_t = 0.5 * ((e2[0] + e2[1]) + (e2[2] + e2[3]));
+  const double ke_t = 0.5 * sums.m_v2;
   // Container frame, sum (m/2) |v - v_w e_z|^2 expanded: the walls move along z only.
   const double vw = sim.wall_velocity();
-  const double ke_c =
-      ke_t - vw * ((mvz[0] + mvz[1]) + (mvz[2] + mvz[3])) + 0.5 * vw * vw * grain_mass_kg_;
+  const double ke_c = ke_t - vw * sums.m_vz + 0.5 * vw * vw * grain_mass_kg_;
   std::array<double, kAverages> a{};
   a[kKLab] = ke_t / n_;
   a[kKContainer] = ke_c / n_;

@@ -123,7 +123,8 @@ class RunObservables {
   bool lid_load_checked_ = false;
   std::array<TimeAverage, kAverages> averages_;
   IntervalSums interval_;
-  double grain_mass_kg_ = 0.0;  // of all grains (K_container from sum m v_z)
+  double grain_mass_kg_ = 0.0;      // of all grains (K_container from sum m v_z)
+  bool grains_contiguous_ = false;  // grains_ is one block of indices (the flat kernel's case)
   double max_ledger_residual_ = 0.0;
 };
 
