@@ -49,6 +49,12 @@ def test_probe_config_is_the_run_cut_short(tmp_path):
     # Snapshots are times of the full run; everything else (the cost of a step) is kept.
     assert cfg["output"] == {"every": 100, "energy": True}
     assert cfg["scene"] == run["scene"]
+    # A vane's torque is 0 in the probe (from rest a driven vane spins up and its run fails
+    # the drift check); nothing else of the scene changes.
+    run["scene"]["torque"] = 0.006
+    path.write_text(yaml.safe_dump(run))
+    cfg = probe_config(path, 600)
+    assert cfg["scene"] == {**run["scene"], "torque": 0.0}
 
 
 FAKE_VIBRO = textwrap.dedent("""\

@@ -27,13 +27,18 @@ def choose_threads(ms_per_step, jobs, cores):
 
 def probe_config(run_config, steps):
     """The run config cut to `steps` steps (half settling, half measuring), as it is otherwise
-    but for the snapshots (times of the full run)."""
+    but for the snapshots (times of the full run) and the vane's torque, set to 0: in its first
+    steps from rest a driven vane spins up, which the run's drift check rightly ends with exit 1
+    (the vane's rate over 10 ms of interval means: 22 then 193 deg/s), and a timing run needs no
+    <Omega>. The vane's grains, contacts and work stay."""
     cfg = yaml.safe_load(Path(run_config).read_text())
     dt = float(cfg["time"]["dt"])
     half = max(1, steps // 2)
     cfg["time"]["transient"] = half * dt
     cfg["time"]["measure"] = half * dt
     cfg.get("output", {}).pop("snapshots", None)
+    if "torque" in cfg.get("scene", {}):
+        cfg["scene"]["torque"] = 0.0
     return cfg
 
 
