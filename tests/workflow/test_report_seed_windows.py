@@ -278,7 +278,10 @@ def test_the_committed_tables(tmp_path):
         assert (row[4] == "") == (verdict != "fails")   # a reason exactly where it fails
     rms = pd.read_csv(folder / "seeds_vs_stderr.csv").query("row == 'rms'")
     pooled = rms[rms["quantity"] == "all"].iloc[0]
-    assert f"the rms is {swr.number(float(pooled.rms))} with {int(pooled.dof)} degrees" in tex
+    if pooled.dof > 0:
+        assert f"the rms is {swr.number(float(pooled.rms))} with {int(pooled.dof)} degrees" in tex
+    else:   # one seed per point so far: no pooled rms to state
+        assert "Over all pooled quantities the rms is" not in tex
 
 
 needs_tex = pytest.mark.skipif(not shutil.which("pdflatex"), reason="pdflatex not installed")
