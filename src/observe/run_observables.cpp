@@ -228,7 +228,7 @@ std::vector<std::vector<double>> RunObservables::accumulator_samples() const {
 
 void RunObservables::restore(const std::vector<std::vector<double>>& samples,
                              double max_ledger_residual, const std::string& ckpt_path,
-                             const std::optional<LidLoad>& lid_load, const IntervalSums& interval) {
+                             const LidLoad& lid_load, const IntervalSums& interval) {
   if (samples.size() != kAverages) {
     throw InputError("checkpoint '" + ckpt_path + "' is corrupt: it has " +
                      std::to_string(samples.size()) + " accumulators, expected " +
@@ -248,19 +248,12 @@ void RunObservables::restore(const std::vector<std::vector<double>>& samples,
   }
   interval_ = interval;
   max_ledger_residual_ = max_ledger_residual;
-  if (lid_load) {
-    if (!std::isfinite(lid_load->force_sum_n)) {
-      throw InputError("checkpoint '" + ckpt_path +
-                       "' is corrupt: the lid's load over the transient is not finite");
-    }
-    lid_force_sum_ = lid_load->force_sum_n;
-    lid_force_samples_ = lid_load->samples;
-  } else if (lid_ && !lid_load_checked_) {
-    std::cerr << "vibro dem: warning: checkpoint '" << ckpt_path
-              << "' was written by an older vibro (run state version 2, without the lid's load "
-                 "over the transient so far): the check that the lid carries its weight at t0 "
-                 "sees only the resumed part of the transient\n";
+  if (!std::isfinite(lid_load.force_sum_n)) {
+    throw InputError("checkpoint '" + ckpt_path +
+                     "' is corrupt: the lid's load over the transient is not finite");
   }
+  lid_force_sum_ = lid_load.force_sum_n;
+  lid_force_samples_ = lid_load.samples;
 }
 
 std::span<const double> RunObservables::adaptive_series(const std::string& quantity) const {

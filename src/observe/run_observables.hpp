@@ -70,12 +70,10 @@ class RunObservables {
     std::uint64_t samples = 0;
   };
   LidLoad lid_load() const { return {lid_force_sum_, lid_force_samples_}; }
-  // From a checkpoint; InputError naming `ckpt_path` if the count of accumulators differs.
-  // `lid_load` absent (a checkpoint of an older vibro): the check at t0 sees only the resumed
-  // part of the transient, and a warning says so where that check is still to come.
+  // From a checkpoint; InputError naming `ckpt_path` if the count of accumulators differs or a
+  // value is not finite or out of range.
   void restore(const std::vector<std::vector<double>>& samples, double max_ledger_residual,
-               const std::string& ckpt_path, const std::optional<LidLoad>& lid_load,
-               const IntervalSums& interval);
+               const std::string& ckpt_path, const LidLoad& lid_load, const IntervalSums& interval);
   const IntervalSums& interval_sums() const { return interval_; }
 
   // With time.adaptive the averages take every sample from t = 0 (the window's start is known

@@ -223,11 +223,8 @@ void DemRun::start_output() {
   observables_.emplace(config_, scene_);
   if (config_.adaptive.enabled) adaptive_.emplace(config_);
   if (saved_) {
-    std::optional<observe::RunObservables::LidLoad> lid_load;
-    if (saved_->has_lid_load) {
-      lid_load =
-          observe::RunObservables::LidLoad{saved_->lid_force_sum_n, saved_->lid_force_samples};
-    }
+    const observe::RunObservables::LidLoad lid_load{saved_->lid_force_sum_n,
+                                                    saved_->lid_force_samples};
     observe::RunObservables::IntervalSums interval;
     if (saved_->interval_sums.size() != interval.sum.size()) {
       throw InputError("checkpoint '" + ckpt_path_ + "' is corrupt: it has " +

@@ -138,15 +138,11 @@ RunState decode_run_state(const std::vector<unsigned char>& data, const std::str
     d.sha256 = b.text();
     r.inputs.push_back(std::move(d));
   }
-  if (version >= 3) {
-    r.has_lid_load = true;
-    r.lid_force_sum_n = b.pod<double>();
-    r.lid_force_samples = b.pod<std::uint64_t>();
-  }
-  if (version >= 4) {
-    r.interval_sums = b.doubles();
-    r.interval_steps = b.pod<std::int64_t>();
-  }
+  // Every version read (kOldestRunStateVersion on) has the lid's load and the interval's sums.
+  r.lid_force_sum_n = b.pod<double>();
+  r.lid_force_samples = b.pod<std::uint64_t>();
+  r.interval_sums = b.doubles();
+  r.interval_steps = b.pod<std::int64_t>();
   if (!b.done()) b.fail();
   return r;
 }

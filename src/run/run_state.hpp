@@ -35,9 +35,8 @@ struct RunState {
       averages;  // samples of each observe::TimeAverage, in a fixed order
   std::string git_describe;
   std::vector<InputDigest> inputs;  // the inputs' SHA-256 when the run started
-  // Version 3: the lid's contact force summed over the transient's observations so far, and their
-  // count (absent when read from a version 2 checkpoint).
-  bool has_lid_load = false;
+  // Since version 3: the lid's contact force summed over the transient's observations so far,
+  // and their count.
   double lid_force_sum_n = 0.0;
   std::uint64_t lid_force_samples = 0;
   // Version 4: the averaged quantities summed over the steps since the last sample, and their
@@ -47,7 +46,7 @@ struct RunState {
 };
 
 std::vector<unsigned char> encode_run_state(const RunState& r);
-// Writes version kRunStateVersion (the lid's load always: has_lid_load is ignored).
+// Writes version kRunStateVersion.
 // InputError naming `path` (the checkpoint) if `data` is not a run state of a version from
 // kOldestRunStateVersion to kRunStateVersion (another version is named as such).
 RunState decode_run_state(const std::vector<unsigned char>& data, const std::string& path);

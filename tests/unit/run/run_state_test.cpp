@@ -53,7 +53,6 @@ TEST(RunState, LidLoadAndIntervalSumsRoundTrip) {
   const std::vector<unsigned char> v4 = encode_run_state(r);
   EXPECT_EQ(v4[0], 4);
   const RunState back = decode_run_state(v4, "x.ckpt");
-  EXPECT_TRUE(back.has_lid_load);
   EXPECT_EQ(back.lid_force_sum_n, 12.5);
   EXPECT_EQ(back.lid_force_samples, 42u);
   EXPECT_EQ(back.interval_sums, r.interval_sums);
