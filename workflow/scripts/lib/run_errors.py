@@ -78,6 +78,11 @@ def drive_phases(frequency_hz, spacing_s):
     return Fraction(frequency_hz * spacing_s).limit_denominator(1000).denominator
 
 
+def _median_spacing(t, default=math.nan):
+    """The median spacing of sample times `t` (`default` with fewer than two)."""
+    return float(np.median(np.diff(t))) if t.size > 1 else default
+
+
 def read_series(path, name):
     """(t, values) of series `name` as the engine averages it: its interval means where the run
     has them, else its samples; None if the run has neither."""
@@ -92,7 +97,7 @@ def window_values(path, name, t0, t1, parameters=None):
     got = read_observable(path, name + INTERVAL_SUFFIX, required=False)
     if got is not None:
         t = np.asarray(got[0], dtype=float)
-        spacing = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+        spacing = _median_spacing(t, 0.0)
         # An interval (t - spacing, t] inside [t0, t1]: t0 + spacing <= t <= t1.
         return np.asarray(got[1])[window_mask(t, t0 + spacing, t1)]
     got = read_observable(path, name, required=False)
@@ -100,7 +105,7 @@ def window_values(path, name, t0, t1, parameters=None):
         return None
     t = np.asarray(got[0], dtype=float)
     par = parameters if parameters is not None else read_parameters(path)
-    spacing = float(np.median(np.diff(t))) if t.size > 1 else math.nan
+    spacing = _median_spacing(t)
     phases = drive_phases(float(par.get("drive.frequency", math.nan)), spacing)
     if phases < MIN_PHASES:
         print(f"warning: {path}: series {name} has no interval means (an older vibro) and its "
@@ -149,8 +154,7 @@ def eta_mean(torque, omega):
 
 def _sample_spacing(path):
     got = read_observable(path, "granular_temperature", fields=("time",), required=False)
-    t = got[0] if got is not None else np.array([])
-    return float(np.median(np.diff(t))) if t.size > 1 else math.nan
+    return _median_spacing(got[0] if got is not None else np.array([]))
 
 
 def acf_columns(path):
