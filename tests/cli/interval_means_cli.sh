@@ -18,11 +18,8 @@ compare="/usr/bin/python3 $here/compare_h5.py"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*" >&2
-  failures=$((failures + 1))
-}
+# fail: tests/cli/lib/expect_run.sh.
+source "$here/lib/expect_run.sh"
 if ! /usr/bin/python3 -c 'import h5py' 2>/dev/null; then
   echo "h5py not available to /usr/bin/python3: cannot check the runs" >&2
   exit 1
