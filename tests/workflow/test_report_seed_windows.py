@@ -30,9 +30,10 @@ def point(a, f, p, variant, q, value, stderr, n=3):
                 quantity=q, value=value, stderr=stderr, n_seeds=n)
 
 
-def rms_row(q, rms, dof, n_points, n_runs):
-    return dict(row="rms", quantity=q, rms=rms, dof=dof, n_points=n_points, n_runs=n_runs,
-                rms_scatter=(2 * dof) ** -0.5 if dof else NAN)
+def rms_row(q, rms, dof, n_points, n_runs, p_Pa=None):
+    return dict(row="rms" if p_Pa is None else "rms_pressure", quantity=q,
+                p_Pa=NAN if p_Pa is None else p_Pa, rms=rms, dof=dof, n_points=n_points,
+                n_runs=n_runs, rms_scatter=(2 * dof) ** -0.5 if dof else NAN)
 
 
 def runs_rows(runs):
@@ -102,7 +103,8 @@ def complete_study(folder, reasons=None):
               claim("dem_wall_power_decreasing_at_large_f", "holds", "1 of 1 resolved groups "
                     "decreasing in f_Hz", "decreasing, >= 1 of groups, 2 s.e.", "100%")]
     spread = [rms_row("K", 1.1, 16, 8, 24), rms_row("lid_z", 3.2, 16, 8, 24),
-              rms_row("all", 2.05, 32, 16, 48)]
+              rms_row("all", 2.05, 32, 16, 48), rms_row("all", 1.05, 16, 8, 24, p_Pa=31),
+              rms_row("all", 2.7, 16, 8, 24, p_Pa=924), rms_row("K", 3.0, 8, 4, 12, p_Pa=924)]
     if reasons is None:
         reasons = {"dem_eta_branch_spans_decades": {
             "reason": "window", "note": "eta's error at 924 Pa is 40 % of eta over 33 s"}}
@@ -132,6 +134,7 @@ def test_partial_tables_say_insufficient_data_and_no_fit(tmp_path):
     # the pooled rms 1.25 is inside 0.6--1.6
     assert "the rms is 1.25 with 2 degrees of freedom: inside the band 0.6--1.6" in tex
     assert r"all (pooled) & 1.25 & 2 & 2 & 4 & 0.5 & yes \\" in tex
+    assert "Per pressure" not in tex            # tables without the rows say nothing of them
     row = claim_row(tex, "dem_eta_rises_with_pressure")
     assert row[1:] == ["1 group(s), none resolved beyond 2 s.e.: the errors cover the whole "
                        "change", "increasing", "insufficient data", ""]
@@ -169,6 +172,10 @@ def test_complete_tables_give_alphas_ratios_and_reasons(tmp_path):
     assert "the rms is 2.05 with 32 degrees of freedom: outside the band 0.6--1.6" in tex
     assert r"lid height & 3.2 & 16 & 8 & 24 & 0.18 & \textbf{no} \\" in tex
     assert r"$K$ & 1.1 & 16 & 8 & 24 & 0.18 & yes \\" in tex
+    # per pressure: the pooled rows only, each pressure's own band verdict; not in the table
+    assert ("Per pressure, the pooled rms is 31~Pa: 1.05 over 16 degrees of freedom (inside); "
+            "924~Pa: 2.7 over 16 degrees of freedom (outside)." in tex)
+    assert r"$K$ & 3 &" not in tex
     # the failing claim with an entry shows its reason and note, the one without "unexplained"
     spans = claim_row(tex, "dem_eta_branch_spans_decades")
     assert spans[3:] == [r"\textbf{fails}",

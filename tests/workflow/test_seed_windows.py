@@ -19,7 +19,8 @@ from conftest import REPO
 from lib.claims import HOLDS, INSUFFICIENT
 from lib.seed_windows import (LONG_COLUMNS, NOT_COMPUTABLE_TEXT, POOLED, is_complete,
                               listed_runs, parse_run_arg, run_arg, run_file, section_runs,
-                              seed_deviations, spread_summary, study_runs, target_runs)
+                              seed_deviations, spread_by_pressure, spread_summary, study_runs,
+                              target_runs)
 from lib.stats import combine_seeds, seed_spread_rms
 
 SCRIPT = REPO / "workflow/scripts/seed_windows_tables.py"
@@ -249,6 +250,27 @@ def test_the_overall_rms_pools_one_quantity_per_series():
     assert table.loc["all", "dof"] == 400        # K and lid_z, Kbar not counted again
     both = math.sqrt((table.loc["K", "rms"] ** 2 + table.loc["lid_z", "rms"] ** 2) / 2)
     assert table.loc["all", "rms"] == pytest.approx(both)
+
+
+def test_the_spread_per_pressure_reads_each_pressures_points_alone():
+    # errors right at 31 Pa, a third of the spread at 924 Pa (a packing's memory): the pooled
+    # rms mixes the two, the rows per pressure tell them apart
+    right = synthetic_long(300, 1.0, seed=4)
+    short = synthetic_long(300, 1 / 3, seed=5)
+    short = short.assign(point=short["point"] + "_924", p_Pa=924)
+    both = pd.concat([right, short], ignore_index=True)
+    by_p = spread_by_pressure(both).set_index(["p_Pa", "scope"])
+    assert 0.92 < by_p.loc[(31, "K"), "rms"] < 1.08        # 1 within 2.7 of its scatter 0.029
+    assert 2.75 < by_p.loc[(924, "K"), "rms"] < 3.25
+    assert bool(by_p.loc[(31, "all"), "within_0p6_1p6"])
+    assert not bool(by_p.loc[(924, "all"), "within_0p6_1p6"])
+    assert by_p.loc[(31, "K"), "dof"] == 600 and by_p.loc[(924, "K"), "dof"] == 600
+    # each row is spread_summary of its pressure's runs, the pooled one their quadrature mean
+    assert by_p.loc[(924, "K"), "rms"] == pytest.approx(
+        spread_summary(short).set_index("scope").loc["K", "rms"])
+    pooled = spread_summary(both).set_index("scope").loc["K", "rms"]
+    assert pooled == pytest.approx(math.sqrt((by_p.loc[(31, "K"), "rms"] ** 2
+                                              + by_p.loc[(924, "K"), "rms"] ** 2) / 2))
 
 
 def test_points_of_one_seed_do_not_enter_the_spread():

@@ -18,7 +18,8 @@ dem_summarize.py gives for the same runs. DIR gets:
                        sqrt(n), dem_summarize's `_err_block` of a point);
   seeds_vs_stderr.csv  rows `seed`: each seed's z = (x - weighted mean) / its own stderr; rows
                        `rms`: stats.seed_spread_rms per quantity and over the pooled quantities
-                       (lib.seed_windows.POOLED), with the rms per seed beside it;
+                       (lib.seed_windows.POOLED), with the rms per seed beside it; rows
+                       `rms_pressure`: the same over each pressure's points (p_Pa);
   fits.csv             eta ~ Kbar^alpha on the branch Gamma >= Gamma_m of each (A, p) curve of
                        the vane points (the claims' fit, dem_analysis.fit_row, weighted and
                        unweighted), and for comparison K of the vane runs, Kbar and K of the
@@ -44,7 +45,7 @@ from lib.claims import evaluate
 from lib.dem_analysis import eta_min_table, fit_row, fluid_branch
 from lib.seed_windows import (NOT_COMPUTABLE_TEXT, long_table, not_computable_reason,
                               parse_run_arg, read_benchmark, read_provenance, seed_deviations,
-                              spread_summary)
+                              spread_by_pressure, spread_summary)
 from lib.wfio import job_cpu_seconds, write_csv_atomic
 
 POINT_KEYS = ["point", "A_um", "f_Hz", "p_Pa", "variant"]
@@ -101,7 +102,9 @@ def points_long(points):
 def spread_table(long):
     dev = seed_deviations(long).assign(row="seed")
     summary = spread_summary(long).rename(columns={"scope": "quantity"}).assign(row="rms")
-    table = pd.concat([dev, summary], ignore_index=True)
+    by_p = spread_by_pressure(long).rename(columns={"scope": "quantity"}).assign(
+        row="rms_pressure")
+    table = pd.concat([dev, summary, by_p], ignore_index=True)
     return table[["row"] + [c for c in table.columns if c != "row"]]
 
 

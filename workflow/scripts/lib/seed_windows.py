@@ -208,6 +208,17 @@ def spread_summary(runs, pooled=POOLED):
     return pd.DataFrame(rows)
 
 
+def spread_by_pressure(runs, pooled=POOLED):
+    """spread_summary over each pressure's points alone, with their p_Pa. The check is read per
+    pressure because its premise differs between them: under the 924 Pa lid a bed keeps its
+    packing's state through the whole window (reference/seed_windows/README.md, "The packings'
+    memory"), so there the seeds' spread holds the packings' differences, which no in-run
+    error can see, while at 31 Pa the bed rearranges within the window."""
+    parts = [spread_summary(g, pooled).assign(p_Pa=p)
+             for p, g in runs.groupby("p_Pa", sort=True)]
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
 # The claims of reference/claims.yaml this set decides, by the table each reads: the vane points
 # of the Figure 4(d) set are a fig4_eta_pressure table (two pressures at each (A, f), four
 # frequencies on each (A, p) curve) and their eta ~ Kbar^alpha fit an eta_K_fit row. Every other

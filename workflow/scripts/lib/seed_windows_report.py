@@ -30,7 +30,8 @@ TABLES = {
     "runs": ["point", "variant", "seed"],
     "points": ["point", "A_um", "f_Hz", "p_Pa", "variant", "quantity", "value", "stderr",
                "n_seeds"],
-    "seeds_vs_stderr": ["row", "quantity", "rms", "dof", "n_points", "n_runs", "rms_scatter"],
+    "seeds_vs_stderr": ["row", "quantity", "p_Pa", "rms", "dof", "n_points", "n_runs",
+                        "rms_scatter"],
     "fits": ["variable", "alpha", "alpha_err", "alpha_unweighted", "alpha_unweighted_err",
              "n_points"],
     "claims": ["claim", "text", "measured", "tolerance", "verdict", "explanation"],
@@ -259,7 +260,28 @@ def spread_tex(spread):
         text += (f"Over all pooled quantities the rms is {number(float(r.rms))} with "
                  f"{number(float(r.dof))} degrees of freedom: {where} the band {band} "
                  "(Table~\\ref{tab:sw-spread}).\n")
-    return text
+    return text + spread_by_pressure_tex(spread)
+
+
+def spread_by_pressure_tex(spread):
+    """The pooled rms of each pressure's points alone (rows `rms_pressure`; none in tables made
+    before they existed): under the heavy lid a bed keeps its packing's state, so the band is
+    read per pressure."""
+    lo, hi = SPREAD_RANGE
+    rows = spread[(spread["row"] == "rms_pressure") & (spread["quantity"] == "all")]
+    parts = []
+    for r in rows.sort_values("p_Pa").itertuples():
+        if not (_finite(r.rms) and _finite(r.dof) and float(r.dof) > 0):
+            continue
+        where = "inside" if lo <= float(r.rms) <= hi else "outside"
+        parts.append(f"{number(float(r.p_Pa))}~Pa: {number(float(r.rms))} over "
+                     f"{number(float(r.dof))} degrees of freedom ({where})")
+    if not parts:
+        return ""
+    return ("Per pressure, the pooled rms is " + "; ".join(parts) + ". (Repeated from their "
+            "packings, runs at 924~Pa kept their packing's lid height and $K$: under the heavy "
+            "lid the seeds' spread holds the packings' differences, which no in-run error sees; "
+            "\\texttt{reference/seed\\_windows/README.md}.)\n")
 
 
 def _reason_cell(shown):
