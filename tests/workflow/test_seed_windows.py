@@ -141,10 +141,16 @@ def synthetic_study(tmp_path):
     return runs
 
 
+# The adaptive rule's checks for runs of 0.6 s (its defaults, 2 s and 1 s, are for the paper's
+# 46 s): every 50 ms from 0.1 s.
+ADAPTIVE_ARGS = ["--adaptive-min-time", "0.1", "--adaptive-check-every", "0.05"]
+
+
 def run_tables(tmp_path, runs):
     out = tmp_path / "out"
     r = subprocess.run([sys.executable, str(SCRIPT), "--claims", str(CLAIMS), "--out-dir",
-                        str(out)] + [run_arg(x) for x in runs], capture_output=True, text=True)
+                        str(out)] + ADAPTIVE_ARGS + [run_arg(x) for x in runs],
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     return out
 
@@ -175,6 +181,17 @@ def test_runs_csv_is_long_one_row_per_run_and_quantity(tmp_path):
     cost = pd.read_csv(out / "cost.csv")
     assert len(cost) == 6 and (cost["git_describe"] == "abc1234").all()
     assert (cost["cpu_s"] == 4.5).all() and (cost["benchmark_wall_s"] == 6.0).all()
+    # adaptive.csv: a row per run, keyed by its point, the check's row for that run's file
+    import adaptive_window_check as awc
+    from lib.adaptive_window import DEFAULT_RULE
+    ad = pd.read_csv(out / "adaptive.csv")
+    assert len(ad) == 6 and "run" not in ad
+    mine = ad[(ad["variant"] == r["variant"]) & (ad["seed"] == r["seed"])].iloc[0]
+    want = awc.check_run(r["path"], DEFAULT_RULE._replace(min_time=0.1, check_every=0.05))
+    assert mine["point"] == "A26um_f400Hz_p31Pa" and mine["stopped_by"] == want["stopped_by"]
+    for col in ("t_stop_s", "t0_s", "fraction_steps", "K_adaptive", "K_full", "K_z"):
+        assert mine[col] == pytest.approx(want[col], rel=1e-5)   # adaptive.csv holds 6 digits
+    assert ad["omega_deg_s_z"].notna().sum() == 3          # the vane runs only
 
 
 def test_points_csv_combines_the_seeds_as_dem_summarize_does(tmp_path):

@@ -3,7 +3,8 @@
 # packings) at the points of config `seed_windows` (the convergence study extended to Gamma < 1
 # and p != 92 Pa, and the Figure 4(d) set), with and without the vane, and their tables:
 # runs.csv (one row per run and quantity), points.csv (the seeds combined), seeds_vs_stderr.csv
-# (the seeds' spread against their in-run errors), fits.csv (alpha), claims.csv, cost.csv.
+# (the seeds' spread against their in-run errors), fits.csv (alpha), claims.csv, cost.csv,
+# adaptive.csv (the adaptive window's rule on each run's series).
 # The runs are rules/dem.smk's files, so the target makes the missing ones (on a cluster); with
 # seed_windows.complete_only only the runs complete now are inputs (a partial table while the
 # study runs). Paths and the run list: workflow/scripts/lib/seed_windows.py.
@@ -30,8 +31,10 @@ rule seed_windows_tables:
         # It reads the runs through dem_summarize.py's read_run and combines the seeds with its
         # seed_columns, so that script and its lib modules are inputs too.
         summarize="workflow/scripts/dem_summarize.py",
+        adaptive="workflow/scripts/adaptive_window_check.py",
         lib=sorted(set(lib_modules("workflow/scripts/seed_windows_tables.py"))
-                   | set(lib_modules("workflow/scripts/dem_summarize.py"))),
+                   | set(lib_modules("workflow/scripts/dem_summarize.py"))
+                   | set(lib_modules("workflow/scripts/adaptive_window_check.py"))),
     output:
         runs=f"{SW_DIR}/runs.csv",
         points=f"{SW_DIR}/points.csv",
@@ -39,6 +42,7 @@ rule seed_windows_tables:
         fits=f"{SW_DIR}/fits.csv",
         claims=f"{SW_DIR}/claims.csv",
         cost=f"{SW_DIR}/cost.csv",
+        adaptive=f"{SW_DIR}/adaptive.csv",
     log:
         f"{RES}/logs/seed_windows/tables.log",
     params:

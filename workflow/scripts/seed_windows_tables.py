@@ -30,7 +30,10 @@ dem_summarize.py gives for the same runs. DIR gets:
                        job_cpu_seconds), Snakemake's benchmark (CPU and wall seconds;
                        RUN.benchmark.tsv beside the run, read when it is there, not an input:
                        dem_run writes it), and /provenance (the binary's git_describe and dirty,
-                       threads, start time, the step a resumed run restarted from).
+                       threads, start time, the step a resumed run restarted from);
+  adaptive.csv         per run: the adaptive window's rule (its defaults) on the run's series
+                       from t = 0 against the full window (adaptive_window_check.check_run):
+                       where it would have stopped, its means and their z.
 """
 import argparse
 import math
@@ -40,7 +43,9 @@ import tempfile
 import pandas as pd
 import yaml
 
+from adaptive_window_check import check_run
 from dem_summarize import ERROR_COLUMNS, eta_from_omega, read_run, seed_columns
+from lib.adaptive_window import DEFAULT_RULE
 from lib.claims import evaluate
 from lib.dem_analysis import eta_min_table, fit_row, fluid_branch
 from lib.seed_windows import (NOT_COMPUTABLE_TEXT, long_table, not_computable_reason,
@@ -186,10 +191,27 @@ def cost_table(runs):
     return cost
 
 
+def adaptive_table(runs, rule=DEFAULT_RULE):
+    """The adaptive window's rule (by default its defaults, lib.adaptive_window.DEFAULT_RULE)
+    applied to each run's series from t = 0, against the run's full window:
+    adaptive_window_check.py's row per run, keyed by the point instead of the file's path."""
+    rows = []
+    for r in runs.itertuples():
+        row = check_run(r.path, rule)
+        del row["run"]
+        rows.append({"point": r.point, "A_um": r.A_um, "f_Hz": r.f_Hz, "p_Pa": r.p_Pa,
+                     "variant": r.variant, "seed": r.seed, **row})
+    return pd.DataFrame(rows)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--claims", required=True, help="reference/claims.yaml")
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--adaptive-min-time", type=float, default=DEFAULT_RULE.min_time,
+                    help="s; the adaptive rule's first check (adaptive.csv)")
+    ap.add_argument("--adaptive-check-every", type=float, default=DEFAULT_RULE.check_every,
+                    help="s; between the adaptive rule's checks (adaptive.csv)")
     ap.add_argument("runs", nargs="*", help="PARTS:VARIANT:A_UM:F:P:SEED:RUN.h5")
     a = ap.parse_args()
     if not a.runs:
@@ -206,6 +228,9 @@ def main():
     write_csv_atomic(fit, f"{out}/fits.csv", float_format="%.6g")
     write_csv_atomic(claims_table(a.claims, points, fit), f"{out}/claims.csv")
     write_csv_atomic(cost_table(runs), f"{out}/cost.csv", float_format="%.6g")
+    rule = DEFAULT_RULE._replace(min_time=a.adaptive_min_time,
+                                 check_every=a.adaptive_check_every)
+    write_csv_atomic(adaptive_table(runs, rule), f"{out}/adaptive.csv", float_format="%.6g")
     rms = spread[spread["row"] == "rms"].set_index("quantity")
     print(f"seed_windows_tables: {len(runs)} runs, {len(points)} points "
           f"({int((points['n_seeds'] >= 2).sum())} with two seeds or more); rms of the seeds' "
