@@ -1,5 +1,5 @@
-// `vibro dem CONFIG.yaml --out RUN.h5 [--threads N] [--checkpoint-every N] [--resume]`: one
-// DEM run.
+// `vibro dem CONFIG.yaml --out RUN.h5 [--threads N] [--checkpoint-every N] [--resume]
+// [--progress-every S]`: one DEM run.
 #include <unistd.h>
 
 #include <cmath>
@@ -70,6 +70,12 @@ void register_dem_command(CLI::App& root) {
                   "Write a checkpoint (RUN.h5.ckpt, with the output so far in RUN.h5.spool) "
                   "every N steps of the measuring run")
       ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()));
+  sub->add_option("--progress-every", options->progress_every_s,
+                  "Where stderr is not a terminal (a job's log): a progress line (step, "
+                  "simulated time, steps/s, time left) every SECONDS of wall time (0: none); on "
+                  "a terminal the live line is drawn instead")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
   sub->add_flag("--resume", options->resume,
                 "Continue from RUN.h5.ckpt if it exists (else start from scratch); refused if "
                 "it is corrupt or was written for another config");

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -167,13 +168,25 @@ void DemRun::read_resume() {
 // of the config (for any thread count), and the checkpoint then overwrites the state.
 void DemRun::build() {
   const bool terminal = options_.progress_to_terminal;
+  // In a log, a line every progress_every_s of the preparation (a long pour says how far).
+  const double log_every_s = terminal ? 0.0 : options_.progress_every_s;
+  Clock::time_point last_line = Clock::now();
   scene_ = scenes::build_scene(
       config_,
-      [terminal](const std::string& phase, double frac) {
+      [&](const std::string& phase, double frac) {
         if (terminal) {
           std::cerr << "\r" << phase << " " << std::setprecision(3) << 100.0 * frac << " %   "
                     << std::flush;
+          return;
         }
+        if (log_every_s <= 0) return;
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last_line).count() < log_every_s) return;
+        last_line = now;
+        std::ostringstream line;
+        line << "vibro dem: preparing: " << phase << " " << std::fixed << std::setprecision(1)
+             << 100.0 * frac << " %\n";
+        std::cerr << line.str() << std::flush;
       },
       options_.threads);
   if (terminal) std::cerr << "\r";
@@ -295,8 +308,13 @@ void DemRun::loop() {
   const std::vector<std::int64_t>& snaps = config_.snapshot_steps;
   std::size_t next_snapshot = static_cast<std::size_t>(
       std::upper_bound(snaps.begin(), snaps.end(), first_step_) - snaps.begin());
-  ProgressLine progress(options_.progress_to_terminal, config_.steps);
   const auto loop_start = Clock::now();
+  const ProgressLine::Mode progress_mode =
+      options_.progress_to_terminal   ? ProgressLine::Mode::kTerminal
+      : options_.progress_every_s > 0 ? ProgressLine::Mode::kLog
+                                      : ProgressLine::Mode::kOff;
+  ProgressLine progress(progress_mode, first_step_, config_.steps, loop_start,
+                        options_.progress_every_s);
   const std::clock_t loop_start_cpu = std::clock();
   for (std::int64_t k = first_step_ + 1; !stop && k <= config_.steps; ++k) {
     sim_->step();
@@ -312,7 +330,7 @@ void DemRun::loop() {
     if (checkpoint_every_ > 0 && (k % checkpoint_every_ == 0 || k == config_.steps || stop)) {
       write_checkpoint();
     }
-    if ((k & 255) == 0 || k == config_.steps) progress.update(k, sim_->time(), loop_start);
+    if ((k & 255) == 0 || k == config_.steps) progress.update(k, sim_->time());
     if (k == options_.stop_after_step) std::raise(SIGKILL);
   }
   loop_s_ = std::chrono::duration<double>(Clock::now() - loop_start).count();

@@ -16,6 +16,9 @@ struct DemRunOptions {
   // (the results do not depend on the count); false keeps `threads` throughout.
   bool adaptive_threads = true;
   bool progress_to_terminal = false;  // live progress line on stderr
+  // Where stderr is not a terminal (a job's log): a progress line every this many seconds of
+  // wall time; 0: none. A minute: a long job's log says how far it is, a short one is unchanged.
+  double progress_every_s = 60.0;
   // Every this many steps of the measuring run, a checkpoint `<out>.ckpt` (and the output so
   // far in `<out>.spool`); 0: none. A resumed run keeps the checkpoint's interval unless given.
   std::int64_t checkpoint_every = 0;

@@ -1,6 +1,8 @@
 #pragma once
-// The live progress line of a run on a terminal: step, simulated time, rate and time left,
-// redrawn at most twice a second on stderr.
+// A run's progress on stderr: on a terminal a live line (step, simulated time, rate, time
+// left) redrawn at most twice a second; in a log (stderr not a terminal, `vibro dem
+// --progress-every S`) one full line every S seconds of wall time, so that a job's log says
+// how far a long run is.
 #include <chrono>
 #include <cstdint>
 
@@ -10,14 +12,23 @@ using Clock = std::chrono::steady_clock;
 
 class ProgressLine {
  public:
-  ProgressLine(bool enabled, std::int64_t total) : enabled_(enabled), total_(total) {}
-  // `start`: when the loop that counts `step` began (the rate is measured from there).
-  void update(std::int64_t step, double t_s, Clock::time_point start);
+  enum class Mode { kOff, kTerminal, kLog };
+  // Steps first_step + 1 .. total are counted from `start`; log_every_s: the log mode's interval.
+  ProgressLine(Mode mode, std::int64_t first_step, std::int64_t total, Clock::time_point start,
+               double log_every_s = 0.0)
+      : mode_(mode),
+        first_(first_step),
+        total_(total),
+        start_(start),
+        last_(start),
+        log_every_(log_every_s) {}
+  void update(std::int64_t step, double t_s);
 
  private:
-  bool enabled_;
-  std::int64_t total_;
-  Clock::time_point last_{};
+  Mode mode_;
+  std::int64_t first_, total_;
+  Clock::time_point start_, last_;
+  double log_every_;
 };
 
 }  // namespace vibro::run
