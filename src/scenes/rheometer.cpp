@@ -48,8 +48,13 @@ ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
                              region.str(), "raise scene.container.height or lower scene.count");
   }
   const double cell = 2.0 * a;
-  const int nxy = static_cast<int>(2.0 * r.container_radius_m / cell) + 3;
-  const int nz = static_cast<int>((z_hi - z_lo) / cell) + 3;
+  std::ostringstream region;
+  region << "of the pour (the container's radius " << r.container_radius_m << " m, z from " << z_lo
+         << " to " << z_hi << " m)";
+  const InsertionGrid g = insertion_grid("scene.container", 2.0 * r.container_radius_m, z_hi - z_lo,
+                                         cell, region.str());
+  const int nxy = g.nxy;
+  const int nz = g.nz;
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(nxy) * nxy * nz);
   auto index = [&](const Vec3& q, int dx, int dy, int dz) {
     const int ix = static_cast<int>((q.x() + r.container_radius_m) / cell) + 1 + dx;

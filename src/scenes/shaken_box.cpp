@@ -19,21 +19,21 @@ void insert_random(const config::DemConfig& c, ParticleState& p) {
   const double r = b.radius_m;
   const double rmax = b.insert_radius_m - r;
   if (rmax <= 0.0) throw InputError("scene.insert.radius must exceed the grain radius");
-  {
-    const double h = b.insert_zmax_m - b.insert_zmin_m;
-    std::ostringstream region;
-    region << "(radius " << b.insert_radius_m << " m, z from " << b.insert_zmin_m << " to "
-           << b.insert_zmax_m << " m)";
-    check_insertion_fraction("scene.count", b.count, r,
-                             std::numbers::pi * b.insert_radius_m * b.insert_radius_m * h,
-                             region.str(), "enlarge scene.insert or lower scene.count");
-  }
+  const double h = b.insert_zmax_m - b.insert_zmin_m;
+  std::ostringstream region;
+  region << "(radius " << b.insert_radius_m << " m, z from " << b.insert_zmin_m << " to "
+         << b.insert_zmax_m << " m)";
+  check_insertion_fraction("scene.count", b.count, r,
+                           std::numbers::pi * b.insert_radius_m * b.insert_radius_m * h,
+                           region.str(), "enlarge scene.insert or lower scene.count");
   // A pour from too high for dt is refused before the insertion's grid is allocated.
   check_pour_height(c, b.insert_zmax_m - r, r, sphere_mass(r, b.density_kg_m3));
   // Cell hash of accepted grains for the overlap test (cell = one diameter).
   const double cell = 2.0 * r;
-  const int nx = static_cast<int>(2.0 * b.insert_radius_m / cell) + 3;
-  const int nz = static_cast<int>((b.insert_zmax_m - b.insert_zmin_m) / cell) + 3;
+  const InsertionGrid g =
+      insertion_grid("scene.insert", 2.0 * b.insert_radius_m, h, cell, region.str());
+  const int nx = g.nxy;
+  const int nz = g.nz;
   std::vector<std::vector<int>> grid(static_cast<std::size_t>(nx) * nx * nz);
   auto cell_of = [&](const Vec3& q, int d) {
     const double lo =

@@ -92,6 +92,19 @@ sed 's/center: \[0, 0\]/center: [.nan, 0]/' box.yaml >nan_insert.yaml
 run nan_insert_center 2 "scene.insert.center" out.h5 -- "$vibro" dem nan_insert.yaml --out out.h5
 sed 's/center: \[0, 0\]/center: [0, .inf]/' box.yaml >inf_insert.yaml
 run inf_insert_center 2 "scene.insert.center" out.h5 -- "$vibro" dem inf_insert.yaml --out out.h5
+# An absurdly large insertion region is refused by its size (its cell grid would not fit), not a
+# failed allocation (exit 1, "cannot create std::vector larger than max_size()", found by the
+# fuzzer's adaptive suite).
+sed 's/zmin: 0.0, zmax: 0.02/zmin: -1.0e+20, zmax: 0.02/' box.yaml >huge_insert.yaml
+run huge_insert_region 2 "config key 'scene.insert': the insertion region" out.h5 -- \
+  "$vibro" dem huge_insert.yaml --out out.h5
+sed 's/radius: 0.012, zmin/radius: 1.0e+6, zmin/' box.yaml >wide_insert.yaml
+run wide_insert_region 2 "expected at most 1e+07" out.h5 -- "$vibro" dem wide_insert.yaml --out out.h5
+# The rheometer's pour over a container 100 km wide (was: exit 1, std::bad_alloc).
+printf '%s\ntime: {dt: 1.0e-5, transient: 0.0002, measure: 0.0002}\n' "$rheo_scene" |
+  sed 's/radius: 0.012, height: 0.04/radius: 1.0e+5, height: 0.04/' >wide_pour.yaml
+run wide_pour_region 2 "config key 'scene.container': the insertion region of the pour" out.h5 -- \
+  "$vibro" dem wide_pour.yaml --out out.h5
 printf 'drive: {amplitude: 1.0e-5, frequency: 10, phase: .nan}\n' | cat two.yaml - >nan_phase.yaml
 run nan_drive_phase 2 "drive.phase" out.h5 -- "$vibro" dem nan_phase.yaml --out out.h5
 printf 'drive: {amplitude: .inf, frequency: 10}\n' | cat two.yaml - >inf_amplitude.yaml

@@ -1134,12 +1134,20 @@ TARGETS = {
     "one_particle": target_twoblock("one_particle.yaml"),
     "lammps_export": target_lammps_export,
 }
+# Configs with the adaptive measuring window (time.adaptive: its keys mutated like any other,
+# and its stop, cap and checkpoints run), from 22 Dec 2026.
+ADAPTIVE_TARGETS = {
+    "dem_adaptive": target_dem("shaken_box_adaptive.yaml"),
+}
 # The suites (--suite): issue12, the targets of 15 Dec (their case numbers as then, e.g.
 # `--suite issue12 --seed 1012 --case 635`); issue24, the planted names, concurrent writers,
-# shell characters and YAML aliases; all, both (the default, as ctest runs it).
+# shell characters and YAML aliases; adaptive, the adaptive window's configs; all, every target
+# (the default, as ctest runs it).
 SUITES = {"issue12": sorted(TARGETS), "issue24": sorted(ISSUE24_TARGETS),
-          "all": sorted(list(TARGETS) + list(ISSUE24_TARGETS))}
+          "adaptive": sorted(ADAPTIVE_TARGETS),
+          "all": sorted(list(TARGETS) + list(ISSUE24_TARGETS) + list(ADAPTIVE_TARGETS))}
 TARGETS.update(ISSUE24_TARGETS)
+TARGETS.update(ADAPTIVE_TARGETS)
 
 # --- checks -------------------------------------------------------------------------------------
 
