@@ -19,5 +19,5 @@
 # is an error too; an entry for a claim that does not fail is printed as a stale-reason warning
 # in the report and not shown. The rules of reference/claims.yaml do not change with these.
 #
-# 22 Dec 2026 (12 of 108 runs): no claim fails, so there is no entry.
+# 22 Dec 2026 (16 of 108 runs): no claim fails, so there is no entry.
 {}
