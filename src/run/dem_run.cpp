@@ -6,11 +6,9 @@
 #include <csignal>
 #include <ctime>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -168,26 +166,10 @@ void DemRun::read_resume() {
 // of the config (for any thread count), and the checkpoint then overwrites the state.
 void DemRun::build() {
   const bool terminal = options_.progress_to_terminal;
-  // In a log, a line every progress_every_s of the preparation (a long pour says how far).
-  const double log_every_s = terminal ? 0.0 : options_.progress_every_s;
-  Clock::time_point last_line = Clock::now();
+  ProgressLine progress(ProgressLine::mode_for(terminal, options_.progress_every_s), 0, 0,
+                        Clock::now(), options_.progress_every_s);
   scene_ = scenes::build_scene(
-      config_,
-      [&](const std::string& phase, double frac) {
-        if (terminal) {
-          std::cerr << "\r" << phase << " " << std::setprecision(3) << 100.0 * frac << " %   "
-                    << std::flush;
-          return;
-        }
-        if (log_every_s <= 0) return;
-        const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - last_line).count() < log_every_s) return;
-        last_line = now;
-        std::ostringstream line;
-        line << "vibro dem: preparing: " << phase << " " << std::fixed << std::setprecision(1)
-             << 100.0 * frac << " %\n";
-        std::cerr << line.str() << std::flush;
-      },
+      config_, [&progress](const std::string& phase, double frac) { progress.phase(phase, frac); },
       options_.threads);
   if (terminal) std::cerr << "\r";
   sim_ = scene_.sim.get();
@@ -309,12 +291,9 @@ void DemRun::loop() {
   std::size_t next_snapshot = static_cast<std::size_t>(
       std::upper_bound(snaps.begin(), snaps.end(), first_step_) - snaps.begin());
   const auto loop_start = Clock::now();
-  const ProgressLine::Mode progress_mode =
-      options_.progress_to_terminal   ? ProgressLine::Mode::kTerminal
-      : options_.progress_every_s > 0 ? ProgressLine::Mode::kLog
-                                      : ProgressLine::Mode::kOff;
-  ProgressLine progress(progress_mode, first_step_, config_.steps, loop_start,
-                        options_.progress_every_s);
+  ProgressLine progress(
+      ProgressLine::mode_for(options_.progress_to_terminal, options_.progress_every_s), first_step_,
+      config_.steps, loop_start, options_.progress_every_s);
   const std::clock_t loop_start_cpu = std::clock();
   for (std::int64_t k = first_step_ + 1; !stop && k <= config_.steps; ++k) {
     sim_->step();

@@ -36,4 +36,20 @@ void ProgressLine::update(std::int64_t step, double t_s) {
   std::cerr << line.str() << std::flush;
 }
 
+void ProgressLine::phase(const std::string& name, double fraction) {
+  if (mode_ == Mode::kOff) return;
+  if (mode_ == Mode::kTerminal) {
+    std::cerr << "\r" << name << " " << std::setprecision(3) << 100.0 * fraction << " %   "
+              << std::flush;
+    return;
+  }
+  const auto now = Clock::now();
+  if (std::chrono::duration<double>(now - last_).count() < log_every_) return;
+  last_ = now;
+  std::ostringstream line;
+  line << "vibro dem: preparing: " << name << " " << std::fixed << std::setprecision(1)
+       << 100.0 * fraction << " %\n";
+  std::cerr << line.str() << std::flush;
+}
+
 }  // namespace vibro::run

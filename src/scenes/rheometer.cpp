@@ -38,19 +38,14 @@ ParticleState pour_positions(const config::RheometerSpec& r, std::uint64_t seed,
         "config key 'scene.container.height' leaves no room to pour the grains "
         "above the funnel");
   }
-  {
-    const double h = r.container_height_m - r.cone_height_m;
-    std::ostringstream region;
-    region << "above the funnel (radius " << r.container_radius_m << " m, z from "
-           << r.cone_height_m << " to " << r.container_height_m << " m)";
-    check_insertion_fraction("scene.count", r.count, a,
-                             std::numbers::pi * r.container_radius_m * r.container_radius_m * h,
-                             region.str(), "raise scene.container.height or lower scene.count");
-  }
-  const double cell = 2.0 * a;
+  const double h = r.container_height_m - r.cone_height_m;
   std::ostringstream region;
-  region << "of the pour (the container's radius " << r.container_radius_m << " m, z from " << z_lo
-         << " to " << z_hi << " m)";
+  region << "above the funnel (radius " << r.container_radius_m << " m, z from " << r.cone_height_m
+         << " to " << r.container_height_m << " m)";
+  check_insertion_fraction("scene.count", r.count, a,
+                           std::numbers::pi * r.container_radius_m * r.container_radius_m * h,
+                           region.str(), "raise scene.container.height or lower scene.count");
+  const double cell = 2.0 * a;
   const InsertionGrid g = insertion_grid("scene.container", 2.0 * r.container_radius_m, z_hi - z_lo,
                                          cell, region.str());
   const int nxy = g.nxy;

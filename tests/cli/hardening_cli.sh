@@ -103,8 +103,8 @@ run wide_insert_region 2 "expected at most 1e+07" out.h5 -- "$vibro" dem wide_in
 # The rheometer's pour over a container 100 km wide (was: exit 1, std::bad_alloc).
 printf '%s\ntime: {dt: 1.0e-5, transient: 0.0002, measure: 0.0002}\n' "$rheo_scene" |
   sed 's/radius: 0.012, height: 0.04/radius: 1.0e+5, height: 0.04/' >wide_pour.yaml
-run wide_pour_region 2 "config key 'scene.container': the insertion region of the pour" out.h5 -- \
-  "$vibro" dem wide_pour.yaml --out out.h5
+run wide_pour_region 2 "config key 'scene.container': the insertion region above the funnel" \
+  out.h5 -- "$vibro" dem wide_pour.yaml --out out.h5
 printf 'drive: {amplitude: 1.0e-5, frequency: 10, phase: .nan}\n' | cat two.yaml - >nan_phase.yaml
 run nan_drive_phase 2 "drive.phase" out.h5 -- "$vibro" dem nan_phase.yaml --out out.h5
 printf 'drive: {amplitude: .inf, frequency: 10}\n' | cat two.yaml - >inf_amplitude.yaml
